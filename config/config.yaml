@@ -1,0 +1,36 @@
+# Parameters of every figure.  Validated against workflow/schemas/config.schema.yaml
+# (descriptions and defaults are there).  Units: flagellum length 1, time 1/|ko|,
+# force from |ke| (paper Sec. V.B).
+
+plotting:
+  dpi: 200
+
+# Fig. 5 inset: a trajectory of the normal form spiralling onto the limit cycle.
+limit_cycle_trajectory:
+  elasticity: {ke: -1.0, ko: 1.0, kn: 1.0, kno: 0.0}
+  q0: [0.05, 0.0]
+  t_end: 40.0
+  n_times: 2001
+
+# Fig. 6: sinusoidal flagellum, sigma = C1 sin(nu s - omega t), free swimming.
+sinusoidal:
+  n_links: 80
+  sperm_number: 3.0
+  drag_ratio: 0.5
+  clamped: false
+  waveform:
+    wavenumber_over_2pi: 1.5
+    mean: 0.0
+    amplitude: 1.0
+    n_frames: 64
+  elasticity: {ke: -1.0, ko: 1.0, kn: 1.0, kno: 0.0, kd: 0.0}
+  modulus:
+    radii: [0.0, 1.0, 1.5]
+    n_phase: 64
+    nu_hat_max_over_2pi: 4.0
+    n_nu_hat: 321
+  swimming:
+    n_beats: 1
+    n_steps: 400
+    n_snapshots: 16
+    initial_angle: null  # null: orient so that the swimmer moves along -x

@@ -1,0 +1,15 @@
+"""oddehd: odd elastohydrodynamics of flagella (Ishimoto, Moreau & Yasuda).
+
+Modules, one per concept:
+
+- :mod:`oddehd.hydrodynamics` - N-link resistive-force-theory filament, shape mobility Q
+- :mod:`oddehd.normal_form` - Hopf normal form as nonlinear odd elasticity
+- :mod:`oddehd.waveforms` - prescribed waveforms as relative angles
+- :mod:`oddehd.shape_basis` - PCA basis, apparent coordinates q
+- :mod:`oddehd.elasticity` - intrinsic elasticity K and the odd-elastic modulus
+- :mod:`oddehd.swimming` - free swimming along a shape gait
+- :mod:`oddehd.models` - parameter mappings to figure data
+- :mod:`oddehd.plotting` - figures (Dataset in, Figure out)
+"""
+
+__version__ = "0.1.0"

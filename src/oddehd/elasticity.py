@@ -1,0 +1,138 @@
+"""Intrinsic elasticity and the odd-elastic (odd-bending) modulus.
+
+``K = Q^{-1} W K_hat W^{-1}`` (Eq. I01) evaluated at ``sigma = sigma0 + W q``,
+so that ``sigma_dot = -Q K (sigma - sigma0)`` (Eq. F06a) reproduces the
+normal-form dynamics.  The odd-elastic modulus (Eq. I21b, discretised as in
+Eq. I02a3) is
+
+    kappa(nu_hat) = sum_{alpha beta} (K_{alpha beta} / dl) exp(-i nu_hat (s_alpha - s_beta)) dl**2
+
+with ``s_alpha`` the joint positions and ``dl = 1 / n_links`` the joint
+spacing.  Its real part is the transform of the symmetric (reciprocal) part of
+``K`` and is even in ``nu_hat``; its imaginary part is the transform of the
+antisymmetric (non-reciprocal) part and is odd.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import xarray as xr
+
+
+def intrinsic_elasticity(filament, basis, normal_form, q, clamped=False):
+    """Intrinsic elastic matrix ``K(q) = Q^{-1}(sigma) W K_hat(q) W^{-1}``.
+
+    Parameters
+    ----------
+    filament : oddehd.hydrodynamics.Filament
+    basis : xarray.Dataset
+        Shape basis with ``sigma0`` and ``W`` (see :mod:`oddehd.shape_basis`).
+    normal_form : oddehd.normal_form.NormalForm
+    q : array_like, shape (n_joints,)
+        Apparent shape coordinates.
+    clamped : bool
+        Clamped base instead of a free swimmer.
+
+    Returns
+    -------
+    numpy.ndarray, shape (n_joints, n_joints)
+    """
+    w = basis.W.values
+    q = np.asarray(q, dtype=float)
+    sigma = basis.sigma0.values + w @ q
+    k_hat_w_inv = np.linalg.solve(w.T, normal_form.apparent_elasticity(q).T).T
+    return filament.shape_resistance(sigma, clamped) @ w @ k_hat_w_inv
+
+
+def odd_elastic_modulus(k, s, nu_hat, dl):
+    """Odd-elastic modulus of an elastic matrix.
+
+    Parameters
+    ----------
+    k : array_like, shape (n, n)
+        Elastic matrix ``K_{alpha beta}``.
+    s : array_like, shape (n,)
+        Lagrangian positions ``s_alpha``.
+    nu_hat : array_like
+        Wavenumbers (radians per unit length).
+    dl : float
+        Spacing ``Delta l`` of the material points.
+
+    Returns
+    -------
+    numpy.ndarray (complex), shape (len(nu_hat),)
+    """
+    phase = np.exp(-1j * np.outer(np.asarray(nu_hat, float), np.asarray(s, float)))
+    return dl * np.einsum("na,ab,nb->n", phase, np.asarray(k, float), phase.conj())
+
+
+def modulus_on_circles(filament, basis, normal_form, radii, n_phase, nu_hat, clamped=False):
+    """Intrinsic elasticity and modulus averaged uniformly over circles in (q1, q2).
+
+    The modulus is linear in ``K``, so the phase average of the modulus is the
+    modulus of the phase-averaged ``K``.
+
+    Parameters
+    ----------
+    filament : oddehd.hydrodynamics.Filament
+    basis : xarray.Dataset
+    normal_form : oddehd.normal_form.NormalForm
+    radii : sequence of float
+        Radii ``r`` of the circles (``r = 0`` is the mean shape).
+    n_phase : int
+        Phase samples ``phi_j = 2 pi j / n_phase`` on each circle.
+    nu_hat : array_like
+        Wavenumbers (radians per unit length).
+    clamped : bool
+
+    Returns
+    -------
+    xarray.Dataset
+        ``modulus_real``, ``modulus_imag`` on (``r``, ``nu_hat``) and the
+        averaged matrix ``K`` on (``r``, ``s``, ``s_prime``).
+    """
+    if n_phase < 1:
+        raise ValueError(f"n_phase must be at least 1, got {n_phase}")
+    phi = 2.0 * np.pi * np.arange(n_phase) / n_phase
+    s = basis.s.values
+    q = np.zeros((n_phase, s.size))
+    k_mean = np.empty((len(radii), s.size, s.size))
+    for i, r in enumerate(radii):
+        q[:, 0], q[:, 1] = r * np.cos(phi), r * np.sin(phi)
+        k_mean[i] = sum(
+            intrinsic_elasticity(filament, basis, normal_form, qj, clamped) for qj in q
+        ) / n_phase
+    nu_hat = np.asarray(nu_hat, dtype=float)
+    kappa = np.stack(
+        [odd_elastic_modulus(k, s, nu_hat, filament.link_length) for k in k_mean]
+    )
+    return xr.Dataset(
+        {
+            "modulus_real": (
+                ("r", "nu_hat"),
+                kappa.real,
+                {"long_name": "real (reciprocal, even) part of the odd-bending modulus",
+                 "units": "1"},
+            ),
+            "modulus_imag": (
+                ("r", "nu_hat"),
+                kappa.imag,
+                {"long_name": "imaginary (non-reciprocal, odd) part of the odd-bending modulus",
+                 "units": "1"},
+            ),
+            "K": (
+                ("r", "s", "s_prime"),
+                k_mean,
+                {"long_name": "phase-averaged intrinsic elastic matrix", "units": "1"},
+            ),
+        },
+        coords={
+            "r": ("r", np.asarray(radii, float),
+                  {"long_name": "radius in the (q1, q2) plane", "units": "1"}),
+            "nu_hat": ("nu_hat", nu_hat,
+                       {"long_name": "wavenumber across the diagonal (radians per flagellum length)",
+                        "units": "rad"}),
+            "s": basis.s,
+            "s_prime": ("s_prime", s, {"long_name": "arclength of the joint", "units": "1"}),
+        },
+    )

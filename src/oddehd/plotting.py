@@ -1,0 +1,65 @@
+"""Figures of the paper.  Each function takes Datasets and returns a Figure."""
+
+from __future__ import annotations
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+
+def plot_waveforms(ax, swimming):
+    """Superposed centreline snapshots of a swimming filament (panel (a) of Figs 6-8)."""
+    n = swimming.sizes["snapshot_time"]
+    colours = plt.cm.viridis(np.linspace(0.0, 1.0, n))
+    for k in range(n):
+        ax.plot(swimming.x_node[k], swimming.y_node[k], color=colours[k], lw=0.8)
+    ax.plot(swimming.x, swimming.y, color="k", lw=0.8, ls=":", label="base")
+    ax.plot(swimming.x[0], swimming.y[0], "ko", ms=3)
+    ax.set_aspect("equal")
+    ax.set_xlabel("$x/\\ell$")
+    ax.set_ylabel("$y/\\ell$")
+
+
+def plot_modulus(ax, modulus, r):
+    """Real (blue dashed) and imaginary (red dotted) odd-bending modulus at radius ``r``."""
+    m = modulus.sel(r=r)
+    x = modulus.nu_hat / (2 * np.pi)
+    ax.axhline(0.0, color="0.7", lw=0.5)
+    ax.plot(x, m.modulus_real, "b--", label="Re $\\tilde\\kappa$")
+    ax.plot(x, m.modulus_imag, "r:", lw=1.5, label="Im $\\tilde\\kappa$")
+    ax.set_xlabel("$\\hat\\nu/2\\pi$")
+    ax.set_title(f"$r={r:g}$")
+
+
+def plot_fig6(modulus, swimming):
+    """Fig. 6: sinusoidal flagellum, waveforms and modulus on each circle."""
+    radii = modulus.r.values
+    fig, axes = plt.subplots(1, 1 + radii.size, figsize=(3.0 * (1.6 + radii.size), 3.0),
+                             width_ratios=[1.6] + [1] * radii.size, layout="constrained")
+    plot_waveforms(axes[0], swimming)
+    axes[0].set_title("(a)")
+    for ax, r, tag in zip(axes[1:], radii, "bcdefgh"):
+        plot_modulus(ax, modulus, r)
+        ax.set_title(f"({tag}) $r={r:g}$")
+    axes[1].set_ylabel("odd-bending modulus")
+    axes[1].legend(fontsize="small")
+    return fig
+
+
+def plot_fig5(trajectory, limit_cycle_radius):
+    """Fig. 5 inset: a q1-q2 trajectory spiralling onto the limit cycle."""
+    fig, ax = plt.subplots(figsize=(3.2, 3.2), layout="constrained")
+    phi = np.linspace(0.0, 2.0 * np.pi, 400)
+    ax.plot(limit_cycle_radius * np.cos(phi), limit_cycle_radius * np.sin(phi),
+            color="0.6", lw=2.5, label="limit cycle")
+    q = trajectory.q
+    ax.plot(q.sel(mode=1), q.sel(mode=2), "k", lw=0.8, label="trajectory")
+    ax.plot(q.sel(mode=1)[0], q.sel(mode=2)[0], "ro", ms=3, label="start")
+    ax.set_aspect("equal")
+    ax.set_xlabel("$q_1$")
+    ax.set_ylabel("$q_2$")
+    ax.legend(fontsize="small", loc="upper center", bbox_to_anchor=(0.5, -0.2), ncol=3)
+    return fig

@@ -1,0 +1,77 @@
+"""Glue for the workflow scripts: one entry point under Snakemake or from the shell.
+
+Under Snakemake a script receives the ``snakemake`` object; run alone it takes
+``--input NAME=PATH``, ``--output NAME=PATH``, ``--params JSON`` and
+``--log PATH``, so that every step can be rerun by hand with explicit
+parameters (``python workflow/scripts/<script>.py --help``).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import logging
+import sys
+from pathlib import Path
+
+from .provenance import git_commit
+
+
+def _pairs(items, what):
+    out = {}
+    for item in items or []:
+        name, sep, path = item.partition("=")
+        if not sep or not name or not path:
+            raise SystemExit(f"error: --{what} takes NAME=PATH, got {item!r}")
+        out[name] = path
+    return out
+
+
+def _from_cli(argv, doc):
+    parser = argparse.ArgumentParser(description=doc)
+    parser.add_argument("--input", action="append", metavar="NAME=PATH", help="input file")
+    parser.add_argument("--output", action="append", metavar="NAME=PATH", help="output file")
+    parser.add_argument("--params", default="{}", help="parameters as a JSON object")
+    parser.add_argument("--log", help="log file (default: standard error)")
+    args = parser.parse_args(argv)
+    try:
+        params = json.loads(args.params)
+    except json.JSONDecodeError as err:
+        raise SystemExit(f"error: --params is not valid JSON: {err}") from None
+    if not isinstance(params, dict):
+        raise SystemExit("error: --params must be a JSON object")
+    return _pairs(args.input, "input"), _pairs(args.output, "output"), params, args.log
+
+
+def run(main, snakemake=None, doc=None, argv=None):
+    """Call ``main(input, output, params, commit)`` with dicts, logging to the rule's log.
+
+    Parameters
+    ----------
+    main : callable
+    snakemake : snakemake.script.Snakemake, optional
+        The object Snakemake injects into a script; ``None`` when run alone.
+    doc : str
+        Help text for the command line.
+    argv : list of str, optional
+        Command-line arguments (default ``sys.argv[1:]``).
+    """
+    if snakemake is not None:
+        inputs = dict(snakemake.input.items())
+        outputs = dict(snakemake.output.items())
+        params = dict(snakemake.params.items())
+        log = snakemake.log[0] if len(snakemake.log) else None
+    else:
+        inputs, outputs, params, log = _from_cli(sys.argv[1:] if argv is None else argv, doc)
+    handler = logging.FileHandler(log, mode="w") if log else logging.StreamHandler()
+    logging.basicConfig(level=logging.INFO, handlers=[handler], force=True,
+                        format="%(levelname)s %(name)s: %(message)s")
+    logging.captureWarnings(True)
+    logger = logging.getLogger(Path(sys.argv[0]).stem)
+    logger.info("inputs %s outputs %s params %s", inputs, outputs, params)
+    try:
+        main(inputs, outputs, params, git_commit(Path(__file__).parent))
+    except Exception:
+        logger.exception("failed")
+        raise
+    logger.info("done")

@@ -1,0 +1,117 @@
+"""Apparent shape coordinates from principal component analysis of a waveform.
+
+``sigma = sigma0 + W q`` with ``sigma0`` the time-averaged shape and ``W`` an
+orthonormal basis whose first two columns are the leading PCA modes.
+
+Sign convention (fixed so that ``ko > 0`` reproduces the observed travelling
+direction): every mode is signed so that its largest-magnitude entry is
+positive, except the second, which is signed so that the data's phase turns
+counter-clockwise in the (q1, q2) plane, i.e. the summed signed area
+``sum_k (q1_k q2_{k+1} - q2_k q1_{k+1})`` over consecutive frames is positive.
+The modes beyond the rank of the data complete the basis (LAPACK's SVD); with
+an orthonormal ``W`` no result of the theory depends on that completion.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import xarray as xr
+
+
+def _signed_area(q1, q2):
+    return float(np.sum(q1[:-1] * q2[1:] - q2[:-1] * q1[1:]))
+
+
+def pca_basis(sigma):
+    """PCA shape basis of a waveform.
+
+    Parameters
+    ----------
+    sigma : xarray.DataArray
+        Relative angles on dims (``time``, ``s``), at least 3 frames.
+
+    Returns
+    -------
+    xarray.Dataset
+        ``sigma0`` (``s``), ``W`` (``s``, ``mode``), ``explained_variance``
+        (``mode``, fraction of the total variance).
+    """
+    if set(sigma.dims) != {"time", "s"}:
+        raise ValueError(f"sigma must have dims ('time', 's'), got {sigma.dims}")
+    sigma = sigma.transpose("time", "s")
+    data = sigma.values
+    if data.shape[0] < 3:
+        raise ValueError(f"PCA needs at least 3 frames, got {data.shape[0]}")
+    if not np.all(np.isfinite(data)):
+        raise ValueError("sigma contains NaN or infinite values")
+    sigma0 = data.mean(axis=0)
+    _, sv, vt = np.linalg.svd(data - sigma0, full_matrices=True)
+    w = vt.T.copy()
+    signs = np.where(w[np.argmax(np.abs(w), axis=0), np.arange(w.shape[1])] < 0, -1.0, 1.0)
+    w *= signs
+    q = (data - sigma0) @ w[:, :2]
+    if _signed_area(q[:, 0], q[:, 1]) < 0:
+        w[:, 1] *= -1.0
+    variance = np.zeros(w.shape[1])
+    variance[: sv.size] = sv**2
+    total = variance.sum()
+    mode = np.arange(1, w.shape[1] + 1)
+    return xr.Dataset(
+        {
+            "sigma0": ("s", sigma0, {"long_name": "time-averaged relative angle", "units": "rad"}),
+            "W": (
+                ("s", "mode"),
+                w,
+                {"long_name": "shape basis (columns are PCA modes)", "units": "1"},
+            ),
+            "explained_variance": (
+                "mode",
+                variance / total if total > 0 else variance,
+                {"long_name": "fraction of the waveform variance in each mode", "units": "1"},
+            ),
+        },
+        coords={"s": sigma.s, "mode": ("mode", mode, {"long_name": "PCA mode index"})},
+    )
+
+
+def project(sigma, basis):
+    """Apparent coordinates ``q = W^{-1} (sigma - sigma0)`` of each frame.
+
+    ``W^{-1}`` (Eq. I01), not ``W^T``, so that a non-orthonormal basis works too.
+
+    Returns
+    -------
+    xarray.DataArray
+        ``q`` on dims (``time``, ``mode``).
+    """
+    dev = (sigma - basis.sigma0).transpose("time", "s").values
+    q = np.linalg.solve(basis.W.values, dev.T).T
+    return xr.DataArray(
+        q,
+        dims=("time", "mode"),
+        coords={"time": sigma.time, "mode": basis.mode},
+        name="q",
+        attrs={"long_name": "apparent shape coordinates", "units": "1"},
+    )
+
+
+def circle_shapes(basis, r, phi):
+    """Shapes ``sigma0 + W (r cos phi, r sin phi, 0, ...)`` on a circle in (q1, q2).
+
+    Parameters
+    ----------
+    basis : xarray.Dataset
+        From :func:`pca_basis`.
+    r : float
+        Radius in the (q1, q2) plane.
+    phi : array_like
+        Phases.
+
+    Returns
+    -------
+    numpy.ndarray, shape (len(phi), n_joints)
+    """
+    phi = np.atleast_1d(np.asarray(phi, dtype=float))
+    w2 = basis.W.values[:, :2]
+    q = r * np.stack([np.cos(phi), np.sin(phi)], axis=-1)
+    return basis.sigma0.values + q @ w2.T

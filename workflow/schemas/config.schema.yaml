@@ -1,0 +1,191 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+description: >-
+  Configuration of the oddehd workflow.  Units follow the paper: flagellum
+  length 1, time 1/|ko|, force from |ke|.  Unknown keys are errors.
+type: object
+additionalProperties: false
+
+$defs:
+  limit_cycle_elasticity:
+    type: object
+    additionalProperties: false
+    description: Nonlinear odd elasticity of the (q1, q2) limit-cycle block (Eq. M11b).
+    properties:
+      ke:
+        type: number
+        exclusiveMaximum: 0
+        default: -1.0
+        description: Even linear elasticity; must be negative for a limit cycle.
+      ko:
+        type: number
+        not: {const: 0}
+        default: 1.0
+        description: Odd linear elasticity (phase speed); non-zero.
+      kn:
+        type: number
+        exclusiveMinimum: 0
+        default: 1.0
+        description: Even nonlinear elasticity; positive so that the limit cycle r**2 = |ke|/kn exists.
+      kno:
+        type: number
+        default: 0.0
+        description: Odd nonlinear elasticity.
+      kd:
+        type: number
+        minimum: 0
+        default: 0.0
+        description: Damping of the modes outside the (q1, q2) plane.
+  waveform:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: Travelling wave sigma = C0 + C1 sin(nu s - omega t) fed to the PCA.
+    properties:
+      wavenumber_over_2pi:
+        type: number
+        exclusiveMinimum: 0
+        default: 1.5
+        description: nu / 2 pi (waves per flagellum length).
+      mean:
+        type: number
+        default: 0.0
+        description: C0, the mean relative angle per joint (rad).
+      amplitude:
+        type: number
+        exclusiveMinimum: 0
+        default: 1.0
+        description: C1 of the data fed to the PCA (rad); the limit cycle r = sqrt(|ke|/kn) fixes the simulated amplitude.
+      n_frames:
+        type: integer
+        minimum: 3
+        default: 64
+        description: Frames sampled uniformly over one period.
+  modulus:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: Odd-bending modulus averaged over circles in the (q1, q2) plane.
+    properties:
+      radii:
+        type: array
+        items: {type: number, minimum: 0}
+        minItems: 1
+        default: [1.0]
+        description: Radii r of the circles (r = 0 is the mean shape).
+      n_phase:
+        type: integer
+        minimum: 1
+        default: 64
+        description: Phase samples on each circle.
+      nu_hat_max_over_2pi:
+        type: number
+        exclusiveMinimum: 0
+        default: 4.0
+        description: The modulus is sampled for nu_hat / 2 pi in [-max, max].
+      n_nu_hat:
+        type: integer
+        minimum: 3
+        default: 321
+        description: Number of nu_hat samples.
+  swimming:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: Free swimming along the limit cycle (RK4 in the lab frame).
+    properties:
+      n_beats:
+        type: integer
+        minimum: 1
+        default: 1
+        description: Number of beats simulated.
+      n_steps:
+        type: integer
+        minimum: 4
+        default: 400
+        description: RK4 steps per beat.
+      n_snapshots:
+        type: integer
+        minimum: 1
+        default: 16
+        description: Centreline snapshots per simulation (equally spaced in time).
+      initial_angle:
+        type: [number, "null"]
+        default: null
+        description: >-
+          Initial angle of the first link (rad); the base starts at (0, 0).  null
+          chooses it so that the net displacement points along -x.
+  model:
+    type: object
+    additionalProperties: false
+    description: A flagellum model - N-link filament, waveform, elasticity, outputs.
+    properties:
+      n_links:
+        type: integer
+        minimum: 3
+        default: 80
+        description: Number of rigid links (n_links - 1 relative angles).
+      sperm_number:
+        type: number
+        exclusiveMinimum: 0
+        default: 3.0
+        description: Sp = (xi_perp |ko| / |ke|)^(1/4) with length 1.
+      drag_ratio:
+        type: number
+        exclusiveMinimum: 0
+        default: 0.5
+        description: xi_par / xi_perp (1/2 is the slender-body value).
+      clamped:
+        type: boolean
+        default: false
+        description: Clamp the base (position and angle of the first link fixed) instead of free swimming.
+      waveform: {$ref: "#/$defs/waveform"}
+      elasticity:
+        allOf: [{$ref: "#/$defs/limit_cycle_elasticity"}]
+        default: {}
+      modulus: {$ref: "#/$defs/modulus"}
+      swimming: {$ref: "#/$defs/swimming"}
+
+properties:
+  plotting:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: Figure output settings (changing them reruns only plots).
+    properties:
+      dpi:
+        type: integer
+        minimum: 50
+        maximum: 1200
+        default: 200
+        description: Resolution of the PNG figures.
+  limit_cycle_trajectory:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: Fig. 5 inset, a trajectory of the normal form starting near the origin.
+    properties:
+      elasticity:
+        allOf: [{$ref: "#/$defs/limit_cycle_elasticity"}]
+        default: {}
+      q0:
+        type: array
+        items: {type: number}
+        minItems: 2
+        maxItems: 2
+        default: [0.05, 0.0]
+        description: Initial point (q1, q2); not the origin, which is a fixed point.
+        not: {const: [0, 0]}
+      t_end:
+        type: number
+        exclusiveMinimum: 0
+        default: 40.0
+        description: Final time.
+      n_times:
+        type: integer
+        minimum: 2
+        default: 2001
+        description: Number of output times.
+  sinusoidal:
+    allOf: [{$ref: "#/$defs/model"}]
+    default: {}
+    description: Fig. 6, sinusoidal sperm flagellum (paper Sec. V.B).

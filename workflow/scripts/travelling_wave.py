@@ -1,0 +1,25 @@
+"""Sample a travelling-wave waveform sigma = C0 + C1 sin(nu s - omega t)."""
+
+import numpy as np
+
+from oddehd.io import write_netcdf
+from oddehd.provenance import with_provenance
+from oddehd.script import run
+from oddehd.waveforms import travelling_wave
+
+
+def main(input, output, params, commit):
+    wave = params["waveform"]
+    sigma = travelling_wave(
+        params["n_links"],
+        nu=2.0 * np.pi * wave["wavenumber_over_2pi"],
+        amplitude=wave["amplitude"],
+        mean=wave["mean"],
+        n_frames=wave["n_frames"],
+    )
+    ds = with_provenance(sigma.to_dataset(), params, "travelling-wave waveform", commit)
+    write_netcdf(ds, output["waveform"])
+
+
+if __name__ == "__main__":
+    run(main, globals().get("snakemake"), __doc__)
