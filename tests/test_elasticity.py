@@ -1,0 +1,112 @@
+"""Intrinsic elasticity and the odd-elastic modulus."""
+
+import numpy as np
+import pytest
+
+from oddehd.elasticity import intrinsic_elasticity, modulus_on_circles, odd_elastic_modulus
+from oddehd.hydrodynamics import Filament, joint_positions
+from oddehd.normal_form import NormalForm
+from oddehd.shape_basis import pca_basis
+from oddehd.swimming import CircleGait
+from oddehd.waveforms import travelling_wave
+
+RNG = np.random.default_rng(7)
+NU_HAT = 2 * np.pi * np.linspace(-4, 4, 161)
+
+
+def test_parity_and_decomposition():
+    n = 30
+    s = joint_positions(n + 1)
+    k = RNG.normal(size=(n, n))
+    kappa = odd_elastic_modulus(k, s, NU_HAT, 0.1)
+    # NU_HAT is symmetric about 0: real part even, imaginary part odd.
+    np.testing.assert_allclose(kappa.real, kappa.real[::-1], atol=1e-12)
+    np.testing.assert_allclose(kappa.imag, -kappa.imag[::-1], atol=1e-12)
+    sym = odd_elastic_modulus((k + k.T) / 2, s, NU_HAT, 0.1)
+    anti = odd_elastic_modulus((k - k.T) / 2, s, NU_HAT, 0.1)
+    np.testing.assert_allclose(sym.imag, 0, atol=1e-12)
+    np.testing.assert_allclose(anti.real, 0, atol=1e-12)
+    np.testing.assert_allclose(kappa.real, sym.real, atol=1e-12)
+    np.testing.assert_allclose(kappa.imag, anti.imag, atol=1e-12)
+
+
+def test_direct_double_sum():
+    n, dl = 6, 0.2
+    s = dl * np.arange(1, n + 1)
+    k = RNG.normal(size=(n, n))
+    nu = 2.3
+    direct = sum(k[a, b] / dl * np.exp(-1j * nu * (s[a] - s[b])) * dl**2
+                 for a in range(n) for b in range(n))
+    assert odd_elastic_modulus(k, s, [nu], dl)[0] == pytest.approx(direct)
+
+
+def test_local_elasticity_gives_flat_real_modulus():
+    n, k0 = 25, 3.0
+    s = joint_positions(n + 1)
+    kappa = odd_elastic_modulus(k0 * np.eye(n), s, NU_HAT, 1 / (n + 1))
+    np.testing.assert_allclose(kappa.real, k0 * n / (n + 1))
+    np.testing.assert_allclose(kappa.imag, 0, atol=1e-12)
+
+
+def test_travelling_wave_kernel_peaks_at_its_wavenumber():
+    """K = sin(nu (s_a - s_b)) (Eq. I15a): imaginary peaks at -+nu.
+
+    sin(nu u) = (e^{i nu u} - e^{-i nu u}) / 2i, so Eq. I21b gives -i/2 at
+    nu_hat = +nu: the opposite sign to the paper's Eq. F22b (docs/errata.md).
+    """
+    n, nu = 200, 3 * 2 * np.pi
+    s = np.arange(n) / n
+    k = np.sin(nu * (s[:, None] - s[None, :]))
+    kappa = odd_elastic_modulus(k, s, NU_HAT, 1 / n)
+    assert NU_HAT[np.argmin(kappa.imag)] == pytest.approx(nu)
+    assert NU_HAT[np.argmax(kappa.imag)] == pytest.approx(-nu)
+    # dl * sum_ab (1 - e^{-2 i nu u}) / 2i = -i n / 2 with dl = 1 / n.
+    assert kappa.imag.min() == pytest.approx(-n / 2, rel=1e-9)
+    np.testing.assert_allclose(kappa.real, 0, atol=1e-9)
+
+
+@pytest.fixture(scope="module")
+def sinusoid():
+    n = 40
+    basis = pca_basis(travelling_wave(n, 3 * np.pi, 1.0))
+    return Filament(n, 3.0), basis
+
+
+@pytest.mark.parametrize("clamped", [False, True])
+def test_intrinsic_elasticity_reproduces_limit_cycle(sinusoid, clamped):
+    """sigma_dot = -Q K (sigma - sigma0) along the limit cycle equals the gait's rate."""
+    filament, basis = sinusoid
+    nf = NormalForm(ke=-1.0, ko=1.0, kn=1.0, kno=0.3, kd=0.2)
+    gait = CircleGait.limit_cycle(basis, nf)
+    for t in (0.0, 1.1, 2.5):
+        sigma = gait.shape(t)
+        q = basis.W.values.T @ (sigma - basis.sigma0.values)
+        k = intrinsic_elasticity(filament, basis, nf, q, clamped)
+        rate = -filament.shape_mobility(sigma, clamped) @ k @ (sigma - basis.sigma0.values)
+        np.testing.assert_allclose(rate, gait.rate(t), atol=1e-8 * np.abs(gait.rate(t)).max())
+
+
+def test_phase_average_equals_average_of_modulus(sinusoid):
+    filament, basis = sinusoid
+    nf = NormalForm()
+    ds = modulus_on_circles(filament, basis, nf, [0.7], 8, NU_HAT)
+    phi = 2 * np.pi * np.arange(8) / 8
+    s = basis.s.values
+    single = []
+    for p in phi:
+        q = np.zeros(s.size)
+        q[:2] = 0.7 * np.cos(p), 0.7 * np.sin(p)
+        single.append(odd_elastic_modulus(intrinsic_elasticity(filament, basis, nf, q),
+                                          s, NU_HAT, 1 / 40))
+    np.testing.assert_allclose(ds.modulus_real[0], np.mean(single, 0).real, atol=1e-10)
+    np.testing.assert_allclose(ds.modulus_imag[0], np.mean(single, 0).imag, atol=1e-10)
+
+
+def test_free_limit_cycle_real_part_vanishes_but_not_clamped(sinusoid):
+    """Observation (paper: 'almost vanishes'): zero to rounding for a free swimmer."""
+    filament, basis = sinusoid
+    free = modulus_on_circles(filament, basis, NormalForm(), [1.0], 16, NU_HAT)
+    clamped = modulus_on_circles(filament, basis, NormalForm(), [1.0], 16, NU_HAT, clamped=True)
+    scale = np.abs(free.modulus_imag).max()
+    assert np.abs(free.modulus_real).max() < 1e-10 * scale
+    assert np.abs(clamped.modulus_real).max() > 0.1 * scale
