@@ -1,6 +1,5 @@
 from snakemake.utils import validate
 
-
 # Refuse a bad config before any job runs; fills in the schema's defaults.
 validate(config, "../schemas/config.schema.yaml")
 

@@ -1,32 +1,36 @@
 rule plot_fig5:
-    message:
-        "Fig. 5 inset"
     input:
         trajectory="results/normal_form/trajectory.nc",
     output:
         pdf="figures/fig5_limit_cycle.pdf",
         png="figures/fig5_limit_cycle.png",
-    params:
-        dpi=config["plotting"]["dpi"],
     log:
         "logs/figures/fig5.log",
+    conda:
+        "../envs/oddehd.yaml"
+    params:
+        dpi=config["plotting"]["dpi"],
+    message:
+        "Fig. 5 inset"
     script:
         "../scripts/plot_fig5.py"
 
 
 rule plot_fig6:
-    message:
-        "Fig. 6: sinusoidal flagellum"
     input:
         modulus="results/sinusoidal/modulus.nc",
         swimming="results/sinusoidal/swimming.nc",
     output:
         pdf="figures/fig6_sinusoidal.pdf",
         png="figures/fig6_sinusoidal.png",
-    params:
-        dpi=config["plotting"]["dpi"],
     log:
         "logs/figures/fig6.log",
+    conda:
+        "../envs/oddehd.yaml"
+    params:
+        dpi=config["plotting"]["dpi"],
+    message:
+        "Fig. 6: sinusoidal flagellum"
     script:
         "../scripts/plot_fig6.py"
 

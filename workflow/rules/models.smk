@@ -1,60 +1,68 @@
 rule travelling_wave:
-    message:
-        "{wildcards.model}: sample the travelling-wave waveform"
     output:
         waveform="results/{model}/waveform.nc",
+    log:
+        "logs/{model}/waveform.log",
+    conda:
+        "../envs/oddehd.yaml"
     params:
         n_links=lambda w: config[w.model]["n_links"],
         waveform=lambda w: config[w.model]["waveform"],
-    log:
-        "logs/{model}/waveform.log",
+    message:
+        "{wildcards.model}: sample the travelling-wave waveform"
     script:
         "../scripts/travelling_wave.py"
 
 
 rule shape_basis:
-    message:
-        "{wildcards.model}: PCA shape basis"
     input:
         waveform="results/{model}/waveform.nc",
     output:
         basis="results/{model}/shape_basis.nc",
     log:
         "logs/{model}/shape_basis.log",
+    conda:
+        "../envs/oddehd.yaml"
+    message:
+        "{wildcards.model}: PCA shape basis"
     script:
         "../scripts/shape_basis.py"
 
 
 rule modulus:
-    message:
-        "{wildcards.model}: odd-bending modulus on circles in (q1, q2)"
     input:
         basis="results/{model}/shape_basis.nc",
     output:
         modulus="results/{model}/modulus.nc",
+    log:
+        "logs/{model}/modulus.log",
+    conda:
+        "../envs/oddehd.yaml"
     params:
         filament=lambda w: filament_params(w.model),
         clamped=lambda w: config[w.model]["clamped"],
         elasticity=lambda w: config[w.model]["elasticity"],
         modulus=lambda w: config[w.model]["modulus"],
-    log:
-        "logs/{model}/modulus.log",
+    message:
+        "{wildcards.model}: odd-bending modulus on circles in (q1, q2)"
     script:
         "../scripts/modulus.py"
 
 
 rule swimming:
-    message:
-        "{wildcards.model}: free swimming along the limit cycle"
     input:
         basis="results/{model}/shape_basis.nc",
     output:
         swimming="results/{model}/swimming.nc",
+    log:
+        "logs/{model}/swimming.log",
+    conda:
+        "../envs/oddehd.yaml"
     params:
         filament=lambda w: filament_params(w.model),
         elasticity=lambda w: config[w.model]["elasticity"],
         swimming=lambda w: config[w.model]["swimming"],
-    log:
-        "logs/{model}/swimming.log",
+    message:
+        "{wildcards.model}: free swimming along the limit cycle"
     script:
         "../scripts/swimming.py"

@@ -1,0 +1,14 @@
+# Software of every rule (for --software-deployment-method conda).  The pinned
+# versions are those of environment.txt at the repository root.
+channels:
+  - conda-forge
+dependencies:
+  - python=3.11
+  - pip
+  - pip:
+      - numpy==2.4.6
+      - scipy==1.17.1
+      - xarray==2026.9.0
+      - netCDF4==1.7.5.1.post1
+      - matplotlib==3.11.2
+      - -e ../..
