@@ -11,6 +11,7 @@ import numpy as np
 from .elasticity import modulus_on_circles
 from .hydrodynamics import Filament
 from .normal_form import NormalForm, integrate_normal_form
+from .shape_basis import pca_basis, project
 from .swimming import CircleGait, swim
 
 
@@ -41,6 +42,13 @@ def build_filament(filament, elasticity):
 def nu_hat_grid(nu_hat_max_over_2pi, n_nu_hat):
     """Symmetric grid of ``nu_hat`` (radians per length), ``n_nu_hat`` points."""
     return 2.0 * np.pi * np.linspace(-nu_hat_max_over_2pi, nu_hat_max_over_2pi, n_nu_hat)
+
+
+def basis_dataset(waveform):
+    """PCA basis of ``waveform.sigma`` with the data's apparent coordinates ``q``."""
+    basis = pca_basis(waveform.sigma)
+    basis["q"] = project(waveform.sigma, basis)
+    return basis
 
 
 def modulus_dataset(basis, filament, clamped, elasticity, modulus):

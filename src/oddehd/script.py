@@ -75,3 +75,17 @@ def run(main, snakemake=None, doc=None, argv=None):
         logger.exception("failed")
         raise
     logger.info("done")
+
+
+def derive(source, target, compute, params, title, commit):
+    """Read ``source``, write ``compute(dataset, **params)`` with provenance to ``target``.
+
+    The source's own parameters are recorded as the ``source_parameters`` attribute.
+    """
+    from .io import read_netcdf, write_netcdf
+    from .provenance import with_provenance
+
+    ds_in = read_netcdf(source)
+    ds = compute(ds_in, **params)
+    ds.attrs["source_parameters"] = ds_in.attrs.get("parameters", "")
+    write_netcdf(with_provenance(ds, params, title, commit), target)

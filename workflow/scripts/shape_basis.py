@@ -1,17 +1,11 @@
-"""PCA shape basis (sigma0, W) of a waveform."""
+"""PCA shape basis (sigma0, W) of a waveform, with the data's apparent coordinates q."""
 
-from oddehd.io import read_netcdf, write_netcdf
-from oddehd.provenance import with_provenance
-from oddehd.script import run
-from oddehd.shape_basis import pca_basis, project
+from oddehd.models import basis_dataset
+from oddehd.script import derive, run
 
 
 def main(input, output, params, commit):
-    waveform = read_netcdf(input["waveform"])
-    basis = pca_basis(waveform.sigma)
-    basis["q"] = project(waveform.sigma, basis)
-    basis.attrs["waveform_parameters"] = waveform.attrs.get("parameters", "")
-    write_netcdf(with_provenance(basis, params, "PCA shape basis", commit), output["basis"])
+    derive(input["waveform"], output["basis"], basis_dataset, params, "PCA shape basis", commit)
 
 
 if __name__ == "__main__":
