@@ -34,3 +34,54 @@ sinusoidal:
     n_steps: 400
     n_snapshots: 16
     initial_angle: null  # null: orient so that the swimmer moves along -x
+
+# Fig. 7: Chlamydomonas, sigma = C0 + C1 sin(nu s - omega t), base clamped at (0, 0).
+chlamydomonas:
+  n_links: 80
+  sperm_number: 1.0
+  drag_ratio: 0.5
+  clamped: true
+  waveform:
+    wavenumber_over_2pi: 1.0
+    mean: -0.025  # C0 = -1/40 per joint
+    amplitude: 1.0
+    n_frames: 64
+  elasticity: {ke: -1.0, ko: 1.0, kn: 6.25, kno: 0.0, kd: 0.0}
+  modulus:
+    radii: [1.0]  # the limit cycle, r = sqrt(|ke|/kn) = 0.4
+    n_phase: 64
+    nu_hat_max_over_2pi: 4.0
+    n_nu_hat: 321
+  swimming:
+    n_beats: 1
+    n_steps: 400
+    n_snapshots: 16
+    initial_angle: null
+
+# Fig. 8 and Fig. 2: human sperm.  The paper's data are private; we use public CC0 data
+# (Gadelha lab, 3-D head-fixed centreline; see docs/human_sperm.md) and the
+# Dresdner-Katz model waveform, both through the same pipeline.
+human_sperm:
+  data_path: null  # e.g. ../shared/data/human_sperm/head_fixed_frame_smoothed.mat
+  n_links: 80
+  sperm_number: 3.0
+  drag_ratio: 0.5
+  clamped: false
+  scale_to_data_orbit: true  # the limit cycle is the data's mean orbit
+  data:
+    frame_rate: 90.0
+    cell: null
+    smoothing_degree: 5
+    plane_angle: null
+  dresdner_katz: {a: 0.1087, b: 0.0543, k: 6.283185307179586, n_frames: 64, n_points: 2001}
+  elasticity: {ke: -1.0, ko: 1.0, kn: 1.0, kno: 0.0, kd: 0.1}
+  modulus:
+    radii: [1.0]
+    n_phase: 64
+    nu_hat_max_over_2pi: 4.0
+    n_nu_hat: 321
+  swimming:
+    n_beats: 1
+    n_steps: 400
+    n_snapshots: 16
+    initial_angle: null

@@ -1,5 +1,6 @@
 """Shared fixtures: a temporary copy of the workflow, and a way to run Snakemake in it."""
 
+import os
 import shutil
 import subprocess
 import sys
@@ -40,9 +41,32 @@ def edit_config(workdir, change):
     path.write_text(yaml.safe_dump(config, sort_keys=False))
 
 
+#: The public human sperm data: $ODDEHD_HUMAN_SPERM_DATA, else ../shared/ beside the repo.
+HUMAN_SPERM_DATA = Path(
+    os.environ.get(
+        "ODDEHD_HUMAN_SPERM_DATA",
+        ROOT.parent / "shared" / "data" / "human_sperm" / "head_fixed_frame_smoothed.mat",
+    )
+)
+
+
+def human_sperm_data():
+    """Path of the shared human sperm data; skip without it, except under CI (a failure)."""
+    if HUMAN_SPERM_DATA.is_file():
+        return HUMAN_SPERM_DATA
+    reason = (f"human sperm data not found at {HUMAN_SPERM_DATA} "
+              "(set ODDEHD_HUMAN_SPERM_DATA to head_fixed_frame_smoothed.mat)")
+    if os.environ.get("CI") == "true":
+        pytest.fail(reason + "; CI must exercise the data path")
+    pytest.skip(reason)
+
+
 @pytest.fixture(scope="session")
 def built_workflow(tmp_path_factory):
-    """A copy of the workflow on which `snakemake` (reproduce_all) has run."""
+    """A copy of the workflow on which `snakemake` (reproduce_all) has run,
+    with the human sperm data when it is available."""
     workdir = copy_workflow(tmp_path_factory.mktemp("workflow"))
+    if HUMAN_SPERM_DATA.is_file():
+        edit_config(workdir, lambda c: c["human_sperm"].update(data_path=str(HUMAN_SPERM_DATA)))
     snakemake(workdir)
     return workdir

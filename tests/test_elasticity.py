@@ -110,3 +110,17 @@ def test_free_limit_cycle_real_part_vanishes_but_not_clamped(sinusoid):
     scale = np.abs(free.modulus_imag).max()
     assert np.abs(free.modulus_real).max() < 1e-10 * scale
     assert np.abs(clamped.modulus_real).max() > 0.1 * scale
+
+
+def test_scaled_basis_uses_inverse_not_transpose(sinusoid):
+    """W' = W diag(rho, rho, 1, ...) on the unit circle with kn equals W on radius rho
+    with kn / rho^2: K = Q^-1 W K_hat W^-1 is the same.  With W'^T instead of
+    W'^-1 the two would differ by rho^2."""
+    filament, basis = sinusoid
+    rho = 0.37
+    scaled = basis.copy(deep=True)
+    scaled["W"][:, :2] = basis.W[:, :2] * rho
+    a = modulus_on_circles(filament, scaled, NormalForm(kn=1.0), [1.0], 8, NU_HAT)
+    b = modulus_on_circles(filament, basis, NormalForm(kn=1.0 / rho**2), [rho], 8, NU_HAT)
+    np.testing.assert_allclose(a.modulus_imag, b.modulus_imag, rtol=1e-9, atol=1e-12)
+    np.testing.assert_allclose(a.modulus_real, b.modulus_real, rtol=1e-9, atol=1e-12)

@@ -9,11 +9,12 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from conftest import ROOT, copy_workflow, edit_config, snakemake
+from conftest import ROOT, copy_workflow, edit_config, human_sperm_data, snakemake
 
 pytestmark = pytest.mark.workflow
 
-FIGURES = ["fig5_limit_cycle", "fig6_sinusoidal"]
+FIGURES = ["fig5_limit_cycle", "fig6_sinusoidal", "fig7_chlamydomonas", "fig8_human_sperm_model"]
+DATA_FIGURES = ["fig8_human_sperm_data", "fig2_human_sperm_pca"]
 
 
 def open_result(workdir, name):
@@ -21,12 +22,21 @@ def open_result(workdir, name):
         return ds.load()
 
 
-def test_all_figures_built(built_workflow):
-    for stem in FIGURES:
-        png = (built_workflow / "figures" / f"{stem}.png").read_bytes()
-        pdf = (built_workflow / "figures" / f"{stem}.pdf").read_bytes()
+def check_figures(workdir, stems):
+    for stem in stems:
+        png = (workdir / "figures" / f"{stem}.png").read_bytes()
+        pdf = (workdir / "figures" / f"{stem}.pdf").read_bytes()
         assert png.startswith(b"\x89PNG") and len(png) > 10_000
         assert pdf.startswith(b"%PDF")
+
+
+def test_all_figures_built(built_workflow):
+    check_figures(built_workflow, FIGURES)
+
+
+def test_data_figures_built(built_workflow):
+    human_sperm_data()
+    check_figures(built_workflow, DATA_FIGURES)
 
 
 def test_modulus_contract_and_provenance(built_workflow):
@@ -90,12 +100,18 @@ def test_second_run_does_nothing(built_workflow):
     assert "Nothing to be done" in out.stdout + out.stderr
 
 
-def planned_rules(workdir, *args):
-    """Rules Snakemake would run, from the job-stats table of a dry run."""
+def planned_jobs(workdir, *args):
+    """Rule -> number of jobs Snakemake would run, from the job stats of a dry run."""
     out = snakemake(workdir, "--dry-run", *args)
     text = out.stdout + out.stderr
     block = text.split("Job stats:")[1].split("\n\n")[0]
-    return {m.group(1) for m in re.finditer(r"^(\w+)\s+\d+\s*$", block, re.M)} - {"total"}
+    jobs = {m.group(1): int(m.group(2)) for m in re.finditer(r"^(\w+)\s+(\d+)\s*$", block, re.M)}
+    jobs.pop("total", None)
+    return jobs
+
+
+def planned_rules(workdir, *args):
+    return set(planned_jobs(workdir, *args))
 
 
 def test_changing_sperm_number_reruns_only_the_sinusoid(built_workflow, tmp_path):
@@ -104,10 +120,20 @@ def test_changing_sperm_number_reruns_only_the_sinusoid(built_workflow, tmp_path
         src = built_workflow / folder
         subprocess.run(["cp", "-a", str(src), str(workdir / folder)], check=True)
     edit_config(workdir, lambda c: c["sinusoidal"].update(sperm_number=2.5))
-    assert planned_rules(workdir) == {"modulus", "swimming", "plot_fig6", "reproduce_all"}
+    assert planned_jobs(workdir) == {"modulus": 1, "swimming": 1, "plot_model_figure": 1,
+                                     "reproduce_all": 1}
     edit_config(workdir, lambda c: c["sinusoidal"].update(sperm_number=3.0))
     edit_config(workdir, lambda c: c["plotting"].update(dpi=100))
-    assert planned_rules(workdir) == {"plot_fig5", "plot_fig6", "reproduce_all"}
+    n_data = 2 if c_has_data(workdir) else 0
+    assert planned_jobs(workdir) == {"plot_fig5": 1, "plot_model_figure": 3 + n_data // 2,
+                                     "reproduce_all": 1} | ({"plot_fig2": 1} if n_data else {})
+
+
+def c_has_data(workdir):
+    import yaml
+
+    return bool(yaml.safe_load((workdir / "config" / "config.yaml").read_text())
+                ["human_sperm"]["data_path"])
 
 
 def test_figure_targets_build_only_what_they_need(tmp_path):
@@ -168,3 +194,60 @@ def test_lint_and_format_clean():
     assert lint.returncode == 0 and "Lints for" not in lint.stdout + lint.stderr, lint.stdout
     fmt = subprocess.run(["snakefmt", "--check", "."], cwd=ROOT, capture_output=True, text=True)
     assert fmt.returncode == 0, fmt.stderr
+
+
+def test_fig7_chlamydomonas_matches_the_papers_description(built_workflow):
+    """Sec. V.C: even part positive near nu_hat/2pi ~ 0.5, negative near 1.5;
+    odd part peaking at the waveform's wavenumber (1)."""
+    ds = open_result(built_workflow, "chlamydomonas/modulus.nc")
+    assert ds.attrs["limit_cycle_radius"] == pytest.approx(0.4)
+    m = ds.isel(r=0).assign_coords(k=ds.nu_hat / (2 * np.pi)).swap_dims(nu_hat="k")
+    assert float(m.modulus_real.sel(k=slice(0.3, 0.8)).max()) > 0.1
+    assert float(m.modulus_real.sel(k=slice(1.1, 1.8)).min()) < -0.1
+    peak = float(m.k[m.modulus_imag.argmax("k")])
+    assert peak == pytest.approx(1.0, abs=0.25)
+    sw = open_result(built_workflow, "chlamydomonas/swimming.nc")
+    np.testing.assert_allclose(sw.x_node[:, 0], 0.0)  # clamped base
+    np.testing.assert_allclose(sw.y_node[:, 1], 0.0, atol=1e-15)  # clamped first link
+
+
+def check_sperm_result(workdir, source):
+    basis = open_result(workdir, f"human_sperm/{source}/shape_basis.nc")
+    w = basis.W.values
+    # Two leading modes scaled to the mean orbit, the others orthonormal.
+    norms = np.linalg.norm(w, axis=0)
+    np.testing.assert_allclose(norms[:2], basis.attrs["mean_orbit_radius"], rtol=1e-10)
+    np.testing.assert_allclose(norms[2:], 1.0, rtol=1e-10)
+    q = basis.q
+    assert float(np.hypot(q.sel(mode=1), q.sel(mode=2)).mean()) == pytest.approx(1.0)
+    ds = open_result(workdir, f"human_sperm/{source}/modulus.nc")
+    assert ds.modulus_real.dims == ("r", "nu_hat")
+    sw = open_result(workdir, f"human_sperm/{source}/swimming.nc")
+    assert float(sw.x[-1]) < 0  # free swimmer, oriented to swim along -x
+    return basis
+
+
+def test_fig8_model(built_workflow):
+    basis = check_sperm_result(built_workflow, "model")
+    assert basis.attrs["phase_frequency"] == pytest.approx(1 / (2 * np.pi), rel=0.02)
+
+
+def test_fig8_data_beat_frequency_and_direction(built_workflow):
+    import scipy.io as sio
+
+    data = human_sperm_data()
+    basis = check_sperm_result(built_workflow, "data")
+    measured = sio.loadmat(data.parent / "beat_frequencies.mat")["HF_Freq"][0, 7]
+    assert basis.attrs["phase_frequency"] == pytest.approx(measured, rel=0.10)
+    assert basis.attrs["variance_two_modes"] > 0.8
+    # The limit cycle, run forward (ko > 0: counter-clockwise), predicts the next frame
+    # better than running it backward: it goes the same way round as the data.
+    wave = open_result(built_workflow, "human_sperm/data/waveform.nc").sigma.values
+    q = basis.q.values
+    phi = np.arctan2(q[:, 1], q[:, 0])
+    step = 2 * np.pi * basis.attrs["phase_frequency"] / 90.0
+    w2, s0 = basis.W.values[:, :2], basis.sigma0.values
+    cycle = lambda p: s0[:, None] + w2 @ np.array([np.cos(p), np.sin(p)])
+    fwd = np.linalg.norm(cycle(phi[:-1] + step).T - wave[1:], axis=1)
+    bwd = np.linalg.norm(cycle(phi[:-1] - step).T - wave[1:], axis=1)
+    assert np.mean(fwd < bwd) > 0.7

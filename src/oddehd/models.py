@@ -11,7 +11,14 @@ import numpy as np
 from .elasticity import modulus_on_circles
 from .hydrodynamics import Filament
 from .normal_form import NormalForm, integrate_normal_form
-from .shape_basis import pca_basis, project
+from .centreline import (
+    best_projection_angle,
+    dresdner_katz,
+    project_to_plane,
+    relative_angles,
+    sigma_from_tangent,
+)
+from .shape_basis import pca_basis, phase_frequency, project, scale_to_mean_orbit
 from .swimming import CircleGait, swim
 
 
@@ -44,10 +51,78 @@ def nu_hat_grid(nu_hat_max_over_2pi, n_nu_hat):
     return 2.0 * np.pi * np.linspace(-nu_hat_max_over_2pi, nu_hat_max_over_2pi, n_nu_hat)
 
 
-def basis_dataset(waveform):
-    """PCA basis of ``waveform.sigma`` with the data's apparent coordinates ``q``."""
+def data_waveform(data, n_links, smoothing_degree=None, plane_angle=None):
+    """Relative angles of a waveform read by :func:`oddehd.loaders.load_waveform`.
+
+    Parameters
+    ----------
+    data : xarray.Dataset
+        Centreline ``x, y[, z]`` on (``time``, ``point``) or ``tangent_angle``
+        on (``time``, ``s``).
+    n_links : int
+    smoothing_degree : int, optional
+        Degree of the Legendre fit of the tangent angle along s (None: none).
+    plane_angle : float, optional
+        For 3-D centrelines, the projection plane's direction in (y, z), in
+        degrees; ``None`` picks the plane in which the beat is most
+        two-dimensional (:func:`oddehd.centreline.best_projection_angle`).
+
+    Returns
+    -------
+    xarray.Dataset
+        ``sigma`` on (``time``, ``s``), with the choices made as attributes.
+    """
+    time = data.time.values
+    attrs = {"smoothing_degree": -1 if smoothing_degree is None else int(smoothing_degree)}
+    if "tangent_angle" in data:
+        psi = data.tangent_angle.transpose("time", "s").values
+        s = np.broadcast_to(data.s.values, psi.shape)
+        sigma = sigma_from_tangent(psi, s, n_links, time, smoothing_degree)
+    else:
+        x, y = data.x.transpose("time", "point").values, data.y.transpose("time", "point").values
+        if "z" in data:
+            z = data.z.transpose("time", "point").values
+            if plane_angle is None:
+                angle, _ = best_projection_angle(x, y, z, n_links, time, smoothing_degree)
+            else:
+                angle = np.radians(plane_angle)
+            x, y = project_to_plane(x, y, z, angle)
+            attrs["projection_angle_deg"] = float(np.degrees(angle))
+        sigma = relative_angles(x, y, n_links, time, smoothing_degree)
+    sigma = sigma.assign_coords(time=sigma.time.assign_attrs(data.time.attrs))
+    ds = sigma.to_dataset()
+    ds.attrs = attrs
+    return ds
+
+
+def dresdner_katz_waveform(n_links, a, b, k, n_frames, n_points):
+    """Relative angles of the Dresdner-Katz human sperm waveform over one period."""
+    x, y, t = dresdner_katz(a, b, k, n_frames, n_points)
+    return relative_angles(x, y, n_links, t).to_dataset()
+
+
+def basis_dataset(waveform, scale_to_data_orbit=False):
+    """PCA basis of ``waveform.sigma``, the data's coordinates ``q`` and diagnostics.
+
+    With ``scale_to_data_orbit`` the first two modes are scaled so that the
+    data's mean orbit is the unit circle (then ``W`` is not orthonormal).
+    Attributes: ``variance_two_modes``, ``phase_frequency`` (cycles per unit
+    of the waveform's time), ``mean_orbit_radius`` (unscaled basis).
+    """
     basis = pca_basis(waveform.sigma)
-    basis["q"] = project(waveform.sigma, basis)
+    q = project(waveform.sigma, basis)
+    radius = float(np.mean(np.hypot(q.sel(mode=1), q.sel(mode=2))))
+    if scale_to_data_orbit:
+        basis, radius = scale_to_mean_orbit(basis, q)
+        q = project(waveform.sigma, basis)
+    basis["q"] = q
+    basis.attrs = {
+        "variance_two_modes": float(basis.explained_variance[:2].sum()),
+        "phase_frequency": phase_frequency(q),
+        "phase_frequency_units": "cycles per " + waveform.time.attrs.get("units", "1"),
+        "mean_orbit_radius": radius,
+        "scaled_to_data_orbit": int(bool(scale_to_data_orbit)),
+    } | {f"waveform_{k}": v for k, v in waveform.attrs.items() if k != "parameters"}
     return basis
 
 
@@ -65,31 +140,36 @@ def modulus_dataset(basis, filament, clamped, elasticity, modulus):
     elasticity : mapping
         ``ke, ko, kn, kno, kd``.
     modulus : mapping
-        ``radii, n_phase, nu_hat_max_over_2pi, n_nu_hat``.
+        ``radii`` (in units of the limit-cycle radius), ``n_phase``,
+        ``nu_hat_max_over_2pi``, ``n_nu_hat``.
 
     Returns
     -------
     xarray.Dataset
     """
-    return modulus_on_circles(
+    normal_form = build_normal_form(elasticity)
+    r_lc = normal_form.limit_cycle_radius
+    ds = modulus_on_circles(
         build_filament(filament, elasticity),
         basis,
-        build_normal_form(elasticity),
-        radii=[float(r) for r in modulus["radii"]],
+        normal_form,
+        radii=[r_lc * float(r) for r in modulus["radii"]],
         n_phase=int(modulus["n_phase"]),
         nu_hat=nu_hat_grid(modulus["nu_hat_max_over_2pi"], modulus["n_nu_hat"]),
         clamped=bool(clamped),
     )
+    ds.attrs["limit_cycle_radius"] = r_lc
+    return ds
 
 
-def swimming_dataset(basis, filament, elasticity, swimming):
+def swimming_dataset(basis, filament, clamped, elasticity, swimming):
     """Free swimming along the limit cycle, base starting at (0, 0).
 
     ``swimming`` holds ``n_beats``, ``n_steps`` (per beat), ``n_snapshots`` and
     ``initial_angle``, the initial angle of the first link; ``None`` chooses it
     so that the net displacement points along -x (the swimmer moves to the
-    left, as drawn in the paper).  The dynamics commute with rotations, so
-    this choice only rotates the whole trajectory.
+    left, as drawn in the paper), or 0 for a clamped base.  The dynamics
+    commute with rotations, so this choice only rotates the whole trajectory.
     """
     filament = build_filament(filament, elasticity)
     gait = CircleGait.limit_cycle(basis, build_normal_form(elasticity))
@@ -103,6 +183,7 @@ def swimming_dataset(basis, filament, elasticity, swimming):
             n_steps=n_beats * int(swimming["n_steps"]),
             n_snapshots=int(swimming["n_snapshots"]),
             angle=angle,
+            clamped=bool(clamped),
         )
 
     angle = swimming.get("initial_angle")

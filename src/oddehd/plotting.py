@@ -12,6 +12,7 @@ import numpy as np  # noqa: E402
 
 def plot_waveforms(ax, swimming):
     """Superposed centreline snapshots of a swimming filament (panel (a) of Figs 6-8)."""
+    # The base's path is drawn dotted; for a clamped base it is a single point.
     n = swimming.sizes["snapshot_time"]
     colours = plt.cm.viridis(np.linspace(0.0, 1.0, n))
     for k in range(n):
@@ -34,8 +35,11 @@ def plot_modulus(ax, modulus, r):
     ax.set_title(f"$r={r:g}$")
 
 
-def plot_fig6(modulus, swimming):
-    """Fig. 6: sinusoidal flagellum, waveforms and modulus on each circle."""
+def plot_model_figure(modulus, swimming, note=""):
+    """Figs 6-8: (a) swimming waveforms, then the modulus on each circle of ``modulus.r``.
+
+    ``note`` (e.g. the data source) is written above the panels.
+    """
     radii = modulus.r.values
     fig, axes = plt.subplots(1, 1 + radii.size, figsize=(3.0 * (1.6 + radii.size), 3.0),
                              width_ratios=[1.6] + [1] * radii.size, layout="constrained")
@@ -46,6 +50,33 @@ def plot_fig6(modulus, swimming):
         ax.set_title(f"({tag}) $r={r:g}$")
     axes[1].set_ylabel("odd-bending modulus")
     axes[1].legend(fontsize="small")
+    if note:
+        fig.suptitle(note, fontsize="small")
+    return fig
+
+
+def plot_fig2(basis, note=""):
+    """Fig. 2 (a, b): two leading PCA modes against arclength, and every frame in (q1, q2)."""
+    fig, (ax_a, ax_b) = plt.subplots(1, 2, figsize=(7.0, 3.2), layout="constrained")
+    for mode, style in ((1, "b-"), (2, "r--")):
+        w = basis.W.sel(mode=mode)
+        ax_a.plot(basis.s, w / np.sqrt((w**2).sum()), style, label=f"mode {mode}")
+    ax_a.axhline(0.0, color="0.7", lw=0.5)
+    ax_a.set_xlabel("normalised arclength $s/\\ell$")
+    ax_a.set_ylabel("PCA mode (unit norm)")
+    ax_a.legend(fontsize="small")
+    ax_a.set_title("(a)")
+    q = basis.q
+    ax_b.plot(q.sel(mode=1), q.sel(mode=2), "o", ms=2.5, mfc="none", color="tab:blue")
+    phi = np.linspace(0.0, 2.0 * np.pi, 400)
+    ax_b.plot(np.cos(phi), np.sin(phi), color="0.4", lw=1.0, label="mean orbit")
+    ax_b.set_aspect("equal")
+    ax_b.set_xlabel("$q_1$")
+    ax_b.set_ylabel("$q_2$")
+    ax_b.legend(fontsize="small", loc="upper right")
+    ax_b.set_title("(b)")
+    if note:
+        fig.suptitle(note, fontsize="small")
     return fig
 
 

@@ -115,3 +115,31 @@ def circle_shapes(basis, r, phi):
     w2 = basis.W.values[:, :2]
     q = r * np.stack([np.cos(phi), np.sin(phi)], axis=-1)
     return basis.sigma0.values + q @ w2.T
+
+
+def phase_frequency(q):
+    """Mean rate of the phase ``atan2(q2, q1)``, in cycles per unit of ``time``.
+
+    Least-squares slope of the unwrapped phase against time, divided by 2 pi;
+    positive when the data turn counter-clockwise.
+    """
+    q1, q2 = q.sel(mode=1).values, q.sel(mode=2).values
+    phase = np.unwrap(np.arctan2(q2, q1))
+    return float(np.polyfit(q.time.values, phase, 1)[0] / (2 * np.pi))
+
+
+def scale_to_mean_orbit(basis, q):
+    """Scale the first two modes so that the data's mean orbit radius becomes 1.
+
+    The basis is then not orthonormal (``W^{-1}`` is used throughout); the
+    unit circle of the scaled coordinates is the data's mean orbit.
+
+    Returns
+    -------
+    (xarray.Dataset, float)
+        Scaled basis and the mean radius of the data in the unscaled basis.
+    """
+    radius = float(np.mean(np.hypot(q.sel(mode=1), q.sel(mode=2))))
+    scaled = basis.copy(deep=True)
+    scaled["W"][:, :2] = basis.W[:, :2] * radius
+    return scaled, radius

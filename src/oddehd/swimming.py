@@ -73,8 +73,9 @@ class LineGait:
         return self.amplitude * self.omega * np.cos(self.omega * t) * self.w
 
 
-def swim(filament, gait, t_end, n_steps, n_snapshots=0, origin=(0.0, 0.0), angle=0.0):
-    """Integrate the free swimmer's base position and angle along a gait.
+def swim(filament, gait, t_end, n_steps, n_snapshots=0, origin=(0.0, 0.0), angle=0.0,
+         clamped=False):
+    """Integrate the base position and angle along a gait (fixed if ``clamped``).
 
     Parameters
     ----------
@@ -89,6 +90,8 @@ def swim(filament, gait, t_end, n_steps, n_snapshots=0, origin=(0.0, 0.0), angle
         Number of centreline snapshots at equally spaced steps in ``[0, t_end)``.
     origin, angle :
         Initial position of the base and angle of the first link.
+    clamped : bool
+        Clamped base: position and first-link angle stay fixed.
 
     Returns
     -------
@@ -102,6 +105,8 @@ def swim(filament, gait, t_end, n_steps, n_snapshots=0, origin=(0.0, 0.0), angle
     times = dt * np.arange(n_steps + 1)
 
     def rhs(t, state):
+        if clamped:
+            return np.zeros(3)
         vx, vy, om = filament.rigid_velocity(gait.shape(t), gait.rate(t))
         c, s = np.cos(state[2]), np.sin(state[2])
         return np.array([c * vx - s * vy, s * vx + c * vy, om])

@@ -1,23 +1,62 @@
+import re
+
 from snakemake.utils import validate
 
 # Refuse a bad config before any job runs; fills in the schema's defaults.
 validate(config, "../schemas/config.schema.yaml")
 
-# Models built from a travelling-wave waveform (the PCA input is generated).
-TRAVELLING_WAVE_MODELS = ["sinusoidal"]
-# Paper figure -> files it is made of.
+# Models whose PCA input is a generated travelling wave.
+TRAVELLING_WAVE_MODELS = ["sinusoidal", "chlamydomonas"]
+# Human sperm: the model waveform always, the measured data when a path is set.
+HUMAN_SPERM_SOURCES = ["model"] + (
+    ["data"] if config["human_sperm"]["data_path"] else []
+)
+MODELS = TRAVELLING_WAVE_MODELS + [f"human_sperm/{s}" for s in HUMAN_SPERM_SOURCES]
+
+# Figures of waveforms + modulus: figure stem -> model, and a line for the figure.
+PUBLIC_DATA_NOTE = (
+    "public CC0 data (Gadelha lab, 3-D head-fixed centreline), not the paper's data"
+)
+MODEL_FIGURES = {
+    "fig6_sinusoidal": "sinusoidal",
+    "fig7_chlamydomonas": "chlamydomonas",
+    "fig8_human_sperm_model": "human_sperm/model",
+}
+FIGURE_NOTES = {"fig8_human_sperm_model": "Dresdner-Katz model waveform"}
+if "data" in HUMAN_SPERM_SOURCES:
+    MODEL_FIGURES["fig8_human_sperm_data"] = "human_sperm/data"
+    FIGURE_NOTES["fig8_human_sperm_data"] = PUBLIC_DATA_NOTE
+
+
+def figure_files(*stems):
+    return expand("figures/{stem}.{ext}", stem=stems, ext=["pdf", "png"])
+
+
+# Per-figure targets (rules fig2 ... fig8) -> files.
 FIGURE_FILES = {
-    "fig5": expand("figures/fig5_limit_cycle.{ext}", ext=["pdf", "png"]),
-    "fig6": expand("figures/fig6_sinusoidal.{ext}", ext=["pdf", "png"]),
+    "fig5": figure_files("fig5_limit_cycle"),
+    "fig6": figure_files("fig6_sinusoidal"),
+    "fig7": figure_files("fig7_chlamydomonas"),
+    "fig8": figure_files(*(s for s in MODEL_FIGURES if s.startswith("fig8"))),
+    "fig2": (
+        figure_files("fig2_human_sperm_pca") if "data" in HUMAN_SPERM_SOURCES else []
+    ),
 }
 FIGURES = [path for paths in FIGURE_FILES.values() for path in paths]
 
 
 wildcard_constraints:
-    model="|".join(TRAVELLING_WAVE_MODELS),
+    model="|".join(re.escape(m) for m in MODELS),
+    figure="|".join(MODEL_FIGURES),
+
+
+def section(model):
+    """Config section of a model ('human_sperm/data' -> config['human_sperm'])."""
+    return config[model.split("/")[0]]
 
 
 def filament_params(model):
-    """Filament parameters of a model section, passed explicitly to the scripts."""
-    section = config[model]
-    return {key: section[key] for key in ("n_links", "sperm_number", "drag_ratio")}
+    """Filament parameters of a model, passed explicitly to the scripts."""
+    return {
+        key: section(model)[key] for key in ("n_links", "sperm_number", "drag_ratio")
+    }

@@ -5,7 +5,7 @@ rule plot_fig5:
         pdf="figures/fig5_limit_cycle.pdf",
         png="figures/fig5_limit_cycle.png",
     log:
-        "logs/figures/fig5.log",
+        "logs/figures/fig5_limit_cycle.log",
     conda:
         "../envs/oddehd.yaml"
     params:
@@ -16,23 +16,48 @@ rule plot_fig5:
         "../scripts/plot_fig5.py"
 
 
-rule plot_fig6:
+rule plot_model_figure:
     input:
-        modulus="results/sinusoidal/modulus.nc",
-        swimming="results/sinusoidal/swimming.nc",
+        modulus=lambda w: f"results/{MODEL_FIGURES[w.figure]}/modulus.nc",
+        swimming=lambda w: f"results/{MODEL_FIGURES[w.figure]}/swimming.nc",
     output:
-        pdf="figures/fig6_sinusoidal.pdf",
-        png="figures/fig6_sinusoidal.png",
+        pdf="figures/{figure}.pdf",
+        png="figures/{figure}.png",
     log:
-        "logs/figures/fig6.log",
+        "logs/figures/{figure}.log",
     conda:
         "../envs/oddehd.yaml"
     params:
         dpi=config["plotting"]["dpi"],
+        note=lambda w: FIGURE_NOTES.get(w.figure, ""),
     message:
-        "Fig. 6: sinusoidal flagellum"
+        "{wildcards.figure}: waveforms and odd-bending modulus"
     script:
-        "../scripts/plot_fig6.py"
+        "../scripts/plot_model_figure.py"
+
+
+rule plot_fig2:
+    input:
+        basis="results/human_sperm/data/shape_basis.nc",
+    output:
+        pdf="figures/fig2_human_sperm_pca.pdf",
+        png="figures/fig2_human_sperm_pca.png",
+    log:
+        "logs/figures/fig2_human_sperm_pca.log",
+    conda:
+        "../envs/oddehd.yaml"
+    params:
+        dpi=config["plotting"]["dpi"],
+        note=PUBLIC_DATA_NOTE,
+    message:
+        "Fig. 2 (a, b): PCA of the human sperm data"
+    script:
+        "../scripts/plot_fig2.py"
+
+
+rule fig2:
+    input:
+        FIGURE_FILES["fig2"],
 
 
 rule fig5:
@@ -43,3 +68,13 @@ rule fig5:
 rule fig6:
     input:
         FIGURE_FILES["fig6"],
+
+
+rule fig7:
+    input:
+        FIGURE_FILES["fig7"],
+
+
+rule fig8:
+    input:
+        FIGURE_FILES["fig8"],

@@ -3,15 +3,51 @@ rule travelling_wave:
         waveform="results/{model}/waveform.nc",
     log:
         "logs/{model}/waveform.log",
+    wildcard_constraints:
+        model="|".join(TRAVELLING_WAVE_MODELS),
     conda:
         "../envs/oddehd.yaml"
     params:
-        n_links=lambda w: config[w.model]["n_links"],
-        waveform=lambda w: config[w.model]["waveform"],
+        n_links=lambda w: section(w.model)["n_links"],
+        waveform=lambda w: section(w.model)["waveform"],
     message:
         "{wildcards.model}: sample the travelling-wave waveform"
     script:
         "../scripts/travelling_wave.py"
+
+
+rule human_sperm_data_waveform:
+    input:
+        data=config["human_sperm"]["data_path"] or [],
+    output:
+        waveform="results/human_sperm/data/waveform.nc",
+    log:
+        "logs/human_sperm/data/waveform.log",
+    conda:
+        "../envs/oddehd.yaml"
+    params:
+        n_links=config["human_sperm"]["n_links"],
+        data=config["human_sperm"]["data"],
+    message:
+        "human sperm data: centreline -> relative angles"
+    script:
+        "../scripts/human_sperm_data.py"
+
+
+rule human_sperm_model_waveform:
+    output:
+        waveform="results/human_sperm/model/waveform.nc",
+    log:
+        "logs/human_sperm/model/waveform.log",
+    conda:
+        "../envs/oddehd.yaml"
+    params:
+        n_links=config["human_sperm"]["n_links"],
+        dresdner_katz=config["human_sperm"]["dresdner_katz"],
+    message:
+        "human sperm model: Dresdner-Katz waveform"
+    script:
+        "../scripts/human_sperm_model.py"
 
 
 rule shape_basis:
@@ -23,6 +59,8 @@ rule shape_basis:
         "logs/{model}/shape_basis.log",
     conda:
         "../envs/oddehd.yaml"
+    params:
+        scale_to_data_orbit=lambda w: section(w.model)["scale_to_data_orbit"],
     message:
         "{wildcards.model}: PCA shape basis"
     script:
@@ -40,9 +78,9 @@ rule modulus:
         "../envs/oddehd.yaml"
     params:
         filament=lambda w: filament_params(w.model),
-        clamped=lambda w: config[w.model]["clamped"],
-        elasticity=lambda w: config[w.model]["elasticity"],
-        modulus=lambda w: config[w.model]["modulus"],
+        clamped=lambda w: section(w.model)["clamped"],
+        elasticity=lambda w: section(w.model)["elasticity"],
+        modulus=lambda w: section(w.model)["modulus"],
     message:
         "{wildcards.model}: odd-bending modulus on circles in (q1, q2)"
     script:
@@ -60,9 +98,10 @@ rule swimming:
         "../envs/oddehd.yaml"
     params:
         filament=lambda w: filament_params(w.model),
-        elasticity=lambda w: config[w.model]["elasticity"],
-        swimming=lambda w: config[w.model]["swimming"],
+        clamped=lambda w: section(w.model)["clamped"],
+        elasticity=lambda w: section(w.model)["elasticity"],
+        swimming=lambda w: section(w.model)["swimming"],
     message:
-        "{wildcards.model}: free swimming along the limit cycle"
+        "{wildcards.model}: swimming along the limit cycle"
     script:
         "../scripts/swimming.py"

@@ -9,6 +9,7 @@ $defs:
   limit_cycle_elasticity:
     type: object
     additionalProperties: false
+    default: {}
     description: Nonlinear odd elasticity of the (q1, q2) limit-cycle block (Eq. M11b).
     properties:
       ke:
@@ -71,7 +72,9 @@ $defs:
         items: {type: number, minimum: 0}
         minItems: 1
         default: [1.0]
-        description: Radii r of the circles (r = 0 is the mean shape).
+        description: >-
+          Radii of the circles in units of the limit-cycle radius sqrt(|ke|/kn)
+          (0 is the mean shape, 1 the limit cycle).
       n_phase:
         type: integer
         minimum: 1
@@ -116,8 +119,9 @@ $defs:
           chooses it so that the net displacement points along -x.
   model:
     type: object
-    additionalProperties: false
-    description: A flagellum model - N-link filament, waveform, elasticity, outputs.
+    description: >-
+      A flagellum model - N-link filament, waveform, elasticity, outputs.  Each
+      section closes it with unevaluatedProperties, so unknown keys are errors.
     properties:
       n_links:
         type: integer
@@ -138,9 +142,15 @@ $defs:
         type: boolean
         default: false
         description: Clamp the base (position and angle of the first link fixed) instead of free swimming.
-      waveform: {$ref: "#/$defs/waveform"}
+      scale_to_data_orbit:
+        type: boolean
+        default: false
+        description: >-
+          Scale the two leading PCA modes so that the data's mean orbit is the
+          unit circle (W is then not orthonormal); false keeps W orthonormal, so
+          that the limit cycle fixes the waveform's amplitude.
       elasticity:
-        allOf: [{$ref: "#/$defs/limit_cycle_elasticity"}]
+        $ref: "#/$defs/limit_cycle_elasticity"
         default: {}
       modulus: {$ref: "#/$defs/modulus"}
       swimming: {$ref: "#/$defs/swimming"}
@@ -165,7 +175,7 @@ properties:
     description: Fig. 5 inset, a trajectory of the normal form starting near the origin.
     properties:
       elasticity:
-        allOf: [{$ref: "#/$defs/limit_cycle_elasticity"}]
+        $ref: "#/$defs/limit_cycle_elasticity"
         default: {}
       q0:
         type: array
@@ -186,6 +196,73 @@ properties:
         default: 2001
         description: Number of output times.
   sinusoidal:
-    allOf: [{$ref: "#/$defs/model"}]
+    $ref: "#/$defs/model"
+    properties:
+      waveform: {$ref: "#/$defs/waveform"}
+    unevaluatedProperties: false
     default: {}
     description: Fig. 6, sinusoidal sperm flagellum (paper Sec. V.B).
+  chlamydomonas:
+    $ref: "#/$defs/model"
+    properties:
+      waveform: {$ref: "#/$defs/waveform"}
+    unevaluatedProperties: false
+    default: {}
+    description: Fig. 7, clamped Chlamydomonas flagellum, sigma = C0 + C1 sin(nu s - omega t) (Sec. V.C).
+  human_sperm:
+    $ref: "#/$defs/model"
+    unevaluatedProperties: false
+    default: {}
+    description: >-
+      Fig. 8 and Fig. 2, human sperm: public 3-D centreline data (when data_path
+      is set) and the Dresdner-Katz model waveform, through one pipeline (Sec. V.D).
+    properties:
+      data_path:
+        type: ["string", "null"]
+        default: null
+        description: >-
+          MATLAB/NetCDF/CSV waveform file (e.g. head_fixed_frame_smoothed.mat of
+          the public data set); null skips the data figures.
+      data:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: How the measured centreline becomes relative angles.
+        properties:
+          frame_rate:
+            type: number
+            exclusiveMinimum: 0
+            default: 90.0
+            description: Frames per second (MATLAB files carry no time axis).
+          cell:
+            type: ["integer", "null"]
+            minimum: 0
+            default: null
+            description: Cell of the MATLAB cell arrays to use (null - the only non-empty one).
+          smoothing_degree:
+            type: ["integer", "null"]
+            minimum: 1
+            default: 5
+            description: Degree of the Legendre fit of the tangent angle along s (null - no smoothing).
+          plane_angle:
+            type: ["number", "null"]
+            default: null
+            description: >-
+              Projection plane through the head axis, as its direction in (y, z)
+              in degrees; null picks the plane in which the beat is most
+              two-dimensional.
+      dresdner_katz:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: Model waveform y = (a x + b) sin(k x - t) - b sin(-t).
+        properties:
+          a: {type: number, default: 0.1087, description: Amplitude growth along x.}
+          b: {type: number, default: 0.0543, description: Amplitude at the base.}
+          k: {type: number, exclusiveMinimum: 0, default: 6.283185307179586, description: Wavenumber.}
+          n_frames: {type: integer, minimum: 8, default: 64, description: Frames over one period.}
+          n_points:
+            type: integer
+            minimum: 50
+            default: 2001
+            description: Samples along x used to compute the tangent angle.

@@ -1,12 +1,12 @@
-"""Fig. 6: waveforms of the swimming sinusoidal flagellum and its odd-bending modulus."""
+"""Fig. 2 (a, b): leading PCA modes of the human sperm data and its (q1, q2) orbit."""
 
 from oddehd.io import read_netcdf, save_figure
-from oddehd.plotting import plot_fig6
+from oddehd.plotting import plot_fig2
 from oddehd.script import run
 
 
 def main(input, output, params, commit):
-    fig = plot_fig6(read_netcdf(input["modulus"]), read_netcdf(input["swimming"]))
+    fig = plot_fig2(read_netcdf(input["basis"]), note=params["note"])
     save_figure(fig, [output["pdf"], output["png"]], dpi=params["dpi"])
 
 

@@ -1,0 +1,160 @@
+"""From measured or modelled centrelines to relative angles of the N-link filament.
+
+A frame is a polyline ``(x, y)`` (or ``(x, y, z)`` projected onto a plane
+containing the x axis first).  Its tangent angle ``psi`` is taken on each
+segment at the segment's midpoint arclength, normalised by the frame's length
+so that every frame maps onto ``s in [0, 1]``, unwrapped along ``s``.  The
+angle of link ``i`` is ``psi`` at the link midpoint ``(i + 1/2) / n_links``,
+either interpolated or from a least-squares Legendre fit of degree ``degree``
+(the smoothing for noisy data), and the relative angles are the differences
+of consecutive link angles.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.polynomial import legendre
+
+from .waveforms import shape_dataarray
+
+
+def project_to_plane(x, y, z, angle):
+    """Planar coordinates ``(x, cos(angle) y + sin(angle) z)``.
+
+    Parameters
+    ----------
+    x, y, z : array_like, shape (n_time, n_points)
+        Centreline in a frame whose x axis lies in the projection plane (the
+        head axis of a head-fixed frame).
+    angle : float
+        Direction of the plane in the transverse (y, z) plane, in radians.
+
+    Returns
+    -------
+    (numpy.ndarray, numpy.ndarray)
+    """
+    return np.asarray(x, float), np.cos(angle) * np.asarray(y, float) + np.sin(angle) * np.asarray(
+        z, float
+    )
+
+
+def tangent_angle(x, y):
+    """Tangent angle at segment midpoints and the normalised arclength there.
+
+    Parameters
+    ----------
+    x, y : array_like, shape (n_time, n_points)
+
+    Returns
+    -------
+    psi, s : numpy.ndarray, shape (n_time, n_points - 1)
+        Unwrapped tangent angle (rad) and normalised midpoint arclength.
+    """
+    dx, dy = np.diff(np.asarray(x, float), axis=1), np.diff(np.asarray(y, float), axis=1)
+    seg = np.hypot(dx, dy)
+    if np.any(seg <= 0):
+        raise ValueError("centreline has repeated consecutive points (zero-length segment)")
+    s = (np.cumsum(seg, axis=1) - seg / 2) / seg.sum(axis=1, keepdims=True)
+    return np.unwrap(np.arctan2(dy, dx), axis=1), s
+
+
+def link_angles_from_tangent(psi, s, n_links, degree=None):
+    """Angles of the ``n_links`` links from tangent angles sampled at ``s``.
+
+    Parameters
+    ----------
+    psi, s : array_like, shape (n_time, n_samples)
+        Tangent angle and normalised arclength (increasing along each row).
+    n_links : int
+    degree : int, optional
+        Degree of a least-squares Legendre fit of ``psi`` along ``s`` per frame
+        (smoothing); ``None`` interpolates linearly.
+
+    Returns
+    -------
+    numpy.ndarray, shape (n_time, n_links)
+    """
+    psi, s = np.asarray(psi, float), np.asarray(s, float)
+    mid = (np.arange(n_links) + 0.5) / n_links
+    if degree is None:
+        return np.array([np.interp(mid, sk, pk) for sk, pk in zip(s, psi)])
+    if degree >= s.shape[1]:
+        raise ValueError(f"smoothing degree {degree} needs more than {s.shape[1]} samples")
+    v = legendre.legvander(2 * s - 1, degree)  # (time, sample, degree + 1)
+    coef = np.linalg.solve(np.einsum("tkd,tke->tde", v, v), np.einsum("tkd,tk->td", v, psi)[..., None])[..., 0]
+    return coef @ legendre.legvander(2 * mid - 1, degree).T
+
+
+def sigma_from_tangent(psi, s, n_links, time, degree=None):
+    """Relative angles of the N-link filament from tangent angles ``psi(time, s)``.
+
+    Parameters
+    ----------
+    psi, s : array_like, shape (n_time, n_samples)
+        Tangent angle and normalised arclength (see :func:`link_angles_from_tangent`).
+    n_links : int
+    time : array_like, shape (n_time,)
+    degree : int, optional
+        Smoothing degree.
+
+    Returns
+    -------
+    xarray.DataArray
+        ``sigma`` on (``time``, ``s``), with the first-link angle ``theta1``
+        as a coordinate on ``time``.
+    """
+    theta = link_angles_from_tangent(psi, s, n_links, degree)
+    sigma = shape_dataarray(np.diff(theta, axis=1), time, n_links)
+    return sigma.assign_coords(
+        theta1=("time", theta[:, 0], {"long_name": "angle of the first link", "units": "rad"})
+    )
+
+
+def relative_angles(x, y, n_links, time, degree=None):
+    """Relative angles of the N-link filament fitted to planar centrelines ``x, y (time, point)``."""
+    return sigma_from_tangent(*tangent_angle(x, y), n_links, time, degree)
+
+
+def dresdner_katz(a=0.1087, b=0.0543, k=2 * np.pi, n_frames=64, n_points=2001):
+    """Dresdner-Katz human sperm waveform ``y = (a x + b) sin(k x - t) - b sin(-t)``.
+
+    ``x`` in units of the projected flagellum length, sampled on ``n_points``
+    in [0, 1]; ``t = 2 pi j / n_frames`` over one period.
+
+    Returns
+    -------
+    x, y : numpy.ndarray, shape (n_frames, n_points)
+    t : numpy.ndarray, shape (n_frames,)
+    """
+    t = 2 * np.pi * np.arange(n_frames) / n_frames
+    x = np.linspace(0.0, 1.0, n_points)
+    y = (a * x[None, :] + b) * np.sin(k * x[None, :] - t[:, None]) - b * np.sin(-t[:, None])
+    return np.broadcast_to(x, y.shape).copy(), y, t
+
+
+def two_mode_variance(sigma):
+    """Fraction of the waveform variance in its two leading PCA modes."""
+    from .shape_basis import pca_basis
+
+    return float(pca_basis(sigma).explained_variance[:2].sum())
+
+
+def best_projection_angle(x, y, z, n_links, time, degree=None, n_angles=180):
+    """Projection plane (through the x axis) in which the beat is most two-dimensional.
+
+    The angle in [0, pi) (the plane at ``angle + pi`` is the mirror image)
+    that maximises the fraction of the variance of the relative angles in
+    their two leading PCA modes, on a grid of ``n_angles``.
+
+    Returns
+    -------
+    (float, float)
+        The angle (rad) and the variance fraction there.
+    """
+    angles = np.pi * np.arange(n_angles) / n_angles
+    scores = [
+        two_mode_variance(relative_angles(*project_to_plane(x, y, z, a), n_links, time, degree))
+        for a in angles
+    ]
+    best = int(np.argmax(scores))
+    return float(angles[best]), float(scores[best])

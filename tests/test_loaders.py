@@ -1,0 +1,118 @@
+"""Waveform loaders: every format round-trips, every bad input fails with a clear reason."""
+
+import numpy as np
+import pandas as pd
+import pytest
+import scipy.io as sio
+import xarray as xr
+
+from oddehd.loaders import WaveformError, load_waveform
+
+
+def arc_frames(n_frames=12, n_points=30):
+    """Planar centrelines: arcs of time-varying curvature, (time, point)."""
+    s = np.linspace(0, 1, n_points)
+    kappa = 2.0 * np.sin(2 * np.pi * np.arange(n_frames) / n_frames)[:, None] + 0.1
+    x = np.sin(kappa * s) / kappa
+    y = (1 - np.cos(kappa * s)) / kappa
+    return x, y, 0.1 * x * y
+
+
+def write_mat(path, x, y, z=None, cell=None):
+    arrays = {"X": x.T, "Y": y.T} | ({} if z is None else {"Z": z.T})
+    if cell is not None:
+        for key, value in arrays.items():
+            cells = np.empty((1, 5), dtype=object)
+            for i in range(5):
+                cells[0, i] = np.zeros((0, 0))
+            cells[0, cell] = value
+            arrays[key] = cells
+    sio.savemat(path, arrays)
+
+
+@pytest.mark.parametrize("cell", [None, 3])
+def test_matlab_round_trip(tmp_path, cell):
+    x, y, z = arc_frames()
+    write_mat(tmp_path / "w.mat", x, y, z, cell)
+    ds = load_waveform(tmp_path / "w.mat", frame_rate=50.0)
+    np.testing.assert_allclose(ds.x, x)
+    np.testing.assert_allclose(ds.z, z)
+    np.testing.assert_allclose(ds.time, np.arange(12) / 50.0)
+    assert ds.time.attrs["units"] == "s"
+
+
+def test_netcdf_and_csv_round_trip(tmp_path):
+    x, y, _ = arc_frames()
+    t = np.arange(12) * 0.02
+    ds = xr.Dataset({"x": (("time", "point"), x), "y": (("time", "point"), y)},
+                    coords={"time": t})
+    ds.to_netcdf(tmp_path / "w.nc")
+    np.testing.assert_allclose(load_waveform(tmp_path / "w.nc").y, y)
+    rows = [(ti, p, x[i, p], y[i, p]) for i, ti in enumerate(t) for p in range(x.shape[1])]
+    pd.DataFrame(rows, columns=["time", "point", "x", "y"]).to_csv(tmp_path / "w.csv", index=False)
+    back = load_waveform(tmp_path / "w.csv")
+    np.testing.assert_allclose(back.x.transpose("time", "point"), x)
+    s = np.linspace(0.01, 0.99, 20)
+    psi = np.outer(np.sin(t), s)
+    rows = [(ti, sj, psi[i, j]) for i, ti in enumerate(t) for j, sj in enumerate(s)]
+    pd.DataFrame(rows, columns=["time", "s", "tangent_angle"]).to_csv(tmp_path / "a.csv",
+                                                                      index=False)
+    np.testing.assert_allclose(load_waveform(tmp_path / "a.csv").tangent_angle, psi)
+
+
+def bad_mat(tmp_path, **arrays):
+    sio.savemat(tmp_path / "bad.mat", arrays)
+    return tmp_path / "bad.mat"
+
+
+@pytest.mark.parametrize("make, match", [
+    (lambda p: bad_mat(p, X=np.zeros((30, 12)), Y=np.zeros((29, 12))), "shapes differ"),
+    (lambda p: bad_mat(p, X=np.zeros((30, 12))), "missing variable 'Y'"),
+    (lambda p: bad_mat(p, X=np.ones((30, 5)), Y=np.ones((30, 5))), "too few frames: 5"),
+    (lambda p: bad_mat(p, X=np.full((30, 12), np.nan), Y=np.ones((30, 12))), "NaN"),
+    (lambda p: bad_mat(p, X=np.zeros((30, 12, 2)), Y=np.zeros((30, 12, 2))), "must be 2-D"),
+])
+def test_bad_matlab_files(tmp_path, make, match):
+    with pytest.raises(WaveformError, match=match):
+        load_waveform(make(tmp_path), frame_rate=90.0)
+
+
+def test_other_bad_inputs(tmp_path):
+    with pytest.raises(WaveformError, match="no such file"):
+        load_waveform(tmp_path / "missing.nc")
+    (tmp_path / "w.txt").write_text("1 2 3")
+    with pytest.raises(WaveformError, match="unknown waveform format"):
+        load_waveform(tmp_path / "w.txt")
+    (tmp_path / "corrupt.nc").write_bytes(b"not netcdf at all")
+    with pytest.raises(WaveformError, match="not a readable NetCDF"):
+        load_waveform(tmp_path / "corrupt.nc")
+    x, y, _ = arc_frames()
+    write_mat(tmp_path / "w.mat", x, y)
+    with pytest.raises(WaveformError, match="give frame_rate"):
+        load_waveform(tmp_path / "w.mat")
+    xr.Dataset({"x": (("time", "point"), x)}).to_netcdf(tmp_path / "nox.nc")
+    with pytest.raises(WaveformError, match="missing variable"):
+        load_waveform(tmp_path / "nox.nc")
+    t = np.arange(12.0)
+    t[5] = t[4]
+    xr.Dataset({"x": (("time", "point"), x), "y": (("time", "point"), y)},
+               coords={"time": t}).to_netcdf(tmp_path / "t.nc")
+    with pytest.raises(WaveformError, match="not strictly increasing"):
+        load_waveform(tmp_path / "t.nc")
+    pd.DataFrame({"time": [0, 0], "point": [0, 0], "x": [1, 1], "y": [2, 2]}).to_csv(
+        tmp_path / "dup.csv", index=False)
+    with pytest.raises(WaveformError, match="duplicate"):
+        load_waveform(tmp_path / "dup.csv")
+    pd.DataFrame({"time": [0], "x": [1]}).to_csv(tmp_path / "cols.csv", index=False)
+    with pytest.raises(WaveformError, match="missing columns"):
+        load_waveform(tmp_path / "cols.csv")
+
+
+def test_ambiguous_matlab_cells(tmp_path):
+    x, y, _ = arc_frames()
+    cells = np.empty((1, 2), dtype=object)
+    cells[0, 0], cells[0, 1] = x.T, x.T
+    sio.savemat(tmp_path / "two.mat", {"X": cells, "Y": cells})
+    with pytest.raises(WaveformError, match="cells \\[0, 1\\]"):
+        load_waveform(tmp_path / "two.mat", frame_rate=1.0)
+    np.testing.assert_allclose(load_waveform(tmp_path / "two.mat", 1.0, cell=1).x, x)

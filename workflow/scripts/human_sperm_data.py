@@ -1,0 +1,20 @@
+"""Measured human sperm centreline -> relative angles of the N-link filament."""
+
+from oddehd.io import write_netcdf
+from oddehd.loaders import load_waveform
+from oddehd.models import data_waveform
+from oddehd.provenance import with_provenance
+from oddehd.script import run
+
+
+def main(input, output, params, commit):
+    opts = params["data"]
+    data = load_waveform(input["data"], frame_rate=opts["frame_rate"], cell=opts["cell"])
+    ds = data_waveform(data, params["n_links"], opts["smoothing_degree"], opts["plane_angle"])
+    ds.attrs["source_file"] = str(input["data"])
+    write_netcdf(with_provenance(ds, params, "human sperm waveform (data)", commit),
+                 output["waveform"])
+
+
+if __name__ == "__main__":
+    run(main, globals().get("snakemake"), __doc__)

@@ -1,0 +1,16 @@
+"""Dresdner-Katz human sperm model waveform -> relative angles of the N-link filament."""
+
+from oddehd.io import write_netcdf
+from oddehd.models import dresdner_katz_waveform
+from oddehd.provenance import with_provenance
+from oddehd.script import run
+
+
+def main(input, output, params, commit):
+    ds = dresdner_katz_waveform(params["n_links"], **params["dresdner_katz"])
+    write_netcdf(with_provenance(ds, params, "human sperm waveform (Dresdner-Katz model)",
+                                 commit), output["waveform"])
+
+
+if __name__ == "__main__":
+    run(main, globals().get("snakemake"), __doc__)
