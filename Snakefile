@@ -12,6 +12,7 @@ configfile: "config/config.yaml"
 include: "workflow/rules/common.smk"
 include: "workflow/rules/normal_form.smk"
 include: "workflow/rules/models.smk"
+include: "workflow/rules/noise.smk"
 include: "workflow/rules/figures.smk"
 
 

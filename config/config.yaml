@@ -85,3 +85,14 @@ human_sperm:
     n_steps: 400
     n_snapshots: 16
     initial_angle: null
+
+# Figs 9 and 10: noisy limit cycle (Appendices A, B).  Multiplicative noise is noise on
+# ke and ko (Ma et al.); additive noise uses D = D_r.  Fig. 10 sweeps D (multiplicative:
+# D_r = D_theta = D) and also simulates Eq. A02's tensor read literally.
+noise:
+  elasticity: {ke: -1.0, ko: 1.0, kn: 1.0, kno: 1.0}
+  D_r: 0.3
+  D_theta: 0.3
+  sweep: [0.05, 0.1, 0.2, 0.3, 0.5, 0.8]
+  simulation: {n_traj: 4096, t_burn: 10.0, t_run: 100.0, dt: 0.002, seed: 20261214, sample_every: 10}
+  histogram: {r_max: 3.0, n_r: 60, q_max: 2.5, n_q: 40}

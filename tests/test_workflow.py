@@ -13,7 +13,8 @@ from conftest import ROOT, copy_workflow, edit_config, human_sperm_data, snakema
 
 pytestmark = pytest.mark.workflow
 
-FIGURES = ["fig5_limit_cycle", "fig6_sinusoidal", "fig7_chlamydomonas", "fig8_human_sperm_model"]
+FIGURES = ["fig5_limit_cycle", "fig6_sinusoidal", "fig7_chlamydomonas", "fig8_human_sperm_model",
+           "fig9_noise", "fig10_noise_moments"]
 DATA_FIGURES = ["fig8_human_sperm_data", "fig2_human_sperm_pca"]
 
 
@@ -126,7 +127,8 @@ def test_changing_sperm_number_reruns_only_the_sinusoid(built_workflow, tmp_path
     edit_config(workdir, lambda c: c["plotting"].update(dpi=100))
     n_data = 2 if c_has_data(workdir) else 0
     assert planned_jobs(workdir) == {"plot_fig5": 1, "plot_model_figure": 3 + n_data // 2,
-                                     "reproduce_all": 1} | ({"plot_fig2": 1} if n_data else {})
+                                     "plot_noise": 1, "reproduce_all": 1} | (
+        {"plot_fig2": 1} if n_data else {})
 
 
 def c_has_data(workdir):
@@ -251,3 +253,22 @@ def test_fig8_data_beat_frequency_and_direction(built_workflow):
     fwd = np.linalg.norm(cycle(phi[:-1] + step).T - wave[1:], axis=1)
     bwd = np.linalg.norm(cycle(phi[:-1] - step).T - wave[1:], axis=1)
     assert np.mean(fwd < bwd) > 0.7
+
+
+@pytest.mark.parametrize("kind", ["multiplicative", "additive"])
+def test_noise_results(built_workflow, kind):
+    ds = open_result(built_workflow, f"noise/{kind}.nc")
+    for name in ("r2", "r4", "J"):
+        theory, sim, err = (float(ds[f"{name}_theory"]), float(ds[f"{name}_sim"]),
+                            float(ds[f"{name}_sim_stderr"]))
+        assert abs(sim - theory) < 4 * err, (name, sim, err, theory)
+    params = json.loads(ds.attrs["parameters"])
+    assert params["D_r"] == 0.3 and params["elasticity"]["kno"] == 1.0
+    # Histogram normalised; the sweep's simulation follows its theory.
+    dr = float(ds.r[1] - ds.r[0])
+    assert float(ds.radial_density_sim.sum()) * dr == pytest.approx(1.0, abs=1e-3)
+    z = (ds[f"J_sim_sweep_{kind}"] - ds.J_theory_sweep) / ds[f"J_sim_sweep_{kind}_stderr"]
+    assert float(np.abs(z).max()) < 4.5
+    if kind == "multiplicative":
+        z = (ds.J_sim_sweep_literal - ds.J_theory_sweep) / ds.J_sim_sweep_literal_stderr
+        assert float(z.min()) > 10  # the literal A02 tensor is demonstrably off

@@ -94,3 +94,57 @@ def plot_fig5(trajectory, limit_cycle_radius):
     ax.set_ylabel("$q_2$")
     ax.legend(fontsize="small", loc="upper center", bbox_to_anchor=(0.5, -0.2), ncol=3)
     return fig
+
+
+def plot_fig9(noise):
+    """Fig. 9: (a) steady areal density along a radius ('volcano') with the SDE histogram;
+    (b) the density on the (q1, q2) plane with probability-current vectors."""
+    fig, (ax_a, ax_b) = plt.subplots(1, 2, figsize=(7.6, 3.4), layout="constrained")
+    r = noise.r
+    with np.errstate(divide="ignore", invalid="ignore"):
+        sim_areal = noise.radial_density_sim / (2 * np.pi * r)
+    r_fine = np.linspace(1e-3, float(r.max()), 400)
+    ax_a.plot(r, noise.radial_density_theory / (2 * np.pi * r), "k-", lw=1.2, label="theory")
+    ax_a.plot(r, sim_areal, "o", ms=3, mfc="none", color="tab:red", label="SDE")
+    ax_a.set_xlim(0, float(r_fine[-1]))
+    ax_a.set_xlabel("$r$")
+    ax_a.set_ylabel("$P$ per $dq_1\\,dq_2$")
+    ax_a.legend(fontsize="small")
+    ax_a.set_title("(a)")
+    q1, q2 = noise.q1.values, noise.q2.values
+    mesh = ax_b.pcolormesh(q1, q2, noise.areal_density_theory.T, cmap="viridis", shading="auto")
+    fig.colorbar(mesh, ax=ax_b, shrink=0.85, label="$P$")
+    step = max(1, q1.size // 14)
+    sl = (slice(step // 2, None, step), slice(step // 2, None, step))
+    g1, g2 = np.meshgrid(q1[sl[0]], q2[sl[1]], indexing="ij")
+    ax_b.quiver(g1, g2, noise.j1_theory.values[sl], noise.j2_theory.values[sl], color="w",
+                scale_units="xy", angles="xy", label="theory")
+    ax_b.quiver(g1, g2, noise.j1_sim.values[sl], noise.j2_sim.values[sl], color="tab:red",
+                scale_units="xy", angles="xy", width=0.004, label="SDE")
+    ax_b.set_aspect("equal")
+    ax_b.set_xlabel("$q_1$")
+    ax_b.set_ylabel("$q_2$")
+    ax_b.set_title("(b) density and current")
+    return fig
+
+
+def plot_fig10(multiplicative, additive):
+    """J and entropy production against the noise strength, theory and simulation."""
+    fig, axes = plt.subplots(1, 2, figsize=(7.6, 3.2), layout="constrained")
+    series = [(multiplicative, "multiplicative", "multiplicative", "tab:blue", "o"),
+              (multiplicative, "literal", "literal A02 tensor", "tab:green", "^"),
+              (additive, "additive", "additive", "tab:red", "s")]
+    for ax, quantity, label in ((axes[0], "J", "$J$"),
+                                (axes[1], "entropy_production", "$\\dot e_p$")):
+        for ds, model, name, colour, marker in series:
+            if model != "literal":
+                ax.plot(ds.D, ds[f"{quantity}_theory_sweep"], "-", color=colour,
+                        label=f"{name} (theory)")
+            ax.errorbar(ds.D, ds[f"{quantity}_sim_sweep_{model}"],
+                        yerr=ds[f"{quantity}_sim_sweep_{model}_stderr"], fmt=marker,
+                        color=colour, ms=4, mfc="none", capsize=2, label=f"{name} (SDE)")
+        ax.set_xlabel("noise strength $D$")
+        ax.set_ylabel(label)
+    axes[1].set_yscale("log")
+    axes[0].legend(fontsize="x-small")
+    return fig

@@ -11,4 +11,6 @@ dependencies:
       - xarray==2026.9.0
       - netCDF4==1.7.5.1.post1
       - matplotlib==3.11.2
+      - numba==0.68.1
+      - pandas==3.1.2
       - -e ../..

@@ -32,7 +32,7 @@ def figure_files(*stems):
     return expand("figures/{stem}.{ext}", stem=stems, ext=["pdf", "png"])
 
 
-# Per-figure targets (rules fig2 ... fig8) -> files.
+# Per-figure targets (rules fig2 ... fig10) -> files.
 FIGURE_FILES = {
     "fig5": figure_files("fig5_limit_cycle"),
     "fig6": figure_files("fig6_sinusoidal"),
@@ -41,6 +41,8 @@ FIGURE_FILES = {
     "fig2": (
         figure_files("fig2_human_sperm_pca") if "data" in HUMAN_SPERM_SOURCES else []
     ),
+    "fig9": figure_files("fig9_noise"),
+    "fig10": figure_files("fig10_noise_moments"),
 }
 FIGURES = [path for paths in FIGURE_FILES.values() for path in paths]
 

@@ -55,6 +55,27 @@ rule plot_fig2:
         "../scripts/plot_fig2.py"
 
 
+rule plot_noise:
+    input:
+        multiplicative="results/noise/multiplicative.nc",
+        additive="results/noise/additive.nc",
+    output:
+        fig9_pdf="figures/fig9_noise.pdf",
+        fig9_png="figures/fig9_noise.png",
+        fig10_pdf="figures/fig10_noise_moments.pdf",
+        fig10_png="figures/fig10_noise_moments.png",
+    log:
+        "logs/figures/noise.log",
+    conda:
+        "../envs/oddehd.yaml"
+    params:
+        dpi=config["plotting"]["dpi"],
+    message:
+        "Figs 9 and 10: noisy limit cycle"
+    script:
+        "../scripts/plot_noise.py"
+
+
 rule fig2:
     input:
         FIGURE_FILES["fig2"],
@@ -78,3 +99,13 @@ rule fig7:
 rule fig8:
     input:
         FIGURE_FILES["fig8"],
+
+
+rule fig9:
+    input:
+        FIGURE_FILES["fig9"],
+
+
+rule fig10:
+    input:
+        FIGURE_FILES["fig10"],

@@ -266,3 +266,61 @@ properties:
             minimum: 50
             default: 2001
             description: Samples along x used to compute the tangent angle.
+  noise:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: Figs 9 and 10, the noisy limit cycle (Appendices A and B).
+    properties:
+      elasticity:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: Normal form of the (q1, q2) plane.
+        properties:
+          ke: {type: number, default: -1.0, description: Even linear elasticity.}
+          ko: {type: number, default: 1.0, description: Odd linear elasticity.}
+          kn: {type: number, exclusiveMinimum: 0, default: 1.0, description: Even nonlinear elasticity.}
+          kno: {type: number, default: 1.0, description: Odd nonlinear elasticity.}
+      D_r:
+        type: number
+        exclusiveMinimum: 0
+        default: 0.3
+        description: Amplitude diffusion (the additive model's D).
+      D_theta:
+        type: number
+        exclusiveMinimum: 0
+        default: 0.3
+        description: Phase diffusion of the multiplicative model.
+      sweep:
+        type: array
+        items: {type: number, exclusiveMinimum: 0}
+        minItems: 1
+        default: [0.05, 0.1, 0.2, 0.3, 0.5, 0.8]
+        description: Noise strengths D of Fig. 10.
+      simulation:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: SDE engine settings (oddehd.sde.simulate); the sweep uses n_traj / 4.
+        properties:
+          n_traj: {type: integer, minimum: 256, default: 4096, description: Trajectories.}
+          t_burn: {type: number, minimum: 0, default: 10.0, description: Discarded transient.}
+          t_run: {type: number, exclusiveMinimum: 0, default: 100.0, description: Averaging time.}
+          dt: {type: number, exclusiveMinimum: 0, maximum: 0.1, default: 0.002, description: Time step.}
+          seed: {type: integer, minimum: 0, default: 20261214, description: Random seed.}
+          sample_every:
+            type: integer
+            minimum: 1
+            default: 10
+            description: Steps between samples of moments, histograms and current.
+      histogram:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: Bins of the simulated histograms.
+        properties:
+          r_max: {type: number, exclusiveMinimum: 0, default: 3.0, description: Largest radius.}
+          n_r: {type: integer, minimum: 5, default: 60, description: Radial bins.}
+          q_max: {type: number, exclusiveMinimum: 0, default: 2.5, description: Half-width of the (q1, q2) grid.}
+          n_q: {type: integer, minimum: 5, default: 40, description: Bins per axis.}

@@ -1,0 +1,256 @@
+"""Closed forms of the noisy limit cycle (paper Appendices A and B).
+
+Two noise models act on the normal form ``q_dot = -K_hat(q) q`` in the (q1, q2)
+plane (``r_dot = -(ke + kn r^2) r``, ``theta_dot = f_theta = ko + kno r^2``):
+
+multiplicative (Ma et al.; Graham)
+    noise on the parameters, ``ke -> ke + sqrt(2 D_r) zeta_r`` and
+    ``ko -> ko + sqrt(2 D_theta) zeta_theta`` (Stratonovich).  In polar
+    coordinates this is exactly Eq. A02a with ``g_r = r``, ``g_theta = 1``.
+additive (Appendix B)
+    ``q_dot = -K_hat q + sqrt(2 D) zeta`` in Cartesian coordinates.
+
+Measures, stated for every density:
+
+- ``radial`` densities are per ``dr`` (the marginal of r): ``int_0^inf p dr = 1``;
+- ``areal`` densities are per ``dq1 dq2``: ``int int P dq1 dq2 = 1``,
+  ``P = p / (2 pi r)``;
+- the paper's Eq. N24b is per ``dr dtheta`` (``p / 2 pi``).
+
+Multiplicative, ke < 0, with ``a = |ke| / D_r`` and ``b = kn / (2 D_r)``:
+``p(r) = 2 b^(a/2) r^(a-1) exp(-b r^2) / Gamma(a/2)`` and
+``<r^n> = Gamma((a+n)/2) / (b^(n/2) Gamma(a/2))``.  Additive: the areal density
+``P = N exp(-ke r^2 / 2D - kn r^4 / 4D)`` with ``N`` of Eq. N07b, moments
+from the recurrence ``m_{k+1} = (k m_{k-1} - alpha m_k) / (2 beta)`` for
+``m_k = <r^(2k)>``, ``alpha = ke / 2D``, ``beta = kn / 4D``.
+
+Steady current ``j = r f_theta P e_theta`` (Eq. E01) for both; areal velocity
+``J = <r^2 f_theta> / 2``; entropy production ``<v D^-1 v>`` (Eq. E03) with
+``v = r f_theta e_theta`` is ``<f_theta^2> / D_theta`` (multiplicative: the
+angular diffusion is ``r^2 D_theta``) and ``<r^2 f_theta^2> / D`` (additive);
+the work rate of the elastic force ``-<K_hat q . dq>`` is ``<r^2 f_theta^2>``
+for both (docs/errata.md: the paper's Eq. E06 has ``<f_theta^2>``).
+"""
+
+from __future__ import annotations
+
+import warnings
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.special import erfcx, gammaln
+
+
+@dataclass(frozen=True)
+class NoisyLimitCycle:
+    """Normal form in the (q1, q2) plane with one of the two noise models.
+
+    Parameters
+    ----------
+    ke, ko, kn, kno : float
+        Elasticities of Eq. M11b (``kn > 0``).
+    kind : {"multiplicative", "additive"}
+    D_r, D_theta : float
+        Amplitude and phase diffusion of the multiplicative model; for the
+        additive model ``D_r`` is ``D`` and ``D_theta`` must equal it.
+    """
+
+    ke: float
+    ko: float
+    kn: float
+    kno: float
+    kind: str
+    D_r: float
+    D_theta: float
+
+    def __post_init__(self):
+        if self.kind not in ("multiplicative", "additive"):
+            raise ValueError(f"kind must be 'multiplicative' or 'additive', got {self.kind!r}")
+        if not self.kn > 0:
+            raise ValueError(f"kn must be positive, got {self.kn!r}")
+        if not (self.D_r > 0 and self.D_theta > 0):
+            raise ValueError(f"noise strengths must be positive, got D_r={self.D_r!r}, "
+                             f"D_theta={self.D_theta!r}")
+        if self.kind == "additive" and self.D_r != self.D_theta:
+            raise ValueError("additive noise has one strength: D_r must equal D_theta")
+
+    @classmethod
+    def additive(cls, ke, ko, kn, kno, D):
+        return cls(ke, ko, kn, kno, "additive", D, D)
+
+    @classmethod
+    def multiplicative(cls, ke, ko, kn, kno, D_r, D_theta):
+        return cls(ke, ko, kn, kno, "multiplicative", D_r, D_theta)
+
+    # -- multiplicative helpers ------------------------------------------------
+    @property
+    def collapses_to_origin(self):
+        """Multiplicative noise with ``ke >= 0``: the steady state is delta(r) (Eq. N24a)."""
+        return self.kind == "multiplicative" and self.ke >= 0
+
+    @property
+    def singular_at_origin(self):
+        """Radial density diverges at r = 0 (multiplicative, ``D_r > |ke|``, i.e. a < 1)."""
+        return self.kind == "multiplicative" and self.ke < 0 and self.D_r > -self.ke
+
+    def _ab(self):
+        if self.collapses_to_origin:
+            raise ValueError(
+                f"multiplicative noise with ke = {self.ke} >= 0: the steady state is a delta "
+                "at the origin (Eq. N24a), with no density"
+            )
+        return -self.ke / self.D_r, self.kn / (2.0 * self.D_r)
+
+    # -- densities ---------------------------------------------------------------
+    def radial_density(self, r):
+        """Steady density of r per dr, normalised on [0, inf).
+
+        For multiplicative noise with ``D_r > |ke|`` it diverges at r = 0
+        (integrably): ``inf`` is returned there, with a warning, never NaN.
+        """
+        r = np.asarray(r, dtype=float)
+        if self.kind == "additive":
+            return 2.0 * np.pi * r * self.areal_density(r)
+        a, b = self._ab()
+        with np.errstate(divide="ignore"):
+            log_p = np.log(2.0) + 0.5 * a * np.log(b) - gammaln(a / 2) + (a - 1) * np.log(r) - b * r**2
+        p = np.exp(log_p)
+        if a < 1 and np.any(r == 0):
+            warnings.warn("radial density is singular at r = 0 (D_r > |ke|)", stacklevel=2)
+            p = np.where(r == 0, np.inf, p)
+        elif a == 1:
+            p = np.where(r == 0, 2.0 * np.sqrt(b) / np.exp(gammaln(0.5)), p)
+        return p
+
+    def areal_density(self, r):
+        """Steady density per dq1 dq2 at radius r (rotationally symmetric)."""
+        r = np.asarray(r, dtype=float)
+        if self.kind == "multiplicative":
+            a, b = self._ab()
+            with np.errstate(divide="ignore", invalid="ignore"):
+                p = self.radial_density(np.where(r == 0, 1.0, r)) / (2.0 * np.pi * r)
+            # r^(a-2) at the origin: infinite for a < 2, b / pi for a = 2, zero above.
+            at_origin = np.inf if a < 2 else (b / np.pi if a == 2 else 0.0)
+            return np.where(r == 0, at_origin, p)
+        return self.normalisation * np.exp(-self.ke * r**2 / (2 * self.D_r)
+                                           - self.kn * r**4 / (4 * self.D_r))
+
+    @property
+    def normalisation(self):
+        """Additive: ``N_st`` of Eq. N07b (areal density at the origin), overflow-safe."""
+        if self.kind != "additive":
+            raise ValueError("normalisation N_st (Eq. N07b) is the additive model's")
+        d, z = self.D_r, self.ke / (2.0 * np.sqrt(self.D_r * self.kn))
+        return 1.0 / (np.pi * np.sqrt(np.pi * d / self.kn) * erfcx(z))
+
+    def paper_normalisation_n25b(self):
+        """The paper's Eq. N25b as printed (for the errata; not a normalisation)."""
+        a, b = self._ab()
+        return np.sqrt(2) / np.pi * np.sqrt(b) ** (a - 1) / np.exp(gammaln(a / 2))
+
+    def peak_radius(self, measure="radial"):
+        """Radius of the density maximum, for the ``radial`` or ``areal`` measure.
+
+        Multiplicative: ``sqrt((|ke| - D_r) / kn)`` (radial, the paper's r*) and
+        ``sqrt((|ke| - 2 D_r) / kn)`` (areal); raises where the density is
+        singular at the origin instead.  Additive: ``sqrt(|ke| / kn)`` for
+        ke < 0 (areal), 0 otherwise.
+        """
+        if measure not in ("radial", "areal"):
+            raise ValueError(f"measure must be 'radial' or 'areal', got {measure!r}")
+        if self.kind == "additive":
+            if measure == "areal":
+                return float(np.sqrt(max(-self.ke, 0.0) / self.kn))
+            # maximise r exp(-U/D): kn r^4 + ke r^2 - D = 0
+            u = (-self.ke + np.sqrt(self.ke**2 + 4 * self.kn * self.D_r)) / (2 * self.kn)
+            return float(np.sqrt(u))
+        a, b = self._ab()
+        shift = 1 if measure == "radial" else 2
+        if a <= shift:
+            raise ValueError(f"the {measure} density is singular (or flat) at the origin for "
+                             f"D_r = {self.D_r} >= |ke| / {shift}: no maximum at r > 0")
+        return float(np.sqrt((a - shift) / (2 * b)))
+
+    # -- moments and fluxes ----------------------------------------------------------
+    def moment(self, n):
+        """``<r^n>`` in the steady state (0 for the delta at the origin)."""
+        if self.collapses_to_origin:
+            return 0.0
+        if self.kind == "multiplicative":
+            a, b = self._ab()
+            return float(np.exp(gammaln((a + n) / 2) - gammaln(a / 2)) / b ** (n / 2))
+        if n % 2:
+            raise ValueError("additive moments are implemented for even n")
+        alpha, beta = self.ke / (2 * self.D_r), self.kn / (4 * self.D_r)
+        m = [1.0, (np.pi * self.normalisation - alpha) / (2 * beta)]
+        for k in range(1, n // 2):
+            m.append((k * m[k - 1] - alpha * m[k]) / (2 * beta))
+        return float(m[n // 2])
+
+    def _mean_poly(self, coeffs):
+        """``<sum_k c_k r^(2k)>``."""
+        return sum(c * self.moment(2 * k) for k, c in enumerate(coeffs))
+
+    @property
+    def areal_velocity(self):
+        """``J = <r^2 f_theta> / 2 = ko <r^2> / 2 + kno <r^4> / 2`` (Eqs. N26, N07c)."""
+        return 0.5 * self._mean_poly([0.0, self.ko, self.kno])
+
+    @property
+    def J_o(self):
+        return 0.5 * self.ko * self.moment(2)
+
+    @property
+    def J_no(self):
+        return 0.5 * self.kno * self.moment(4)
+
+    @property
+    def work_rate(self):
+        """``-<K_hat q . dq/dt> = <r^2 f_theta^2>`` (the elastic force's power)."""
+        ko, kno = self.ko, self.kno
+        return self._mean_poly([0.0, ko**2, 2 * ko * kno, kno**2])
+
+    @property
+    def entropy_production(self):
+        """``<v D^-1 v>`` with ``v = r f_theta e_theta`` (Eqs. E03-E05)."""
+        ko, kno = self.ko, self.kno
+        if self.kind == "multiplicative":
+            if self.collapses_to_origin:
+                return ko**2 / self.D_theta
+            return self._mean_poly([ko**2, 2 * ko * kno, kno**2]) / self.D_theta
+        return self.work_rate / self.D_r
+
+    def current(self, q1, q2):
+        """Steady probability current ``j = r f_theta P e_theta`` (areal P), components."""
+        q1, q2 = np.asarray(q1, float), np.asarray(q2, float)
+        r = np.hypot(q1, q2)
+        with np.errstate(invalid="ignore"):
+            scale = (self.ko + self.kno * r**2) * self.areal_density(r)
+        return -q2 * scale, q1 * scale
+
+
+def small_noise_areal_velocity(ke, ko, kn, kno, D):
+    """Small-D asymptotics of the additive model's ``(J_o, J_no)`` (our Eqs. N16c0-N16c3).
+
+    ke > 0: ``J_o ~ ko D / ke`` and ``J_no ~ 4 kno D^2 / ke^2`` (the paper's N16c2
+    has 2); ke < 0: ``J_o ~ ko |ke| / (2 kn)`` (the paper's N16c has kno |ke| / 2 ke)
+    and ``J_no ~ kno (2 D / kn + (ke / kn)^2) / 2``, with exponentially small errors.
+    """
+    if ke > 0:
+        return ko * D / ke, 4 * kno * D**2 / ke**2
+    if ke < 0:
+        return ko * -ke / (2 * kn), 0.5 * kno * (2 * D / kn + (ke / kn) ** 2)
+    raise ValueError("the small-noise expansions need ke != 0")
+
+
+def literal_tensor_radial_drift(r, g_r, g_theta, D_r, D_theta):
+    """Extra Ito radial drift of Eq. A02's tensor read literally in Cartesian coordinates.
+
+    ``dq = f dt + G(q) o dW`` with ``G = g_r sqrt(2 D_r) e_r e_r + r g_theta
+    sqrt(2 D_theta) e_theta e_theta`` gives, in polar coordinates, the Ito drift of
+    Eq. A02a plus ``g_r g_theta sqrt(D_r D_theta)`` (from d e_r / d theta = e_theta);
+    the phase equation is unchanged.  For Ma et al.'s ``g_r = r, g_theta = 1`` this
+    shifts ``ke -> ke - sqrt(D_r D_theta)``; for additive noise (``g_r = 1``,
+    ``g_theta = 1/r``) it is the familiar ``D / r``.
+    """
+    return g_r(r) * g_theta(r) * np.sqrt(D_r * D_theta)

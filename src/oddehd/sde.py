@@ -1,0 +1,261 @@
+"""Stratonovich SDE engine for the noisy limit cycle, with on-the-fly estimators.
+
+Three models of the (q1, q2) dynamics ``q_dot = -K_hat(q) q + noise``:
+
+``"multiplicative"``
+    noise on ke and ko (Ma et al.), integrated in ``u = ln r`` and ``theta``,
+    where it is additive: ``du = -(ke + kn e^{2u}) dt + sqrt(2 D_r) dW_r``,
+    ``dtheta = (ko + kno e^{2u}) dt + sqrt(2 D_theta) dW_theta``.
+``"literal"``
+    Eq. A02's tensor ``G = sqrt(2 D_r) r e_r e_r + sqrt(2 D_theta) r e_theta e_theta``
+    (g_r = r, g_theta = 1) applied to a 2-D white noise in Cartesian coordinates,
+    Stratonovich; it carries an extra radial drift (see
+    :func:`oddehd.noise.literal_tensor_radial_drift`).
+``"additive"``
+    ``dq = -K_hat q dt + sqrt(2 D) dW`` in Cartesian coordinates.
+
+The scheme is the stochastic Heun (predictor-corrector) method, which converges
+to the Stratonovich solution; its weak error is measured in the tests.  Each
+trajectory draws from its own splitmix64 stream seeded by ``(seed, index)``, and
+trajectories are reduced in fixed chunks, so results do not depend on the number
+of threads.  Estimators are accumulated per chunk after a burn-in; their
+standard errors come from the spread of the chunk means (independent
+trajectories).
+"""
+
+from __future__ import annotations
+
+import numba as nb
+import numpy as np
+import xarray as xr
+
+MODELS = {"multiplicative": 0, "literal": 1, "additive": 2}
+N_CHUNKS = 64
+
+_GOLDEN = np.uint64(0x9E3779B97F4A7C15)
+
+
+@nb.njit(inline="always")
+def _splitmix(state):
+    state = state + _GOLDEN
+    z = state
+    z = (z ^ (z >> np.uint64(30))) * np.uint64(0xBF58476D1CE4E5B9)
+    z = (z ^ (z >> np.uint64(27))) * np.uint64(0x94D049BB133111EB)
+    return state, z ^ (z >> np.uint64(31))
+
+
+@nb.njit(inline="always")
+def _normal_pair(state):
+    """Two independent standard normals (Marsaglia's polar method: no trigonometry)."""
+    while True:
+        state, a = _splitmix(state)
+        state, b = _splitmix(state)
+        v1 = (a >> np.uint64(11)) * (2.0 / 9007199254740992.0) - 1.0
+        v2 = (b >> np.uint64(11)) * (2.0 / 9007199254740992.0) - 1.0
+        s = v1 * v1 + v2 * v2
+        if 0.0 < s < 1.0:
+            f = np.sqrt(-2.0 * np.log(s) / s)
+            return state, v1 * f, v2 * f
+
+
+@nb.njit(inline="always")
+def _drift(q1, q2, ke, ko, kn, kno):
+    r2 = q1 * q1 + q2 * q2
+    a, w = ke + kn * r2, ko + kno * r2
+    return -a * q1 - w * q2, -a * q2 + w * q1
+
+
+@nb.njit(inline="always")
+def _literal_noise(q1, q2, s_r, s_t, z1, z2):
+    """G(q) z with G = s_r r e_r e_r + s_t r e_theta e_theta (s = sqrt(2 D))."""
+    r = np.sqrt(q1 * q1 + q2 * q2)
+    if r == 0.0:
+        return 0.0, 0.0
+    c, s = q1 / r, q2 / r
+    zr, zt = c * z1 + s * z2, -s * z1 + c * z2
+    return r * (s_r * zr * c - s_t * zt * s), r * (s_r * zr * s + s_t * zt * c)
+
+
+@nb.njit(inline="always")
+def _step_cartesian(model, q1, q2, ke, ko, kn, kno, s_r, s_t, w1, w2, dt):
+    """One stochastic Heun step in Cartesian coordinates (Stratonovich)."""
+    f1, f2 = _drift(q1, q2, ke, ko, kn, kno)
+    if model == 1:
+        g1, g2 = _literal_noise(q1, q2, s_r, s_t, w1, w2)
+    else:
+        g1, g2 = s_r * w1, s_r * w2
+    p1, p2 = q1 + f1 * dt + g1, q2 + f2 * dt + g2
+    h1, h2 = _drift(p1, p2, ke, ko, kn, kno)
+    if model == 1:
+        e1, e2 = _literal_noise(p1, p2, s_r, s_t, w1, w2)
+    else:
+        e1, e2 = g1, g2
+    return q1 + 0.5 * (f1 + h1) * dt + 0.5 * (g1 + e1), q2 + 0.5 * (f2 + h2) * dt + 0.5 * (g2 + e2)
+
+
+@nb.njit(parallel=True, cache=True, fastmath=True)
+def _run(model, ke, ko, kn, kno, d_r, d_t, q0, n_traj, n_burn, n_steps, dt, seed,
+         sample_every, r_max, n_r, q_max, n_q, n_chunks):
+    inc = np.zeros((n_chunks, 2))  # area and work increments, every step
+    mom = np.zeros((n_chunks, 5))  # r2, r4, J_from_r, f_theta2, r2_f_theta2, sampled
+    n_samples = np.zeros(n_chunks)
+    hist_r = np.zeros((n_chunks, n_r))
+    hist_q = np.zeros((n_chunks, n_q, n_q))
+    cur1 = np.zeros((n_chunks, n_q, n_q))
+    cur2 = np.zeros((n_chunks, n_q, n_q))
+    s_r, s_t = np.sqrt(2.0 * d_r), np.sqrt(2.0 * d_t)
+    sq = np.sqrt(dt)
+    dr_bin, dq_bin = r_max / n_r, 2.0 * q_max / n_q
+    for chunk in nb.prange(n_chunks):
+        for i in range(chunk, n_traj, n_chunks):
+            state = np.uint64(seed) * _GOLDEN + np.uint64(i + 1) * np.uint64(0xD1B54A32D192ED03)
+            state, _ = _splitmix(state)
+            u, th, r2 = np.log(q0), 0.0, q0 * q0  # polar state (multiplicative model)
+            q1, q2 = q0, 0.0  # Cartesian state (other models)
+            for k in range(n_burn + n_steps):
+                state, z1, z2 = _normal_pair(state)
+                w1, w2 = z1 * sq, z2 * sq
+                if model == 0:
+                    # Heun in (u, theta), where the noise is additive.
+                    fu, ft = -(ke + kn * r2), ko + kno * r2
+                    up = u + fu * dt + s_r * w1
+                    r2p = np.exp(2.0 * up)
+                    un = u + 0.5 * (fu - (ke + kn * r2p)) * dt + s_r * w1
+                    thn = th + 0.5 * (ft + ko + kno * r2p) * dt + s_t * w2
+                    r2n = np.exp(2.0 * un)
+                    ra, rb = np.sqrt(r2), np.sqrt(r2n)
+                    n1 = n2 = 0.0
+                else:
+                    n1, n2 = _step_cartesian(model, q1, q2, ke, ko, kn, kno, s_r, s_t, w1, w2, dt)
+                    r2 = q1 * q1 + q2 * q2
+                    r2n = n1 * n1 + n2 * n2
+                if k >= n_burn:
+                    # Stratonovich increments (midpoint rule) of the area and the work.
+                    if model == 0:
+                        rm, rm2, dth = 0.5 * (ra + rb), 0.5 * (r2 + r2n), thn - th
+                        inc[chunk, 0] += 0.5 * rm2 * dth
+                        inc[chunk, 1] += (-(ke + kn * rm * rm) * rm * (rb - ra)
+                                          + (ko + kno * rm * rm) * rm * rm * dth)
+                    else:
+                        m1, m2 = 0.5 * (q1 + n1), 0.5 * (q2 + n2)
+                        fm1, fm2 = _drift(m1, m2, ke, ko, kn, kno)
+                        inc[chunk, 0] += 0.5 * (q1 * n2 - q2 * n1)
+                        inc[chunk, 1] += fm1 * (n1 - q1) + fm2 * (n2 - q2)
+                    if (k - n_burn) % sample_every == 0:
+                        if model == 0:
+                            q1, q2 = ra * np.cos(th), ra * np.sin(th)
+                            n1, n2 = rb * np.cos(thn), rb * np.sin(thn)
+                        ftheta = ko + kno * r2
+                        n_samples[chunk] += 1.0
+                        mom[chunk, 0] += r2
+                        mom[chunk, 1] += r2 * r2
+                        mom[chunk, 2] += 0.5 * (ko * r2 + kno * r2 * r2)
+                        mom[chunk, 3] += ftheta * ftheta
+                        mom[chunk, 4] += r2 * ftheta * ftheta
+                        rb_ = int(np.sqrt(r2) / dr_bin)
+                        if rb_ < n_r:
+                            hist_r[chunk, rb_] += 1.0
+                        a = int((q1 + q_max) / dq_bin)
+                        b = int((q2 + q_max) / dq_bin)
+                        if 0 <= a < n_q and 0 <= b < n_q:
+                            hist_q[chunk, a, b] += 1.0
+                        # Current: increments binned at the step midpoint.
+                        a = int((0.5 * (q1 + n1) + q_max) / dq_bin)
+                        b = int((0.5 * (q2 + n2) + q_max) / dq_bin)
+                        if 0 <= a < n_q and 0 <= b < n_q:
+                            cur1[chunk, a, b] += n1 - q1
+                            cur2[chunk, a, b] += n2 - q2
+                if model == 0:
+                    u, th, r2 = un, thn, r2n
+                else:
+                    q1, q2 = n1, n2
+    return inc, mom, n_samples, hist_r, hist_q, cur1, cur2
+
+
+def simulate(model, ke, ko, kn, kno, D_r, D_theta, *, n_traj=2048, t_burn=20.0, t_run=200.0,
+             dt=1e-3, seed=0, q0=None, sample_every=10, r_max=3.0, n_r=60, q_max=2.5, n_q=40):
+    """Simulate the noisy limit cycle and estimate its steady-state statistics.
+
+    Parameters
+    ----------
+    model : {"multiplicative", "literal", "additive"}
+    ke, ko, kn, kno : float
+    D_r, D_theta : float
+        Noise strengths (``"additive"`` uses ``D_r`` as ``D``).
+    n_traj : int
+        Independent trajectories (reduced in 64 chunks).
+    t_burn, t_run : float
+        Discarded transient and averaging time per trajectory.
+    dt : float
+        Time step.
+    seed : int
+        Seed; the output is a deterministic function of all arguments.
+    sample_every : int
+        Moments, histograms and current are sampled every this many steps (the
+        area and work increments at every step).
+    q0 : float, optional
+        Initial radius on the q1 axis (default ``sqrt(|ke| / kn)``, or 0.5).
+    r_max, n_r, q_max, n_q :
+        Histogram ranges and bin counts for r and for (q1, q2).
+
+    Returns
+    -------
+    xarray.Dataset
+        Scalars ``r2, r4, J`` (time-averaged ``(q1 dq2 - q2 dq1) / 2``),
+        ``J_from_r`` (``<(ko r^2 + kno r^4) / 2>``), ``f_theta2``,
+        ``r2_f_theta2``, ``work_rate`` (Stratonovich power of the elastic
+        force), each with ``<name>_stderr``; ``radial_density`` (per dr) on
+        ``r``, ``areal_density`` and current ``j1, j2`` on (``q1``, ``q2``).
+    """
+    if model not in MODELS:
+        raise ValueError(f"model must be one of {sorted(MODELS)}, got {model!r}")
+    if not (D_r > 0 and D_theta > 0 and dt > 0 and n_traj >= N_CHUNKS):
+        raise ValueError("need D_r, D_theta, dt > 0 and n_traj >= 64")
+    if model == "additive" and D_r != D_theta:
+        raise ValueError("additive noise has one strength: D_r must equal D_theta")
+    if q0 is None:
+        q0 = np.sqrt(-ke / kn) if ke < 0 else 0.5
+    n_burn, n_steps = int(round(t_burn / dt)), int(round(t_run / dt))
+    inc, mom, n_samples, hist_r, hist_q, cur1, cur2 = _run(
+        MODELS[model], float(ke), float(ko), float(kn), float(kno), float(D_r), float(D_theta),
+        float(q0), int(n_traj), n_burn, n_steps, float(dt), int(seed), int(sample_every),
+        float(r_max), int(n_r), float(q_max), int(n_q), N_CHUNKS,
+    )
+    n_traj_chunk = np.bincount(np.arange(n_traj) % N_CHUNKS, minlength=N_CHUNKS)
+    chunk_values = np.column_stack([
+        mom / n_samples[:, None],
+        inc / (n_traj_chunk * n_steps * dt)[:, None],  # increments -> rates
+    ])
+    names = ("r2", "r4", "J_from_r", "f_theta2", "r2_f_theta2", "J", "work_rate")
+    weights = n_traj_chunk / n_traj
+    data = {}
+    for k, name in enumerate(names):
+        mean = float(weights @ chunk_values[:, k])
+        err = float(np.std(chunk_values[:, k], ddof=1) / np.sqrt(N_CHUNKS))
+        data[name] = ((), mean, {"long_name": name, "units": "1"})
+        data[f"{name}_stderr"] = ((), err, {"long_name": f"standard error of {name}",
+                                            "units": "1"})
+    total = n_samples.sum()
+    dr_bin, dq_bin = r_max / n_r, 2 * q_max / n_q
+    r_centres = (np.arange(n_r) + 0.5) * dr_bin
+    q_centres = -q_max + (np.arange(n_q) + 0.5) * dq_bin
+    area_norm = total * dq_bin**2
+    data |= {
+        "radial_density": ("r", hist_r.sum(0) / (total * dr_bin),
+                           {"long_name": "steady density of r (per dr), simulated", "units": "1"}),
+        "areal_density": (("q1", "q2"), hist_q.sum(0) / area_norm,
+                          {"long_name": "steady density per dq1 dq2, simulated", "units": "1"}),
+        "j1": (("q1", "q2"), cur1.sum(0) / (area_norm * dt),
+               {"long_name": "probability current, q1 component, simulated", "units": "1"}),
+        "j2": (("q1", "q2"), cur2.sum(0) / (area_norm * dt),
+               {"long_name": "probability current, q2 component, simulated", "units": "1"}),
+    }
+    coords = {
+        "r": ("r", r_centres, {"long_name": "radius (bin centre)", "units": "1"}),
+        "q1": ("q1", q_centres, {"long_name": "apparent coordinate q1 (bin centre)", "units": "1"}),
+        "q2": ("q2", q_centres, {"long_name": "apparent coordinate q2 (bin centre)", "units": "1"}),
+    }
+    attrs = dict(model=model, ke=ke, ko=ko, kn=kn, kno=kno, D_r=D_r, D_theta=D_theta,
+                 n_traj=n_traj, t_burn=t_burn, t_run=t_run, dt=dt, seed=seed,
+                 sample_every=sample_every)
+    return xr.Dataset(data, coords=coords, attrs=attrs)

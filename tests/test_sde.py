@@ -1,0 +1,121 @@
+"""The Stratonovich SDE engine against the closed forms; the literal A02 tensor is off."""
+
+import numba
+import numpy as np
+import pytest
+
+from oddehd.noise import NoisyLimitCycle
+from oddehd.sde import simulate
+
+P = dict(ke=-2.0, ko=1.0, kn=1.25, kno=0.8)  # kn != |ke|, so that paper typos would show
+RUN = dict(n_traj=2048, t_burn=5.0, t_run=50.0, dt=1e-3, seed=11)
+
+
+def within(sim, name, value, n_sigma=4.0):
+    mean, err = float(sim[name]), float(sim[f"{name}_stderr"])
+    assert abs(mean - value) < n_sigma * err, f"{name}: {mean} +- {err} vs {value}"
+
+
+@pytest.fixture(scope="module")
+def multiplicative():
+    return simulate("multiplicative", **P, D_r=0.3, D_theta=0.5, **RUN)
+
+
+@pytest.fixture(scope="module")
+def additive():
+    return simulate("additive", **P, D_r=0.3, D_theta=0.3, **RUN)
+
+
+def test_multiplicative_moments_and_fluxes(multiplicative):
+    th = NoisyLimitCycle.multiplicative(**P, D_r=0.3, D_theta=0.5)
+    within(multiplicative, "r2", th.moment(2))
+    within(multiplicative, "r4", th.moment(4))
+    within(multiplicative, "J", th.areal_velocity)  # time-averaged (q1 dq2 - q2 dq1) / 2
+    within(multiplicative, "J_from_r", th.areal_velocity)  # <(ko r^2 + kno r^4) / 2>
+    within(multiplicative, "f_theta2", th.entropy_production * 0.5)
+    within(multiplicative, "work_rate", th.work_rate)
+    # Eq. E06 as printed (<f_theta^2>) is not the work rate: many standard errors off.
+    w, err = float(multiplicative.work_rate), float(multiplicative.work_rate_stderr)
+    assert abs(w - th.entropy_production * 0.5) > 20 * err
+
+
+def test_additive_moments_and_fluxes(additive):
+    th = NoisyLimitCycle.additive(**P, D=0.3)
+    for name, value in (("r2", th.moment(2)), ("r4", th.moment(4)), ("J", th.areal_velocity),
+                        ("J_from_r", th.areal_velocity), ("work_rate", th.work_rate),
+                        ("r2_f_theta2", th.entropy_production * 0.3)):
+        within(additive, name, value)
+
+
+def test_histograms_and_current_match_theory(multiplicative):
+    th = NoisyLimitCycle.multiplicative(**P, D_r=0.3, D_theta=0.5)
+    r = multiplicative.r.values
+    sim = multiplicative.radial_density.values
+    # Bin averages of the theory density (bins of width dr).
+    dr = r[1] - r[0]
+    edges = np.linspace(0, r[-1] + dr / 2, 4 * r.size + 1)
+    fine = th.radial_density(np.clip((edges[:-1] + edges[1:]) / 2, 1e-12, None))
+    expected = fine.reshape(r.size, 4).mean(1)
+    assert np.abs(sim - expected).max() < 0.02 * expected.max()
+    q1, q2 = np.meshgrid(multiplicative.q1, multiplicative.q2, indexing="ij")
+    j1, j2 = th.current(q1, q2)
+    err = np.hypot(multiplicative.j1 - j1, multiplicative.j2 - j2)
+    # Binned increments are noisy (noise ~ sqrt(dt) per step against a drift ~ dt).
+    assert float(np.sqrt((err**2).sum() / (j1**2 + j2**2).sum())) < 0.2
+    # The circulation (azimuthal current summed over the plane) within 3 %.
+    rq = np.hypot(q1, q2)
+    circ = lambda a, b: float(((-q2 * a + q1 * b) / rq).sum())
+    assert circ(multiplicative.j1, multiplicative.j2) == pytest.approx(circ(j1, j2), rel=0.03)
+
+
+def test_literal_tensor_is_not_the_parametric_noise():
+    """Eq. A02's tensor applied literally adds sqrt(D_r D_theta) r to the radial drift."""
+    lit = simulate("literal", **P, D_r=0.3, D_theta=0.5, **RUN)
+    parametric = NoisyLimitCycle.multiplicative(**P, D_r=0.3, D_theta=0.5)
+    shifted = NoisyLimitCycle.multiplicative(P["ke"] - np.sqrt(0.15), P["ko"], P["kn"],
+                                             P["kno"], 0.3, 0.5)
+    assert abs(float(lit.r2) - parametric.moment(2)) > 20 * float(lit.r2_stderr)
+    within(lit, "r2", shifted.moment(2))
+    within(lit, "r4", shifted.moment(4))
+
+
+def test_weak_convergence_in_the_time_step():
+    """Moments converge at second order, the increment estimator of J at first order."""
+    th = NoisyLimitCycle.multiplicative(**P, D_r=0.3, D_theta=0.5)
+    kw = dict(n_traj=4096, t_burn=5.0, t_run=100.0, seed=3)
+    bias = []
+    for dt in (0.2, 0.1, 0.05):
+        s = simulate("multiplicative", **P, D_r=0.3, D_theta=0.5, dt=dt, **kw)
+        bias.append((abs(float(s.r2) - th.moment(2)), abs(float(s.J) - th.areal_velocity)))
+    (r0, j0), (r1, j1), (r2, j2) = bias
+    assert r0 / r1 > 3.0 and r1 / r2 > 3.0
+    assert j0 / j1 > 1.7 and j1 / j2 > 1.7
+
+
+def test_deterministic_and_independent_of_threads():
+    kw = dict(n_traj=256, t_burn=1.0, t_run=5.0, dt=1e-2, seed=5)
+    a = simulate("multiplicative", **P, D_r=0.3, D_theta=0.5, **kw)
+    threads = numba.get_num_threads()
+    numba.set_num_threads(1)
+    try:
+        b = simulate("multiplicative", **P, D_r=0.3, D_theta=0.5, **kw)
+    finally:
+        numba.set_num_threads(threads)
+    assert a.equals(b)
+    c = simulate("multiplicative", **P, D_r=0.3, D_theta=0.5, **(kw | {"seed": 6}))
+    assert not a.equals(c)
+
+
+def test_stable_origin_collapses():
+    s = simulate("multiplicative", 0.5, 1.0, 1.0, 1.0, 0.2, 0.2, n_traj=64, t_burn=20.0,
+                 t_run=5.0, dt=1e-2)
+    assert float(s.r2) < 1e-6 and abs(float(s.J)) < 1e-6
+
+
+def test_bad_arguments():
+    with pytest.raises(ValueError, match="model"):
+        simulate("brownian", **P, D_r=0.1, D_theta=0.1)
+    with pytest.raises(ValueError, match="D_r must equal"):
+        simulate("additive", **P, D_r=0.1, D_theta=0.2)
+    with pytest.raises(ValueError, match="n_traj"):
+        simulate("multiplicative", **P, D_r=0.1, D_theta=0.1, n_traj=10)

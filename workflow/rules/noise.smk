@@ -1,0 +1,22 @@
+rule noise_statistics:
+    output:
+        noise="results/noise/{kind}.nc",
+    log:
+        "logs/noise/{kind}.log",
+    wildcard_constraints:
+        kind="multiplicative|additive",
+    conda:
+        "../envs/oddehd.yaml"
+    threads: 2
+    params:
+        kind=lambda w: w.kind,
+        elasticity=config["noise"]["elasticity"],
+        D_r=config["noise"]["D_r"],
+        D_theta=config["noise"]["D_theta"],
+        sweep=config["noise"]["sweep"],
+        simulation=config["noise"]["simulation"],
+        histogram=config["noise"]["histogram"],
+    message:
+        "{wildcards.kind} noise: closed forms and SDE simulation"
+    script:
+        "../scripts/noise_statistics.py"
