@@ -13,6 +13,7 @@ include: "workflow/rules/common.smk"
 include: "workflow/rules/normal_form.smk"
 include: "workflow/rules/models.smk"
 include: "workflow/rules/noise.smk"
+include: "workflow/rules/verification.smk"
 include: "workflow/rules/figures.smk"
 
 

@@ -96,3 +96,11 @@ noise:
   sweep: [0.05, 0.1, 0.2, 0.3, 0.5, 0.8]
   simulation: {n_traj: 4096, t_burn: 10.0, t_run: 100.0, dt: 0.002, seed: 20261214, sample_every: 10}
   histogram: {r_max: 3.0, n_r: 60, q_max: 2.5, n_q: 40}
+
+# Verification (paper Sec. IV, Eqs. M04-M05d): Fig. 3 with a real K, the swimming formula
+# (Fig. 11) and convergence of the modulus (Fig. 12).  They use the sinusoidal and
+# Chlamydomonas sections for the physics.
+verification:
+  elastic_matrix: {n_links: 11, n_phase: 64}
+  swimming_formula: {radii: [0.025, 0.05, 0.1, 0.2, 0.4], n_steps: 200}
+  convergence: {n_links: [20, 40, 80, 160], n_phase: [4, 8, 16, 32, 64], nu_hat_max_over_2pi: 4.0, n_nu_hat: 161}

@@ -14,7 +14,8 @@ from conftest import ROOT, copy_workflow, edit_config, human_sperm_data, snakema
 pytestmark = pytest.mark.workflow
 
 FIGURES = ["fig5_limit_cycle", "fig6_sinusoidal", "fig7_chlamydomonas", "fig8_human_sperm_model",
-           "fig9_noise", "fig10_noise_moments"]
+           "fig9_noise", "fig10_noise_moments", "fig3_elastic_matrix", "fig11_swimming_formula",
+           "fig12_convergence"]
 DATA_FIGURES = ["fig8_human_sperm_data", "fig2_human_sperm_pca"]
 
 
@@ -122,12 +123,15 @@ def test_changing_sperm_number_reruns_only_the_sinusoid(built_workflow, tmp_path
         subprocess.run(["cp", "-a", str(src), str(workdir / folder)], check=True)
     edit_config(workdir, lambda c: c["sinusoidal"].update(sperm_number=2.5))
     assert planned_jobs(workdir) == {"modulus": 1, "swimming": 1, "plot_model_figure": 1,
+                                     "elastic_matrix": 1, "convergence": 1,
+                                     "swimming_formula": 1, "plot_verification": 1,
                                      "reproduce_all": 1}
     edit_config(workdir, lambda c: c["sinusoidal"].update(sperm_number=3.0))
     edit_config(workdir, lambda c: c["plotting"].update(dpi=100))
     n_data = 2 if c_has_data(workdir) else 0
     assert planned_jobs(workdir) == {"plot_fig5": 1, "plot_model_figure": 3 + n_data // 2,
-                                     "plot_noise": 1, "reproduce_all": 1} | (
+                                     "plot_noise": 1, "plot_verification": 1,
+                                     "reproduce_all": 1} | (
         {"plot_fig2": 1} if n_data else {})
 
 
@@ -272,3 +276,42 @@ def test_noise_results(built_workflow, kind):
     if kind == "multiplicative":
         z = (ds.J_sim_sweep_literal - ds.J_theory_sweep) / ds.J_sim_sweep_literal_stderr
         assert float(z.min()) > 10  # the literal A02 tensor is demonstrably off
+
+
+def test_fig3_elastic_matrix(built_workflow):
+    ds = open_result(built_workflow, "verification/elastic_matrix.nc")
+    k = ds.K.values
+    assert k.shape == (10, 10)
+    np.testing.assert_allclose(ds.K_even + ds.K_odd, k, atol=1e-14)
+    np.testing.assert_allclose(ds.K_even, ds.K_even.T, atol=1e-14)
+    np.testing.assert_allclose(ds.K_odd, -ds.K_odd.T, atol=1e-14)
+    # Parseval: the 2-D transform carries the matrix's norm.
+    assert float((ds.K_spectrum**2).sum()) == pytest.approx(100 * float((ds.K**2).sum()))
+    assert float(np.abs(ds.K_odd).max()) > 0.1 * float(np.abs(k).max())  # really odd
+
+
+def test_fig11_swimming_formula(built_workflow):
+    """Eq. M05d: simulated mean velocity / F_12 J -> 1 as r -> 0, error ~ r^2."""
+    ds = open_result(built_workflow, "verification/swimming_formula.nc")
+    ratio = (ds.velocity_sim / ds.velocity_formula).sel(component="v_x").values
+    r = ds.r.values
+    assert abs(ratio[0] - 1) < 5e-3
+    err = np.abs(ratio - 1)
+    slopes = np.diff(np.log(err)) / np.diff(np.log(r))
+    assert np.all((slopes > 1.5) & (slopes < 2.5))
+    speed = np.abs(ds.velocity_sim.sel(component="v_x").values)
+    assert np.diff(np.log(speed[:3])) / np.diff(np.log(r[:3])) == pytest.approx(2.0, abs=0.05)
+
+
+@pytest.mark.parametrize("model", ["sinusoidal", "chlamydomonas"])
+def test_fig12_convergence(built_workflow, model):
+    """At a fixed physical waveform, modulus / n_links converges at first order in 1/n;
+    over the phase samples it converges spectrally."""
+    ds = open_result(built_workflow, f"verification/convergence_{model}.nc")
+    scaled = np.concatenate([ds.modulus_real, ds.modulus_imag], axis=1) / ds.n_links.values[:, None]
+    change = np.abs(np.diff(scaled, axis=0)).max(axis=1)
+    ratios = change[:-1] / change[1:]
+    assert np.all((ratios > 1.6) & (ratios < 2.6))
+    ph = np.concatenate([ds.modulus_real_phase, ds.modulus_imag_phase], axis=1)
+    err = np.abs(ph - ph[-1]).max(axis=1) / np.abs(ph[-1]).max()
+    assert err[2] < 1e-8 and err[0] > err[1] > err[2]

@@ -7,6 +7,7 @@ import matplotlib
 matplotlib.use("Agg")
 
 import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.ticker  # noqa: E402
 import numpy as np  # noqa: E402
 
 
@@ -147,4 +148,87 @@ def plot_fig10(multiplicative, additive):
         ax.set_ylabel(label)
     axes[1].set_yscale("log")
     axes[0].legend(fontsize="x-small")
+    return fig
+
+
+def plot_fig3(matrix):
+    """Fig. 3 with a real K: K, its symmetric and antisymmetric parts, |2-D transform|."""
+    fig, axes = plt.subplots(1, 4, figsize=(13.0, 3.2), layout="constrained")
+    lim = float(np.abs(matrix.K).max())
+    for ax, name, title in zip(axes, ("K", "K_even", "K_odd"),
+                               ("(a) $K$", "(b) $K_e$ (reciprocal)", "(c) $K_o$ (non-reciprocal)")):
+        im = ax.imshow(matrix[name], cmap="RdBu_r", vmin=-lim, vmax=lim)
+        ax.set_title(title)
+        ax.set_xlabel("$\\beta$")
+        ax.set_ylabel("$\\alpha$")
+    fig.colorbar(im, ax=axes[:3], shrink=0.8)
+    nu = matrix.nu_s / (2 * np.pi)
+    ax = axes[3]
+    ax.pcolormesh(nu, nu, matrix.K_spectrum.T, cmap="magma", shading="auto")
+    top = float(nu.max())
+    ax.annotate("", xy=(0.8 * top, 0.8 * top), xytext=(0, 0),
+                arrowprops={"arrowstyle": "->", "color": "c"})
+    ax.annotate("", xy=(0.8 * top, -0.8 * top), xytext=(0, 0),
+                arrowprops={"arrowstyle": "->", "color": "w"})
+    ax.text(0.82 * top, 0.82 * top, "$\\nu$", color="c")
+    ax.text(0.82 * top, -0.95 * top, "$\\hat\\nu$", color="w")
+    ax.set_aspect("equal")
+    ax.set_xlabel("$\\nu_s/2\\pi$")
+    ax.set_ylabel("$\\nu_{s'}/2\\pi$")
+    ax.set_title("(d) $|\\tilde K(\\nu_s, \\nu_{s'})|$")
+    return fig
+
+
+def plot_fig11(formula):
+    """Swimming formula: simulated mean velocity against F_12 J as the cycle shrinks."""
+    fig, (ax_a, ax_b) = plt.subplots(1, 2, figsize=(7.6, 3.2), layout="constrained")
+    r = formula.r
+    sim = formula.velocity_sim.sel(component="v_x")
+    pred = formula.velocity_formula.sel(component="v_x")
+    ax_a.loglog(r, np.abs(sim), "o", mfc="none", label="free swimming")
+    ax_a.loglog(r, np.abs(pred), "k-", label="$F_{12} J$ (Eq. M05d)")
+    ax_a.set_xlabel("limit-cycle radius $r$")
+    ax_a.set_ylabel("$|\\bar v_x|$")
+    ax_a.legend(fontsize="small")
+    ax_a.set_title("(a)")
+    ax_b.semilogx(r, sim / pred, "o-")
+    ax_b.axhline(1.0, color="0.5", lw=0.8)
+    ax_b.set_xlabel("limit-cycle radius $r$")
+    ax_b.set_ylabel("simulation / formula")
+    ax_b.set_title("(b)")
+    for ax in (ax_a, ax_b):
+        ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
+    return fig
+
+
+def plot_fig12(convergence):
+    """Convergence of the modulus with n_links (fixed physical waveform) and phase samples.
+
+    ``convergence`` maps a title to a Dataset of :func:`oddehd.models.convergence_dataset`.
+    """
+    fig, axes = plt.subplots(2, len(convergence), figsize=(4.2 * len(convergence), 6.4),
+                             layout="constrained", squeeze=False)
+    for col, (title, ds) in enumerate(convergence.items()):
+        ax = axes[0, col]
+        x = ds.nu_hat / (2 * np.pi)
+        colours = plt.cm.viridis(np.linspace(0, 0.9, ds.sizes["n_links"]))
+        for c, n in zip(colours, ds.n_links.values):
+            ax.plot(x, ds.modulus_imag.sel(n_links=n) / n, ":", color=c, label=f"N={n}")
+            ax.plot(x, ds.modulus_real.sel(n_links=n) / n, "--", color=c)
+        ax.set_xlabel("$\\hat\\nu/2\\pi$")
+        ax.set_ylabel("modulus / $n_{links}$  (Im dotted, Re dashed)")
+        ax.set_title(title)
+        ax.legend(fontsize="x-small")
+        ax = axes[1, col]
+        ref = np.hypot(ds.modulus_real, ds.modulus_imag).max() / ds.n_links
+        scaled = np.concatenate([ds.modulus_real, ds.modulus_imag], axis=1) / ds.n_links.values[:, None]
+        change = np.abs(np.diff(scaled, axis=0)).max(axis=1) / float(ref.max())
+        ax.loglog(ds.n_links.values[1:], change, "o-", label="vs $n_{links}$ (successive)")
+        ph = np.concatenate([ds.modulus_real_phase, ds.modulus_imag_phase], axis=1)
+        err = np.abs(ph - ph[-1]).max(axis=1)[:-1] / np.abs(ph[-1]).max()
+        ax.loglog(ds.n_phase.values[:-1], np.maximum(err, 1e-16), "s-",
+                  label="vs phase samples (to the finest)")
+        ax.set_xlabel("$n_{links}$ or phase samples")
+        ax.set_ylabel("relative change")
+        ax.legend(fontsize="x-small")
     return fig

@@ -32,7 +32,7 @@ def figure_files(*stems):
     return expand("figures/{stem}.{ext}", stem=stems, ext=["pdf", "png"])
 
 
-# Per-figure targets (rules fig2 ... fig10) -> files.
+# Per-figure targets (rules fig2 ... fig12) -> files.
 FIGURE_FILES = {
     "fig5": figure_files("fig5_limit_cycle"),
     "fig6": figure_files("fig6_sinusoidal"),
@@ -43,6 +43,9 @@ FIGURE_FILES = {
     ),
     "fig9": figure_files("fig9_noise"),
     "fig10": figure_files("fig10_noise_moments"),
+    "fig3": figure_files("fig3_elastic_matrix"),
+    "fig11": figure_files("fig11_swimming_formula"),
+    "fig12": figure_files("fig12_convergence"),
 }
 FIGURES = [path for paths in FIGURE_FILES.values() for path in paths]
 

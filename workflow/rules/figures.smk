@@ -76,6 +76,31 @@ rule plot_noise:
         "../scripts/plot_noise.py"
 
 
+rule plot_verification:
+    input:
+        matrix="results/verification/elastic_matrix.nc",
+        formula="results/verification/swimming_formula.nc",
+        convergence_sinusoidal="results/verification/convergence_sinusoidal.nc",
+        convergence_chlamydomonas="results/verification/convergence_chlamydomonas.nc",
+    output:
+        fig3_pdf="figures/fig3_elastic_matrix.pdf",
+        fig3_png="figures/fig3_elastic_matrix.png",
+        fig11_pdf="figures/fig11_swimming_formula.pdf",
+        fig11_png="figures/fig11_swimming_formula.png",
+        fig12_pdf="figures/fig12_convergence.pdf",
+        fig12_png="figures/fig12_convergence.png",
+    log:
+        "logs/figures/verification.log",
+    conda:
+        "../envs/oddehd.yaml"
+    params:
+        dpi=config["plotting"]["dpi"],
+    message:
+        "Figs 3, 11 and 12: verification"
+    script:
+        "../scripts/plot_verification.py"
+
+
 rule fig2:
     input:
         FIGURE_FILES["fig2"],
@@ -109,3 +134,18 @@ rule fig9:
 rule fig10:
     input:
         FIGURE_FILES["fig10"],
+
+
+rule fig3:
+    input:
+        FIGURE_FILES["fig3"],
+
+
+rule fig11:
+    input:
+        FIGURE_FILES["fig11"],
+
+
+rule fig12:
+    input:
+        FIGURE_FILES["fig12"],

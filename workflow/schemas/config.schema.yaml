@@ -324,3 +324,50 @@ properties:
           n_r: {type: integer, minimum: 5, default: 60, description: Radial bins.}
           q_max: {type: number, exclusiveMinimum: 0, default: 2.5, description: Half-width of the (q1, q2) grid.}
           n_q: {type: integer, minimum: 5, default: 40, description: Bins per axis.}
+  verification:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: Fig. 3 (real elastic matrix), Fig. 11 (swimming formula), Fig. 12 (convergence).
+    properties:
+      elastic_matrix:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: Fig. 3, the sinusoidal model's K on its limit cycle at a small n_links.
+        properties:
+          n_links: {type: integer, minimum: 3, default: 11, description: Links (n_links - 1 joints).}
+          n_phase: {type: integer, minimum: 1, default: 64, description: Phase samples.}
+      swimming_formula:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: Fig. 11, Eq. M05d against free swimming of the sinusoid as r -> 0.
+        properties:
+          radii:
+            type: array
+            items: {type: number, exclusiveMinimum: 0}
+            minItems: 2
+            default: [0.025, 0.05, 0.1, 0.2, 0.4]
+            description: Limit-cycle radii (kn = |ke| / r^2).
+          n_steps: {type: integer, minimum: 8, default: 200, description: RK4 steps per beat.}
+      convergence:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: Fig. 12, the modulus against n_links (fixed physical waveform) and phase samples.
+        properties:
+          n_links:
+            type: array
+            items: {type: integer, minimum: 3}
+            minItems: 2
+            default: [20, 40, 80, 160]
+            description: Discretisations compared.
+          n_phase:
+            type: array
+            items: {type: integer, minimum: 1}
+            minItems: 2
+            default: [4, 8, 16, 32, 64]
+            description: Phase-sample counts compared (at the model's n_links).
+          nu_hat_max_over_2pi: {type: number, exclusiveMinimum: 0, default: 4.0, description: Range of nu_hat / 2 pi.}
+          n_nu_hat: {type: integer, minimum: 3, default: 161, description: nu_hat samples.}
