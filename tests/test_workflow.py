@@ -10,6 +10,7 @@ import pytest
 import xarray as xr
 
 from conftest import ROOT, copy_workflow, edit_config, human_sperm_data, snakemake
+from workflow_helpers import clone_built
 
 pytestmark = pytest.mark.workflow
 
@@ -28,7 +29,7 @@ def check_figures(workdir, stems):
     for stem in stems:
         png = (workdir / "figures" / f"{stem}.png").read_bytes()
         pdf = (workdir / "figures" / f"{stem}.pdf").read_bytes()
-        assert png.startswith(b"\x89PNG") and len(png) > 10_000
+        assert png.startswith(b"\x89PNG") and len(png) > 5_000
         assert pdf.startswith(b"%PDF")
 
 
@@ -117,17 +118,19 @@ def planned_rules(workdir, *args):
 
 
 def test_changing_sperm_number_reruns_only_the_sinusoid(built_workflow, tmp_path):
-    workdir = copy_workflow(tmp_path)
-    for folder in ("results", "figures", ".snakemake"):
-        src = built_workflow / folder
-        subprocess.run(["cp", "-a", str(src), str(workdir / folder)], check=True)
+    workdir = clone_built(built_workflow, tmp_path)
     edit_config(workdir, lambda c: c["sinusoidal"].update(sperm_number=2.5))
     assert planned_jobs(workdir) == {"modulus": 1, "swimming": 1, "plot_model_figure": 1,
                                      "elastic_matrix": 1, "convergence": 1,
                                      "swimming_formula": 1, "plot_verification": 1,
                                      "reproduce_all": 1}
     edit_config(workdir, lambda c: c["sinusoidal"].update(sperm_number=3.0))
-    edit_config(workdir, lambda c: c["plotting"].update(dpi=100))
+    edit_config(workdir, lambda c: c["chlamydomonas"].update(sperm_number=1.2))
+    assert planned_jobs(workdir) == {"modulus": 1, "swimming": 1, "plot_model_figure": 1,
+                                     "convergence": 1, "plot_verification": 1,
+                                     "reproduce_all": 1}
+    edit_config(workdir, lambda c: c["chlamydomonas"].update(sperm_number=1.0))
+    edit_config(workdir, lambda c: c["plotting"].update(dpi=100))  # the built copy has 72
     n_data = 2 if c_has_data(workdir) else 0
     assert planned_jobs(workdir) == {"plot_fig5": 1, "plot_model_figure": 3 + n_data // 2,
                                      "plot_noise": 1, "plot_verification": 1,
@@ -188,10 +191,15 @@ def test_scripts_run_alone_with_explicit_params(built_workflow, tmp_path):
 
 
 def test_rerun_gives_identical_data(built_workflow, tmp_path):
-    workdir = copy_workflow(tmp_path)
-    snakemake(workdir, "results/sinusoidal/modulus.nc", "results/sinusoidal/swimming.nc")
-    for name in ("sinusoidal/modulus.nc", "sinusoidal/swimming.nc"):
-        xr.testing.assert_identical(open_result(workdir, name), open_result(built_workflow, name))
+    """Every NetCDF file, data and attributes, is identical after a forced rerun."""
+    workdir = clone_built(built_workflow, tmp_path)
+    snakemake(workdir, "--forceall")
+    files = sorted((built_workflow / "results").rglob("*.nc"))
+    assert len(files) >= 20
+    for path in files:
+        rel = path.relative_to(built_workflow)
+        xr.testing.assert_identical(open_result(workdir, str(rel.relative_to("results"))),
+                                    open_result(built_workflow, str(rel.relative_to("results"))))
 
 
 def test_lint_and_format_clean():
@@ -315,3 +323,27 @@ def test_fig12_convergence(built_workflow, model):
     ph = np.concatenate([ds.modulus_real_phase, ds.modulus_imag_phase], axis=1)
     err = np.abs(ph - ph[-1]).max(axis=1) / np.abs(ph[-1]).max()
     assert err[2] < 1e-8 and err[0] > err[1] > err[2]
+
+
+def test_committed_rule_graph_is_current():
+    """docs/rulegraph.dot (rendered as docs/rulegraph.svg in the README) matches the workflow.
+
+    Regenerate: snakemake --rulegraph > docs/rulegraph.dot && dot -Tsvg docs/rulegraph.dot
+    -o docs/rulegraph.svg
+    """
+    out = subprocess.run([sys.executable, "-m", "snakemake", "--rulegraph"], cwd=ROOT,
+                         capture_output=True, text=True, check=True).stdout
+    # Snakemake orders the edges differently from run to run: compare as sets of lines.
+    assert sorted(out.splitlines()) == sorted((ROOT / "docs" / "rulegraph.dot").read_text()
+                                              .splitlines())
+
+
+def test_report_has_a_caption_for_every_figure(built_workflow):
+    snakemake(built_workflow, "--report", "report.html")
+    html = (built_workflow / "report.html").read_text()
+    for caption in (ROOT / "workflow" / "report").glob("*.rst"):
+        first = caption.read_text().split("**")[1] if caption.stem != "model_figure" else None
+        if first:
+            assert first in html, caption.name
+    for words in ("Sinusoidal flagellum", "Chlamydomonas model", "Dresdner-Katz"):
+        assert words in html

@@ -9,17 +9,28 @@ from pathlib import Path
 import xarray as xr
 
 
+def _temporary(path, suffix):
+    """A fresh temporary file beside ``path``, after removing those a killed run left."""
+    for stale in path.parent.glob(f".{path.name}.*{suffix}"):
+        stale.unlink(missing_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=suffix, dir=path.parent)
+    os.close(fd)
+    return tmp
+
+
 def write_netcdf(ds, path):
     """Write ``ds`` to ``path`` atomically (temporary file in the same folder, then rename).
 
-    An interrupted run leaves no truncated file under the final name.
+    An interrupted run leaves no truncated file under the final name, and the
+    next write removes the temporary it left.  Variables are zlib-compressed.
     """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    os.close(fd)
+    tmp = _temporary(path, ".tmp")
+    encoding = {name: {"zlib": True, "complevel": 4} for name in ds.data_vars
+                if ds[name].dtype.kind in "fiu" and ds[name].ndim}
     try:
-        ds.to_netcdf(tmp, engine="netcdf4")
+        ds.to_netcdf(tmp, engine="netcdf4", encoding=encoding)
         os.replace(tmp, path)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
@@ -27,9 +38,19 @@ def write_netcdf(ds, path):
 
 
 def read_netcdf(path):
-    """Load a NetCDF file fully into memory and close it."""
-    with xr.open_dataset(path, engine="netcdf4") as ds:
-        return ds.load()
+    """Load a NetCDF file fully into memory and close it.
+
+    Raises
+    ------
+    OSError
+        Naming the file, when it is missing or not readable NetCDF.
+    """
+    try:
+        with xr.open_dataset(path, engine="netcdf4") as ds:
+            return ds.load()
+    except (OSError, ValueError, RuntimeError) as err:
+        raise OSError(f"{path}: not a readable NetCDF file ({err}); delete it and rerun "
+                      "the workflow to regenerate it") from err
 
 
 def save_figure(fig, paths, dpi=200):
@@ -37,8 +58,7 @@ def save_figure(fig, paths, dpi=200):
     for path in map(Path, paths):
         path.parent.mkdir(parents=True, exist_ok=True)
         fmt = path.suffix.lstrip(".")
-        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=f".{fmt}", dir=path.parent)
-        os.close(fd)
+        tmp = _temporary(path, f".tmp.{fmt}")
         try:
             # No dates or software stamps, so that reruns give identical files.
             meta = {"CreationDate": None} if fmt == "pdf" else {"Software": None}

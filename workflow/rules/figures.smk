@@ -3,7 +3,11 @@ rule plot_fig5:
         trajectory="results/normal_form/trajectory.nc",
     output:
         pdf="figures/fig5_limit_cycle.pdf",
-        png="figures/fig5_limit_cycle.png",
+        png=report(
+            "figures/fig5_limit_cycle.png",
+            caption="../report/fig5_limit_cycle.rst",
+            category="Figures",
+        ),
     log:
         "logs/figures/fig5_limit_cycle.log",
     conda:
@@ -22,7 +26,11 @@ rule plot_model_figure:
         swimming=lambda w: f"results/{MODEL_FIGURES[w.figure]}/swimming.nc",
     output:
         pdf="figures/{figure}.pdf",
-        png="figures/{figure}.png",
+        png=report(
+            "figures/{figure}.png",
+            caption="../report/model_figure.rst",
+            category="Figures",
+        ),
     log:
         "logs/figures/{figure}.log",
     conda:
@@ -41,7 +49,11 @@ rule plot_fig2:
         basis="results/human_sperm/data/shape_basis.nc",
     output:
         pdf="figures/fig2_human_sperm_pca.pdf",
-        png="figures/fig2_human_sperm_pca.png",
+        png=report(
+            "figures/fig2_human_sperm_pca.png",
+            caption="../report/fig2_human_sperm_pca.rst",
+            category="Figures",
+        ),
     log:
         "logs/figures/fig2_human_sperm_pca.log",
     conda:
@@ -61,9 +73,17 @@ rule plot_noise:
         additive="results/noise/additive.nc",
     output:
         fig9_pdf="figures/fig9_noise.pdf",
-        fig9_png="figures/fig9_noise.png",
+        fig9_png=report(
+            "figures/fig9_noise.png",
+            caption="../report/fig9_noise.rst",
+            category="Figures",
+        ),
         fig10_pdf="figures/fig10_noise_moments.pdf",
-        fig10_png="figures/fig10_noise_moments.png",
+        fig10_png=report(
+            "figures/fig10_noise_moments.png",
+            caption="../report/fig10_noise_moments.rst",
+            category="Figures",
+        ),
     log:
         "logs/figures/noise.log",
     conda:
@@ -84,11 +104,23 @@ rule plot_verification:
         convergence_chlamydomonas="results/verification/convergence_chlamydomonas.nc",
     output:
         fig3_pdf="figures/fig3_elastic_matrix.pdf",
-        fig3_png="figures/fig3_elastic_matrix.png",
+        fig3_png=report(
+            "figures/fig3_elastic_matrix.png",
+            caption="../report/fig3_elastic_matrix.rst",
+            category="Figures",
+        ),
         fig11_pdf="figures/fig11_swimming_formula.pdf",
-        fig11_png="figures/fig11_swimming_formula.png",
+        fig11_png=report(
+            "figures/fig11_swimming_formula.png",
+            caption="../report/fig11_swimming_formula.rst",
+            category="Figures",
+        ),
         fig12_pdf="figures/fig12_convergence.pdf",
-        fig12_png="figures/fig12_convergence.png",
+        fig12_png=report(
+            "figures/fig12_convergence.png",
+            caption="../report/fig12_convergence.rst",
+            category="Figures",
+        ),
     log:
         "logs/figures/verification.log",
     conda:

@@ -1,0 +1,80 @@
+"""Interrupted runs, missing and corrupt files: refused with a message naming the file,
+nothing half-written left behind, and a rerun completes."""
+
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import pytest
+import xarray as xr
+
+from conftest import copy_workflow, edit_config, snakemake
+from workflow_helpers import clone_built
+
+pytestmark = pytest.mark.workflow
+
+
+def leftovers(workdir):
+    """Temporary files of interrupted writes."""
+    return [p for folder in ("results", "figures") for p in (workdir / folder).rglob(".*tmp*")]
+
+
+@pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGKILL])
+def test_killed_run_completes_on_rerun(tmp_path, sig):
+    """kill (SIGTERM) lets Snakemake clean up; after kill -9 it needs --unlock first."""
+    workdir = copy_workflow(tmp_path)
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "snakemake", "--cores", "1", "fig6", "fig7"],
+        cwd=workdir, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+        start_new_session=True,
+    )
+    deadline = time.time() + 120
+    while time.time() < deadline and not list((workdir / "results").rglob("*.nc")):
+        time.sleep(0.2)
+    time.sleep(1.0)  # let a later job start writing
+    os.killpg(proc.pid, sig)
+    proc.wait()
+    assert proc.returncode != 0, "the run finished before it could be killed"
+    if sig == signal.SIGKILL:
+        snakemake(workdir, "--unlock")
+    snakemake(workdir, "fig6", "fig7")  # the default profile reruns incomplete jobs
+    assert not leftovers(workdir)
+    for path in (workdir / "results").rglob("*.nc"):
+        xr.load_dataset(path)  # every file is complete NetCDF
+    assert "Nothing to be done" in snakemake(workdir, "fig6", "fig7", "--dry-run").stdout
+
+
+def test_missing_data_file_refused_before_any_job(tmp_path):
+    workdir = copy_workflow(tmp_path)
+    missing = tmp_path / "no_such_sperm.mat"
+    edit_config(workdir, lambda c: c["human_sperm"].update(data_path=str(missing)))
+    proc = snakemake(workdir, check=False)
+    assert proc.returncode != 0
+    assert str(missing) in proc.stdout + proc.stderr
+    assert not (workdir / "results").exists() and not (workdir / "figures").exists()
+
+
+def test_corrupt_data_file_fails_at_the_rule_that_reads_it(tmp_path):
+    workdir = copy_workflow(tmp_path)
+    bad = tmp_path / "corrupt.mat"
+    bad.write_bytes(b"MATLAB 5.0 MAT-file, but then nothing sensible" * 20)
+    edit_config(workdir, lambda c: c["human_sperm"].update(data_path=str(bad)))
+    proc = snakemake(workdir, "results/human_sperm/data/waveform.nc", check=False)
+    assert proc.returncode != 0
+    log = (workdir / "logs" / "human_sperm" / "data" / "waveform.log").read_text()
+    assert str(bad) in log and "not a readable MATLAB file" in log
+    assert not (workdir / "results" / "human_sperm" / "data" / "waveform.nc").exists()
+    assert not leftovers(workdir)
+
+
+def test_corrupt_intermediate_is_named(built_workflow, tmp_path):
+    workdir = clone_built(built_workflow, tmp_path)
+    basis = workdir / "results" / "sinusoidal" / "shape_basis.nc"
+    basis.write_bytes(b"truncated")
+    proc = snakemake(workdir, "results/sinusoidal/modulus.nc", "--forcerun", "modulus",
+                     check=False)
+    assert proc.returncode != 0
+    log = (workdir / "logs" / "sinusoidal" / "modulus.log").read_text()
+    assert f"{basis.relative_to(workdir)}: not a readable NetCDF file" in log

@@ -1,0 +1,5 @@
+# Picked up automatically by Snakemake (workflow/profiles/default).
+# A run that was killed is completed by simply running again: outputs are written
+# atomically, and jobs that were interrupted are rerun.
+rerun-incomplete: true
+printshellcmds: true
