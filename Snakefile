@@ -14,10 +14,34 @@ include: "workflow/rules/normal_form.smk"
 include: "workflow/rules/models.smk"
 include: "workflow/rules/noise.smk"
 include: "workflow/rules/verification.smk"
+include: "workflow/rules/sweeps.smk"
 include: "workflow/rules/figures.smk"
+
+
+# On a cluster, plots and target rules run on the submitting node.
+localrules:
+    reproduce_all,
+    plot_fig2,
+    plot_fig5,
+    plot_model_figure,
+    plot_noise,
+    plot_verification,
+    plot_sweep,
+    fig2,
+    fig3,
+    fig5,
+    fig6,
+    fig7,
+    fig8,
+    fig9,
+    fig10,
+    fig11,
+    fig12,
+    sweeps,
 
 
 rule reproduce_all:
     default_target: True
     input:
         FIGURES,
+        expand("results/sweeps/{model}.nc", model=TRAVELLING_WAVE_MODELS),

@@ -104,3 +104,16 @@ verification:
   elastic_matrix: {n_links: 11, n_phase: 64}
   swimming_formula: {radii: [0.025, 0.05, 0.1, 0.2, 0.4], n_steps: 200}
   convergence: {n_links: [20, 40, 80, 160], n_phase: [4, 8, 16, 32, 64], nu_hat_max_over_2pi: 4.0, n_nu_hat: 161}
+
+# Parameter sweeps: one NetCDF per point (Snakemake wildcards), then one combined
+# Dataset per model and the summary figure figures/sweep_sinusoidal.{pdf,png}.
+# Each point uses the model's section with these three values replaced.
+sweeps:
+  sinusoidal:
+    sperm_number: [2.0, 3.0, 4.0]
+    wavenumber_over_2pi: [1.0, 1.5]
+    n_links: [40]
+  chlamydomonas:
+    sperm_number: [1.0, 2.0]
+    wavenumber_over_2pi: [1.0]
+    n_links: [40]

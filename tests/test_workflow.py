@@ -347,3 +347,37 @@ def test_report_has_a_caption_for_every_figure(built_workflow):
             assert first in html, caption.name
     for words in ("Sinusoidal flagellum", "Chlamydomonas model", "Dresdner-Katz"):
         assert words in html
+
+
+def test_sweep_through_the_generic_cluster_executor(built_workflow, tmp_path):
+    """The sweep via profiles/local-cluster (one local process per job) equals a local run."""
+    workdir = copy_workflow(tmp_path)
+    subprocess.run(["cp", "-a", str(ROOT / "profiles"), str(workdir / "profiles")], check=True)
+    edit_config(workdir, lambda c: c["plotting"].update(dpi=72))
+    proc = subprocess.run(
+        [sys.executable, "-m", "snakemake", "--profile", "profiles/local-cluster", "sweeps"],
+        cwd=workdir, capture_output=True, text=True, timeout=600,
+    )
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    assert list((workdir / ".snakemake" / "local-cluster").glob("*.status"))
+    for model in ("sinusoidal", "chlamydomonas"):
+        a = open_result(workdir, f"sweeps/{model}.nc")
+        b = open_result(built_workflow, f"sweeps/{model}.nc")
+        xr.testing.assert_identical(a.drop_attrs(), b.drop_attrs())
+
+
+def test_sweep_data(built_workflow):
+    """Points combined on a grid; at a prescribed waveform the modulus scales as Sp^4
+    (Q^-1 is proportional to xi_perp) and the peak positions do not move with Sp."""
+    ds = open_result(built_workflow, "sweeps/sinusoidal.nc")
+    assert (ds.sizes["sperm_number"], ds.sizes["wavenumber_over_2pi"]) == (3, 2)
+    sp = ds.sperm_number.values
+    h = ds.odd_height.isel(n_links=0)
+    ratio = h / h.isel(sperm_number=0)
+    np.testing.assert_allclose(ratio, (sp[:, None, None] / sp[0]) ** 4
+                               * np.ones_like(ratio.values), rtol=1e-9)
+    pos = ds.odd_position.isel(n_links=0)
+    np.testing.assert_array_equal(pos, pos.isel(sperm_number=[0] * len(sp)).values)
+    # nu/2pi = 1.5 on the limit cycle: the odd peak near the wave's wavenumber.
+    assert float(ds.odd_position.sel(wavenumber_over_2pi=1.5, r=1.0).isel(
+        n_links=0, sperm_number=0)) == pytest.approx(1.5, abs=0.3)

@@ -66,7 +66,8 @@ def odd_elastic_modulus(k, s, nu_hat, dl):
     return dl * np.einsum("na,ab,nb->n", phase, np.asarray(k, float), phase.conj())
 
 
-def modulus_on_circles(filament, basis, normal_form, radii, n_phase, nu_hat, clamped=False):
+def modulus_on_circles(filament, basis, normal_form, radii, n_phase, nu_hat, clamped=False,
+                       progress=None):
     """Intrinsic elasticity and modulus averaged uniformly over circles in (q1, q2).
 
     The modulus is linear in ``K``, so the phase average of the modulus is the
@@ -84,6 +85,8 @@ def modulus_on_circles(filament, basis, normal_form, radii, n_phase, nu_hat, cla
     nu_hat : array_like
         Wavenumbers (radians per unit length).
     clamped : bool
+    progress : callable, optional
+        Called as ``progress(done, total)`` after each phase sample.
 
     Returns
     -------
@@ -97,11 +100,15 @@ def modulus_on_circles(filament, basis, normal_form, radii, n_phase, nu_hat, cla
     s = basis.s.values
     q = np.zeros((n_phase, s.size))
     k_mean = np.empty((len(radii), s.size, s.size))
+    total = len(radii) * n_phase
     for i, r in enumerate(radii):
         q[:, 0], q[:, 1] = r * np.cos(phi), r * np.sin(phi)
-        k_mean[i] = sum(
-            intrinsic_elasticity(filament, basis, normal_form, qj, clamped) for qj in q
-        ) / n_phase
+        k_sum = np.zeros((s.size, s.size))
+        for j, qj in enumerate(q):
+            k_sum += intrinsic_elasticity(filament, basis, normal_form, qj, clamped)
+            if progress is not None:
+                progress(i * n_phase + j + 1, total)
+        k_mean[i] = k_sum / n_phase
     nu_hat = np.asarray(nu_hat, dtype=float)
     kappa = np.stack(
         [odd_elastic_modulus(k, s, nu_hat, filament.link_length) for k in k_mean]

@@ -33,7 +33,8 @@ class WaveformError(ValueError):
 
 
 def _fail(path, message):
-    raise WaveformError(f"{path}: {message}")
+    # One line: messages of the underlying readers can span several.
+    raise WaveformError(" ".join(f"{path}: {message}".split()))
 
 
 def validate_waveform(ds, path="waveform"):

@@ -127,7 +127,7 @@ def basis_dataset(waveform, scale_to_data_orbit=False):
     return basis
 
 
-def modulus_dataset(basis, filament, clamped, elasticity, modulus):
+def modulus_dataset(basis, filament, clamped, elasticity, modulus, progress=None):
     """Odd-bending modulus on the configured circles for one model.
 
     Parameters
@@ -143,6 +143,8 @@ def modulus_dataset(basis, filament, clamped, elasticity, modulus):
     modulus : mapping
         ``radii`` (in units of the limit-cycle radius), ``n_phase``,
         ``nu_hat_max_over_2pi``, ``n_nu_hat``.
+    progress : callable, optional
+        ``progress(done, total)`` after each phase sample.
 
     Returns
     -------
@@ -158,6 +160,7 @@ def modulus_dataset(basis, filament, clamped, elasticity, modulus):
         n_phase=int(modulus["n_phase"]),
         nu_hat=nu_hat_grid(modulus["nu_hat_max_over_2pi"], modulus["n_nu_hat"]),
         clamped=bool(clamped),
+        progress=progress,
     )
     ds.attrs["limit_cycle_radius"] = r_lc
     return ds
@@ -435,3 +438,51 @@ def travelling_wave_basis(model, n_links=None):
                             float(wave["amplitude"]), mean=float(wave["mean"]),
                             n_frames=int(wave["n_frames"]))
     return basis_dataset(sigma.to_dataset(), bool(model.get("scale_to_data_orbit", False)))
+
+
+def modulus_peaks(modulus):
+    """Position and height of the odd and even peaks of a modulus, for nu_hat > 0.
+
+    The odd peak is the maximum of the imaginary part; the even peak the extremum of
+    the real part of largest magnitude (its sign kept).  Where the real part vanishes
+    to rounding (below 1e-9 of the odd peak) its position is NaN.
+
+    Returns
+    -------
+    xarray.Dataset
+        ``odd_position``, ``odd_height``, ``even_position``, ``even_height`` on ``r``
+        (positions as nu_hat / 2 pi).
+    """
+    pos = modulus.sel(nu_hat=modulus.nu_hat > 0)
+    k = pos.nu_hat.values / (2 * np.pi)
+    im, re = pos.modulus_imag.values, pos.modulus_real.values
+    i_odd = np.argmax(im, axis=1)
+    i_even = np.argmax(np.abs(re), axis=1)
+    rows = np.arange(im.shape[0])
+    odd_h, even_h = im[rows, i_odd], re[rows, i_even]
+    even_pos = np.where(np.abs(even_h) > 1e-9 * np.abs(odd_h), k[i_even], np.nan)
+    attrs = {"units": "1"}
+    return xr.Dataset(
+        {"odd_position": ("r", k[i_odd], attrs | {"long_name": "odd peak, nu_hat / 2 pi"}),
+         "odd_height": ("r", odd_h, attrs | {"long_name": "odd peak height"}),
+         "even_position": ("r", even_pos, attrs | {"long_name": "even peak, nu_hat / 2 pi"}),
+         "even_height": ("r", even_h, attrs | {"long_name": "even peak height (signed)"})},
+        coords={"r": modulus.r},
+    )
+
+
+def sweep_point_dataset(model, sperm_number, wavenumber_over_2pi, n_links):
+    """Modulus and its peaks for one point of a parameter sweep of a travelling-wave model.
+
+    ``model`` is the config section; the three arguments override its values.
+    """
+    point = dict(model) | {"sperm_number": float(sperm_number), "n_links": int(n_links)}
+    point["waveform"] = dict(model["waveform"]) | {
+        "wavenumber_over_2pi": float(wavenumber_over_2pi)}
+    basis = travelling_wave_basis(point)
+    ds = modulus_dataset(basis, {k: point[k] for k in ("n_links", "sperm_number", "drag_ratio")},
+                         point["clamped"], point["elasticity"], point["modulus"])
+    ds = ds.drop_vars("K").merge(modulus_peaks(ds))
+    return ds.expand_dims(sperm_number=[float(sperm_number)],
+                          wavenumber_over_2pi=[float(wavenumber_over_2pi)],
+                          n_links=[int(n_links)])

@@ -232,3 +232,29 @@ def plot_fig12(convergence):
         ax.set_ylabel("relative change")
         ax.legend(fontsize="x-small")
     return fig
+
+
+def plot_sweep(sweep, title=""):
+    """Positions and heights of the odd and even modulus peaks against the sperm number.
+
+    One colour per wavenumber, one line style per radius r (first n_links).
+    """
+    ds = sweep.isel(n_links=0)
+    fig, axes = plt.subplots(2, 2, figsize=(7.6, 5.6), layout="constrained", sharex=True)
+    styles = ["-", "--", ":", "-."]
+    colours = plt.cm.plasma(np.linspace(0.0, 0.8, ds.sizes["wavenumber_over_2pi"]))
+    panels = (("odd_position", "odd peak $\\hat\\nu/2\\pi$"), ("odd_height", "odd peak height"),
+              ("even_position", "even peak $\\hat\\nu/2\\pi$"),
+              ("even_height", "even peak height (signed)"))
+    for ax, (name, label) in zip(axes.ravel(), panels):
+        for c, nu in zip(colours, ds.wavenumber_over_2pi.values):
+            for style, r in zip(styles, ds.r.values):
+                ax.plot(ds.sperm_number, ds[name].sel(wavenumber_over_2pi=nu, r=r), style,
+                        marker="o", ms=3, color=c, label=f"$\\nu/2\\pi$={nu:g}, r={r:g}")
+        ax.set_ylabel(label)
+    for ax in axes[1]:
+        ax.set_xlabel("sperm number Sp")
+    axes[0, 0].legend(fontsize="xx-small")
+    if title:
+        fig.suptitle(title, fontsize="small")
+    return fig

@@ -46,6 +46,7 @@ FIGURE_FILES = {
     "fig3": figure_files("fig3_elastic_matrix"),
     "fig11": figure_files("fig11_swimming_formula"),
     "fig12": figure_files("fig12_convergence"),
+    "sweeps": figure_files("sweep_sinusoidal"),
 }
 FIGURES = [path for paths in FIGURE_FILES.values() for path in paths]
 
@@ -65,3 +66,15 @@ def filament_params(model):
     return {
         key: section(model)[key] for key in ("n_links", "sperm_number", "drag_ratio")
     }
+
+
+def sweep_points(model):
+    """Files of every point of a model's sweep."""
+    grid = config["sweeps"][model]
+    return expand(
+        "results/sweeps/{model}/sp{sp}_nu{nu}_n{n}.nc",
+        model=model,
+        sp=grid["sperm_number"],
+        nu=grid["wavenumber_over_2pi"],
+        n=grid["n_links"],
+    )

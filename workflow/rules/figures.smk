@@ -133,6 +133,29 @@ rule plot_verification:
         "../scripts/plot_verification.py"
 
 
+rule plot_sweep:
+    input:
+        sweep="results/sweeps/sinusoidal.nc",
+    output:
+        pdf="figures/sweep_sinusoidal.pdf",
+        png=report(
+            "figures/sweep_sinusoidal.png",
+            caption="../report/sweep_sinusoidal.rst",
+            category="Sweeps",
+        ),
+    log:
+        "logs/figures/sweep_sinusoidal.log",
+    conda:
+        "../envs/oddehd.yaml"
+    params:
+        dpi=config["plotting"]["dpi"],
+        title="sinusoidal model, modulus peaks (n_links = first of sweeps.sinusoidal.n_links)",
+    message:
+        "sweep summary: sinusoidal"
+    script:
+        "../scripts/plot_sweep.py"
+
+
 rule fig2:
     input:
         FIGURE_FILES["fig2"],
@@ -181,3 +204,9 @@ rule fig11:
 rule fig12:
     input:
         FIGURE_FILES["fig12"],
+
+
+rule sweeps:
+    input:
+        FIGURE_FILES["sweeps"],
+        expand("results/sweeps/{model}.nc", model=TRAVELLING_WAVE_MODELS),

@@ -6,6 +6,30 @@ type: object
 additionalProperties: false
 
 $defs:
+  sweep:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: Grid of one sweep (the product of the three lists).
+    properties:
+      sperm_number:
+        type: array
+        items: {type: number, exclusiveMinimum: 0}
+        minItems: 1
+        default: [3.0]
+        description: Sperm numbers.
+      wavenumber_over_2pi:
+        type: array
+        items: {type: number, exclusiveMinimum: 0}
+        minItems: 1
+        default: [1.5]
+        description: Wavenumbers nu / 2 pi of the waveform.
+      n_links:
+        type: array
+        items: {type: integer, minimum: 3}
+        minItems: 1
+        default: [40]
+        description: Discretisations.
   limit_cycle_elasticity:
     type: object
     additionalProperties: false
@@ -324,6 +348,17 @@ properties:
           n_r: {type: integer, minimum: 5, default: 60, description: Radial bins.}
           q_max: {type: number, exclusiveMinimum: 0, default: 2.5, description: Half-width of the (q1, q2) grid.}
           n_q: {type: integer, minimum: 5, default: 40, description: Bins per axis.}
+  sweeps:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: >-
+      Parameter sweeps of the travelling-wave models (one job per point).  Each
+      point is the model's section with sperm_number, the wavenumber and n_links
+      replaced; the modulus is computed on the model's modulus.radii.
+    properties:
+      sinusoidal: {$ref: "#/$defs/sweep"}
+      chlamydomonas: {$ref: "#/$defs/sweep"}
   verification:
     type: object
     additionalProperties: false

@@ -1,0 +1,176 @@
+"""``oddehd``: the odd-elastic modulus of your own flagellar waveform.
+
+    oddehd modulus INPUT --output OUT.nc [--plot OUT.png] [options]
+
+Reads a waveform (MATLAB, NetCDF or CSV: docs/waveform_formats.md), builds the PCA
+basis and the limit cycle (the data's mean orbit in the (q1, q2) plane), and writes
+the odd-bending modulus on that limit cycle with provenance.  Bad input exits with
+status 2 and one line on standard error, before anything is written.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from .loaders import WaveformError, load_waveform
+from .models import basis_dataset, data_waveform, modulus_dataset
+from .provenance import git_commit, with_provenance
+
+
+def modulus_from_file(path, *, n_links=80, sperm_number=3.0, drag_ratio=0.5, clamped=False,
+                      kd=0.1, frame_rate=None, cell=None, smoothing_degree=5, plane_angle=None,
+                      n_phase=64, nu_hat_max_over_2pi=4.0, n_nu_hat=321, progress=None):
+    """Odd-bending modulus on the limit cycle of a user's waveform file.
+
+    The limit cycle is the unit circle of the PCA plane scaled to the data's mean
+    orbit, with ke = -1, ko = 1, kn = 1, kno = 0 and the given ``kd`` (paper Sec. V.D).
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        Waveform file (see :func:`oddehd.loaders.load_waveform`).
+    n_links, sperm_number, drag_ratio, clamped :
+        The N-link filament.
+    kd : float
+        Damping of the modes outside the (q1, q2) plane.
+    frame_rate, cell :
+        For MATLAB files.
+    smoothing_degree, plane_angle :
+        See :func:`oddehd.models.data_waveform`.
+    n_phase, nu_hat_max_over_2pi, n_nu_hat :
+        Phase samples and the nu_hat grid.
+    progress : callable, optional
+        ``progress(done, total)`` after each phase sample.
+
+    Returns
+    -------
+    xarray.Dataset
+        ``modulus_real``, ``modulus_imag`` on (``r``, ``nu_hat``) and the basis
+        diagnostics (``variance_two_modes``, ``phase_frequency``) as attributes.
+
+    Raises
+    ------
+    oddehd.loaders.WaveformError
+        For unusable data, including a record that does not complete one cycle.
+    """
+    data = load_waveform(path, frame_rate=frame_rate, cell=cell)
+    sigma = data_waveform(data, n_links, smoothing_degree, plane_angle)
+    basis = basis_dataset(sigma, scale_to_data_orbit=True)
+    q = basis.q
+    phase = np.unwrap(np.arctan2(q.sel(mode=2).values, q.sel(mode=1).values))
+    turns = abs(phase[-1] - phase[0]) / (2 * np.pi)
+    if turns < 1:
+        raise WaveformError(f"{path}: not periodic: the record covers {turns:.2f} of a beat "
+                            "cycle in the (q1, q2) plane (need at least one)")
+    ds = modulus_dataset(
+        basis, {"n_links": n_links, "sperm_number": sperm_number, "drag_ratio": drag_ratio},
+        clamped, {"ke": -1.0, "ko": 1.0, "kn": 1.0, "kno": 0.0, "kd": kd},
+        {"radii": [1.0], "n_phase": n_phase, "nu_hat_max_over_2pi": nu_hat_max_over_2pi,
+         "n_nu_hat": n_nu_hat}, progress=progress,
+    )
+    ds.attrs |= {k: v for k, v in basis.attrs.items()}
+    ds.attrs["cycles_in_record"] = float(turns)
+    return ds
+
+
+def _progress_bar(stream):
+    def show(done, total):
+        width = 30
+        filled = int(width * done / total)
+        stream.write(f"\r[{'#' * filled}{'.' * (width - filled)}] {done}/{total} phase samples")
+        if done == total:
+            stream.write("\n")
+        stream.flush()
+    return show
+
+
+def _parser():
+    parser = argparse.ArgumentParser(prog="oddehd", description=__doc__.split("\n\n")[0])
+    sub = parser.add_subparsers(dest="command", required=True)
+    m = sub.add_parser("modulus", help="odd-bending modulus of a waveform file",
+                       description=modulus_from_file.__doc__.split("\n\n")[0])
+    m.add_argument("input", type=Path, help="waveform file (.mat, .nc or .csv)")
+    m.add_argument("--output", "-o", type=Path, required=True, help="NetCDF file to write")
+    m.add_argument("--plot", type=Path, help="also write a PNG/PDF of the modulus")
+    m.add_argument("--n-links", type=int, default=80, help="links of the filament (default 80)")
+    m.add_argument("--sperm-number", type=float, default=3.0, help="Sp (default 3)")
+    m.add_argument("--drag-ratio", type=float, default=0.5,
+                   help="xi_par / xi_perp (default 0.5)")
+    m.add_argument("--clamped", action="store_true", help="clamped base instead of free")
+    m.add_argument("--kd", type=float, default=0.1, help="damping of other modes (default 0.1)")
+    m.add_argument("--frame-rate", type=float, help="frames per second (MATLAB input)")
+    m.add_argument("--cell", type=int, help="MATLAB cell index (when several hold data)")
+    m.add_argument("--smoothing-degree", type=int, default=5,
+                   help="Legendre degree of the tangent-angle fit, 0 for none (default 5)")
+    m.add_argument("--plane-angle", type=float,
+                   help="3-D data: projection plane direction in (y, z), degrees "
+                        "(default: the most two-dimensional plane)")
+    m.add_argument("--n-phase", type=int, default=64, help="phase samples (default 64)")
+    m.add_argument("--nu-hat-max", type=float, default=4.0,
+                   help="largest nu_hat / 2 pi (default 4)")
+    m.add_argument("--n-nu-hat", type=int, default=321, help="nu_hat samples (default 321)")
+    m.add_argument("--quiet", action="store_true",
+                   help="no progress bar (shown only on a terminal anyway)")
+    return parser
+
+
+def _check(args):
+    """Argument errors (before any file is read)."""
+    checks = [(args.n_links >= 3, "--n-links must be at least 3"),
+              (args.sperm_number > 0, "--sperm-number must be positive"),
+              (args.drag_ratio > 0, "--drag-ratio must be positive"),
+              (args.kd >= 0, "--kd must be non-negative"),
+              (args.n_phase >= 1, "--n-phase must be at least 1"),
+              (args.n_nu_hat >= 3, "--n-nu-hat must be at least 3"),
+              (args.nu_hat_max > 0, "--nu-hat-max must be positive"),
+              (args.smoothing_degree >= 0, "--smoothing-degree must be >= 0"),
+              (args.output.suffix == ".nc", "--output must end in .nc"),
+              (args.plot is None or args.plot.suffix in (".png", ".pdf"),
+               "--plot must end in .png or .pdf"),
+              (args.output.parent.is_dir(), f"--output: no folder {args.output.parent}")]
+    for ok, message in checks:
+        if not ok:
+            raise ValueError(message)
+
+
+def main(argv=None):
+    """Entry point of the ``oddehd`` command."""
+    from .io import save_figure, write_netcdf
+    from .plotting import plot_modulus
+
+    args = _parser().parse_args(argv)
+    try:
+        _check(args)
+        show = not args.quiet and sys.stderr.isatty()
+        progress = _progress_bar(sys.stderr) if show else None
+        ds = modulus_from_file(
+            args.input, n_links=args.n_links, sperm_number=args.sperm_number,
+            drag_ratio=args.drag_ratio, clamped=args.clamped, kd=args.kd,
+            frame_rate=args.frame_rate, cell=args.cell,
+            smoothing_degree=args.smoothing_degree or None, plane_angle=args.plane_angle,
+            n_phase=args.n_phase, nu_hat_max_over_2pi=args.nu_hat_max, n_nu_hat=args.n_nu_hat,
+            progress=progress,
+        )
+    except (WaveformError, ValueError, OSError) as err:
+        print("oddehd: error: " + " ".join(str(err).split()), file=sys.stderr)
+        return 2
+    params = {k: (str(v) if isinstance(v, Path) else v) for k, v in vars(args).items()}
+    write_netcdf(with_provenance(ds, params, f"odd-bending modulus of {args.input.name}",
+                                 git_commit(Path(__file__).parent)), args.output)
+    if args.plot:
+        import matplotlib.pyplot as plt
+
+        fig, ax = plt.subplots(figsize=(4.2, 3.2), layout="constrained")
+        plot_modulus(ax, ds, float(ds.r[0]))
+        ax.set_title(f"{args.input.name}: limit cycle")
+        ax.legend(fontsize="small")
+        save_figure(fig, [args.plot])
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

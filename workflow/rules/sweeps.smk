@@ -1,0 +1,41 @@
+rule sweep_point:
+    output:
+        point="results/sweeps/{model}/sp{sp}_nu{nu}_n{n}.nc",
+    log:
+        "logs/sweeps/{model}/sp{sp}_nu{nu}_n{n}.log",
+    wildcard_constraints:
+        model="|".join(TRAVELLING_WAVE_MODELS),
+        sp=r"[0-9.]+",
+        nu=r"[0-9.]+",
+        n=r"[0-9]+",
+    conda:
+        "../envs/oddehd.yaml"
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    params:
+        model=lambda w: section(w.model),
+        sperm_number=lambda w: float(w.sp),
+        wavenumber_over_2pi=lambda w: float(w.nu),
+        n_links=lambda w: int(w.n),
+    message:
+        "sweep {wildcards.model}: Sp={wildcards.sp}, nu/2pi={wildcards.nu}, n={wildcards.n}"
+    script:
+        "../scripts/sweep_point.py"
+
+
+rule sweep_combine:
+    input:
+        points=lambda w: sweep_points(w.model),
+    output:
+        sweep="results/sweeps/{model}.nc",
+    log:
+        "logs/sweeps/{model}.log",
+    wildcard_constraints:
+        model="|".join(TRAVELLING_WAVE_MODELS),
+    conda:
+        "../envs/oddehd.yaml"
+    message:
+        "sweep {wildcards.model}: combine the points"
+    script:
+        "../scripts/sweep_combine.py"
