@@ -58,6 +58,8 @@ FIGURES = {
         "J_sim_sweep_literal": ("stderr", "J_sim_sweep_literal_stderr")}, {})],
     "fig11_swimming_formula": [("verification/swimming_formula.nc",
                                 {"velocity_sim": EXACT, "velocity_formula": EXACT}, {})],
+    "sweep_sinusoidal": [("sweeps/sinusoidal.nc", {
+        "odd_position": EXACT, "odd_height": EXACT, "even_height": EXACT}, {})],
     "fig12_convergence": [(f"verification/convergence_{m}.nc",
                            {"modulus_real": EXACT, "modulus_imag": EXACT},
                            {"nu_hat": slice(None, None, 4)})

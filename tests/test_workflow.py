@@ -133,7 +133,7 @@ def test_changing_sperm_number_reruns_only_the_sinusoid(built_workflow, tmp_path
     edit_config(workdir, lambda c: c["plotting"].update(dpi=100))  # the built copy has 72
     n_data = 2 if c_has_data(workdir) else 0
     assert planned_jobs(workdir) == {"plot_fig5": 1, "plot_model_figure": 3 + n_data // 2,
-                                     "plot_noise": 1, "plot_verification": 1,
+                                     "plot_noise": 1, "plot_verification": 1, "plot_sweep": 1,
                                      "reproduce_all": 1} | (
         {"plot_fig2": 1} if n_data else {})
 

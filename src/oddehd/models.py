@@ -225,7 +225,7 @@ def noise_dataset(kind, elasticity, D_r, D_theta, sweep, simulation, histogram):
         Noise strengths ``D`` for Fig. 10 (multiplicative: ``D_r = D_theta = D``).
     simulation : mapping
         ``n_traj, t_burn, t_run, dt, seed, sample_every`` of
-        :func:`oddehd.sde.simulate` (the sweep uses a quarter of ``n_traj``).
+        :func:`oddehd.sde.simulate` (the sweep uses an eighth of ``n_traj``).
     histogram : mapping
         ``r_max, n_r, q_max, n_q``.
 
@@ -278,7 +278,7 @@ def _noise_sweep(models, elasticity, sweep, sim_kw):
     from .noise import NoisyLimitCycle
     from .sde import simulate
 
-    kw = dict(sim_kw) | {"n_traj": max(64, int(sim_kw["n_traj"]) // 4)}
+    kw = dict(sim_kw) | {"n_traj": max(64, int(sim_kw["n_traj"]) // 8)}
     kind = models[0]
     out = {}
     d = np.asarray(sweep, dtype=float)
@@ -474,7 +474,8 @@ def modulus_peaks(modulus):
 def sweep_point_dataset(model, sperm_number, wavenumber_over_2pi, n_links):
     """Modulus and its peaks for one point of a parameter sweep of a travelling-wave model.
 
-    ``model`` is the config section; the three arguments override its values.
+    ``model`` is the config section (its own values of the three swept
+    parameters, if present, are replaced).
     """
     point = dict(model) | {"sperm_number": float(sperm_number), "n_links": int(n_links)}
     point["waveform"] = dict(model["waveform"]) | {

@@ -65,7 +65,7 @@ def run(main, snakemake=None, doc=None, argv=None):
         inputs, outputs, params, log = _from_cli(sys.argv[1:] if argv is None else argv, doc)
     handler = logging.FileHandler(log, mode="w") if log else logging.StreamHandler()
     logging.basicConfig(level=logging.INFO, handlers=[handler], force=True,
-                        format="%(levelname)s %(name)s: %(message)s")
+                        format="%(asctime)s %(levelname)s %(name)s: %(message)s")
     logging.captureWarnings(True)
     logger = logging.getLogger(Path(sys.argv[0]).stem)
     logger.info("inputs %s outputs %s params %s", inputs, outputs, params)

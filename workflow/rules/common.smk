@@ -78,3 +78,15 @@ def sweep_points(model):
         nu=grid["wavenumber_over_2pi"],
         n=grid["n_links"],
     )
+
+
+def sweep_base(model):
+    """A model's section without the values a sweep replaces (so that changing them in
+    the section does not rerun the sweep)."""
+    base = {
+        k: v for k, v in section(model).items() if k not in ("sperm_number", "n_links")
+    }
+    base["waveform"] = {
+        k: v for k, v in base["waveform"].items() if k != "wavenumber_over_2pi"
+    }
+    return base

@@ -14,7 +14,7 @@ rule sweep_point:
         mem_mb=1000,
         runtime=10,
     params:
-        model=lambda w: section(w.model),
+        model=lambda w: sweep_base(w.model),
         sperm_number=lambda w: float(w.sp),
         wavenumber_over_2pi=lambda w: float(w.nu),
         n_links=lambda w: int(w.n),

@@ -326,7 +326,7 @@ properties:
         type: object
         additionalProperties: false
         default: {}
-        description: SDE engine settings (oddehd.sde.simulate); the sweep uses n_traj / 4.
+        description: SDE engine settings (oddehd.sde.simulate); the sweep uses n_traj / 8.
         properties:
           n_traj: {type: integer, minimum: 256, default: 4096, description: Trajectories.}
           t_burn: {type: number, minimum: 0, default: 10.0, description: Discarded transient.}
