@@ -12,7 +12,7 @@ from oddehd.centreline import (
     tangent_angle,
 )
 from oddehd.models import basis_dataset, data_waveform, dresdner_katz_waveform
-from oddehd.shape_basis import phase_frequency, project
+from oddehd.shape_basis import project
 from oddehd.waveforms import travelling_wave
 
 

@@ -16,7 +16,7 @@ def brute_force_resistance(filament, sigma, origin=(0.0, 0.0), angle=0.0):
     the point velocities come from finite differences of the centreline, not
     from the kinematics used in the library.
     """
-    n, h = filament.n_links, filament.link_length
+    h = filament.link_length
     xg, wg = leggauss(3)  # exact for the quadratic integrands on a link
     xi = (xg + 1) * h / 2
 

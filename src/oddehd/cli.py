@@ -72,7 +72,7 @@ def modulus_from_file(path, *, n_links=80, sperm_number=3.0, drag_ratio=0.5, cla
         {"radii": [1.0], "n_phase": n_phase, "nu_hat_max_over_2pi": nu_hat_max_over_2pi,
          "n_nu_hat": n_nu_hat}, progress=progress,
     )
-    ds.attrs |= {k: v for k, v in basis.attrs.items()}
+    ds.attrs |= basis.attrs
     ds.attrs["cycles_in_record"] = float(turns)
     return ds
 
