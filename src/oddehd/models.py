@@ -294,7 +294,16 @@ def _noise_sweep(models, elasticity, sweep, sim_kw):
                                                               for s, x in zip(sims, d)])
         out[f"entropy_production_sim_sweep_{model}_stderr"] = (
             "D", [float(s[f"{ep}_stderr"]) / x for s, x in zip(sims, d)])
-    ds = xr.Dataset(out, coords={"D": ("D", d, {"long_name": "noise strength", "units": "1"})})
+    # Closed forms on a fine grid too, for smooth curves.
+    fine = np.geomspace(d.min(), d.max(), 60)
+    th_fine = [NoisyLimitCycle(kind=kind, D_r=x, D_theta=x, **elasticity) for x in fine]
+    out["J_theory_fine"] = ("D_fine", [t.areal_velocity for t in th_fine])
+    out["entropy_production_theory_fine"] = ("D_fine",
+                                             [t.entropy_production for t in th_fine])
+    ds = xr.Dataset(out, coords={
+        "D": ("D", d, {"long_name": "noise strength", "units": "1"}),
+        "D_fine": ("D_fine", fine, {"long_name": "noise strength (fine grid)", "units": "1"}),
+    })
     for name in ds.data_vars:
         ds[name].attrs = {"long_name": name.replace("_", " "), "units": "1"}
     return ds

@@ -139,7 +139,7 @@ def plot_fig10(multiplicative, additive):
                                 (axes[1], "entropy_production", "$\\dot e_p$")):
         for ds, model, name, colour, marker in series:
             if model != "literal":
-                ax.plot(ds.D, ds[f"{quantity}_theory_sweep"], "-", color=colour,
+                ax.plot(ds.D_fine, ds[f"{quantity}_theory_fine"], "-", color=colour,
                         label=f"{name} (theory)")
             ax.errorbar(ds.D, ds[f"{quantity}_sim_sweep_{model}"],
                         yerr=ds[f"{quantity}_sim_sweep_{model}_stderr"], fmt=marker,
