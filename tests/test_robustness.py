@@ -39,11 +39,15 @@ def test_killed_run_completes_on_rerun(tmp_path, sig):
     assert proc.returncode != 0, "the run finished before it could be killed"
     if sig == signal.SIGKILL:
         snakemake(workdir, "--unlock")
-    snakemake(workdir, "fig6", "fig7")  # the default profile reruns incomplete jobs
-    assert not leftovers(workdir)
+    # profiles/default sets rerun-incomplete: a job killed after its output was renamed
+    # into place but before Snakemake recorded it is simply run again.
+    rerun = snakemake(workdir, "fig6", "fig7")
+    assert "Using workflow specific profile profiles/default" in rerun.stdout + rerun.stderr
+    assert not leftovers(workdir), (leftovers(workdir), rerun.stdout[-3000:])
     for path in (workdir / "results").rglob("*.nc"):
         xr.load_dataset(path)  # every file is complete NetCDF
-    assert "Nothing to be done" in snakemake(workdir, "fig6", "fig7", "--dry-run").stdout
+    dry = snakemake(workdir, "fig6", "fig7", "--dry-run")
+    assert "Nothing to be done" in dry.stdout + dry.stderr, dry.stdout + dry.stderr
 
 
 def test_missing_data_file_refused_before_any_job(tmp_path):

@@ -57,6 +57,16 @@ def test_rotation_and_translation_covariance(setup):
     np.testing.assert_allclose(b.theta, a.theta + 0.8, atol=1e-12)
 
 
+def test_rotate_equals_starting_rotated(setup):
+    from oddehd.swimming import rotate
+
+    filament, _, gait = setup
+    a = rotate(swim(filament, gait, gait.period, 40, n_snapshots=4), 0.8)
+    b = swim(filament, gait, gait.period, 40, n_snapshots=4, angle=0.8)
+    for name in ("x", "y", "theta", "x_node", "y_node"):
+        np.testing.assert_allclose(a[name], b[name], atol=1e-12)
+
+
 def test_snapshots_are_the_centreline(setup):
     filament, _, gait = setup
     ds = swim(filament, gait, gait.period, 40, n_snapshots=8)

@@ -352,7 +352,6 @@ def test_report_has_a_caption_for_every_figure(built_workflow):
 def test_sweep_through_the_generic_cluster_executor(built_workflow, tmp_path):
     """The sweep via profiles/local-cluster (one local process per job) equals a local run."""
     workdir = copy_workflow(tmp_path)
-    subprocess.run(["cp", "-a", str(ROOT / "profiles"), str(workdir / "profiles")], check=True)
     edit_config(workdir, lambda c: c["plotting"].update(dpi=72))
     proc = subprocess.run(
         [sys.executable, "-m", "snakemake", "--profile", "profiles/local-cluster", "sweeps"],

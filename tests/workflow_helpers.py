@@ -11,10 +11,10 @@ ROOT = Path(__file__).resolve().parents[1]
 
 
 def copy_workflow(dest):
-    """Copy the Snakefile, workflow/ and config/ (not results or figures) to ``dest``."""
+    """Copy the Snakefile, workflow/, config/ and profiles/ (not results) to ``dest``."""
     dest = Path(dest)
     shutil.copy(ROOT / "Snakefile", dest / "Snakefile")
-    for folder in ("workflow", "config"):
+    for folder in ("workflow", "config", "profiles"):
         shutil.copytree(ROOT / folder, dest / folder,
                         ignore=shutil.ignore_patterns("__pycache__"))
     return dest
@@ -60,6 +60,7 @@ def build_copy(dest, data=None):
 def clone_built(built, dest):
     """Copy a built workflow copy with its config, results, figures and Snakemake state."""
     dest = Path(dest)
-    for item in ("Snakefile", "workflow", "config", "results", "figures", ".snakemake"):
+    for item in ("Snakefile", "workflow", "config", "profiles", "results", "figures",
+                 ".snakemake"):
         subprocess.run(["cp", "-a", str(Path(built) / item), str(dest / item)], check=True)
     return dest

@@ -20,7 +20,7 @@ from .centreline import (
     sigma_from_tangent,
 )
 from .shape_basis import pca_basis, phase_frequency, project, scale_to_mean_orbit
-from .swimming import CircleGait, swim
+from .swimming import CircleGait, rotate, swim
 
 
 def build_normal_form(elasticity):
@@ -179,23 +179,19 @@ def swimming_dataset(basis, filament, clamped, elasticity, swimming):
     gait = CircleGait.limit_cycle(basis, build_normal_form(elasticity))
     n_beats = int(swimming["n_beats"])
 
-    def run(angle):
-        return swim(
-            filament,
-            gait,
-            t_end=n_beats * gait.period,
-            n_steps=n_beats * int(swimming["n_steps"]),
-            n_snapshots=int(swimming["n_snapshots"]),
-            angle=angle,
-            clamped=bool(clamped),
-        )
-
+    ds = swim(
+        filament,
+        gait,
+        t_end=n_beats * gait.period,
+        n_steps=n_beats * int(swimming["n_steps"]),
+        n_snapshots=int(swimming["n_snapshots"]),
+        clamped=bool(clamped),
+    )
     angle = swimming.get("initial_angle")
     if angle is None:
-        trial = run(0.0)
-        dx, dy = float(trial.x[-1] - trial.x[0]), float(trial.y[-1] - trial.y[0])
+        dx, dy = float(ds.x[-1] - ds.x[0]), float(ds.y[-1] - ds.y[0])
         angle = float(np.pi - np.arctan2(dy, dx)) if dx or dy else 0.0
-    ds = run(float(angle))
+    ds = rotate(ds, float(angle))
     ds.attrs["beat_period"] = gait.period
     ds.attrs["initial_angle"] = float(angle)
     return ds

@@ -144,3 +144,15 @@ def swim(filament, gait, t_end, n_steps, n_snapshots=0, origin=(0.0, 0.0), angle
                      {"long_name": "node index from base (0) to tip"}),
         },
     )
+
+
+def rotate(swimming, angle):
+    """The same swim rotated by ``angle`` about the origin (the dynamics commute with it)."""
+    c, s = np.cos(angle), np.sin(angle)
+    out = swimming.copy()
+    for x, y in (("x", "y"), ("x_node", "y_node")):
+        out[x] = c * swimming[x] - s * swimming[y]
+        out[y] = s * swimming[x] + c * swimming[y]
+        out[x].attrs, out[y].attrs = swimming[x].attrs, swimming[y].attrs
+    out["theta"] = (swimming.theta + angle).assign_attrs(swimming.theta.attrs)
+    return out
