@@ -62,7 +62,8 @@ chlamydomonas:
 # (Gadelha lab, 3-D head-fixed centreline; see docs/human_sperm.md) and the
 # Dresdner-Katz model waveform, both through the same pipeline.
 human_sperm:
-  data_path: null  # e.g. ../shared/data/human_sperm/head_fixed_frame_smoothed.mat
+  data_path: data/human_sperm/head_fixed_frame_smoothed.mat  # shipped CC0 data; null: no data figures
+  data_sha256: 2626a5a663a495561a1564d2c332c0544a14f5f489cf846cc7c14176606cd303  # checked before use
   n_links: 80
   sperm_number: 3.0
   drag_ratio: 0.5

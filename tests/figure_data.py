@@ -65,8 +65,6 @@ FIGURES = {
                            {"nu_hat": slice(None, None, 4)})
                           for m in ("sinusoidal", "chlamydomonas")],
 }
-#: Figures that need the human sperm data.
-DATA_FIGURES = {"fig2_human_sperm_pca", "fig8_human_sperm_data"}
 
 
 def _key(path, name):

@@ -9,23 +9,17 @@ import pytest
 import xarray as xr
 from matplotlib.testing.compare import compare_images
 
-from conftest import edit_config, human_sperm_data, snakemake
+from conftest import edit_config, snakemake
 from workflow_helpers import clone_built
-from figure_data import BASELINE, DATA_FIGURES, EXACT, FIGURES, compare, extract
+from figure_data import BASELINE, EXACT, FIGURES, compare, extract
 
 pytestmark = pytest.mark.workflow
 #: RMS tolerance (0-255 grey levels) of the image comparison; fonts are matplotlib's own.
 IMAGE_RMS = 2.0
 
 
-def needs_data(figure):
-    if figure in DATA_FIGURES:
-        human_sperm_data()
-
-
 @pytest.mark.parametrize("figure", sorted(FIGURES))
 def test_figure_data_matches_baseline(built_workflow, figure):
-    needs_data(figure)
     baseline = xr.load_dataset(BASELINE / f"{figure}.nc")
     problems = compare(extract(built_workflow / "results", figure), baseline, figure)
     assert not problems, "\n".join(problems)
@@ -33,7 +27,6 @@ def test_figure_data_matches_baseline(built_workflow, figure):
 
 @pytest.mark.parametrize("figure", sorted(FIGURES))
 def test_figure_image_matches_baseline(built_workflow, figure, tmp_path):
-    needs_data(figure)
     actual = tmp_path / f"{figure}.png"
     shutil.copy(built_workflow / "figures" / f"{figure}.png", actual)
     result = compare_images(str(BASELINE / "images" / f"{figure}.png"), str(actual), IMAGE_RMS)

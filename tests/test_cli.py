@@ -1,5 +1,7 @@
 """The ``oddehd`` command, driven in a subprocess."""
 
+import os
+import stat
 import subprocess
 import sys
 
@@ -8,7 +10,7 @@ import pytest
 import xarray as xr
 
 
-def oddehd(*args):
+def oddehd_cli(*args):
     return subprocess.run([sys.executable, "-m", "oddehd.cli", *map(str, args)],
                           capture_output=True, text=True, timeout=300)
 
@@ -25,17 +27,17 @@ def beat(path, n_frames=60, cycles=3.0, nan=False, dims=("time", "s")):
 
 
 def test_help_documents_every_option():
-    out = oddehd("modulus", "--help").stdout
+    out = oddehd_cli("modulus", "--help").stdout
     for option in ("--output", "--plot", "--sperm-number", "--clamped", "--n-links",
                    "--drag-ratio", "--kd", "--frame-rate", "--cell", "--smoothing-degree",
                    "--plane-angle", "--n-phase", "--nu-hat-max", "--n-nu-hat", "--quiet"):
         assert option in out
-    assert "modulus" in oddehd("--help").stdout
+    assert "modulus" in oddehd_cli("--help").stdout
 
 
 def test_modulus_of_a_waveform(tmp_path):
     out, png = tmp_path / "m.nc", tmp_path / "m.png"
-    proc = oddehd("modulus", beat(tmp_path / "w.nc"), "--output", out, "--plot", png,
+    proc = oddehd_cli("modulus", beat(tmp_path / "w.nc"), "--output", out, "--plot", png,
                   "--n-links", 30, "--n-phase", 8, "--n-nu-hat", 81)
     assert proc.returncode == 0, proc.stderr
     ds = xr.load_dataset(out)
@@ -45,7 +47,7 @@ def test_modulus_of_a_waveform(tmp_path):
     k = ds.nu_hat / (2 * np.pi)
     assert 1.0 < abs(float(k[ds.modulus_imag.isel(r=0).argmax("nu_hat")])) < 2.0
     assert png.read_bytes().startswith(b"\x89PNG")
-    clamped = oddehd("modulus", tmp_path / "w.nc", "-o", tmp_path / "c.nc", "--clamped",
+    clamped = oddehd_cli("modulus", tmp_path / "w.nc", "-o", tmp_path / "c.nc", "--clamped",
                      "--n-links", 30, "--n-phase", 8, "--n-nu-hat", 81)
     assert clamped.returncode == 0
     assert not np.allclose(xr.load_dataset(tmp_path / "c.nc").modulus_real, ds.modulus_real)
@@ -62,7 +64,7 @@ def test_modulus_of_a_waveform(tmp_path):
 def test_bad_input_exits_with_one_line_and_writes_nothing(tmp_path, make, message):
     source = make(tmp_path)
     before = set(tmp_path.iterdir())
-    proc = oddehd("modulus", source, "-o", tmp_path / "out.nc", "--plot", tmp_path / "out.png",
+    proc = oddehd_cli("modulus", source, "-o", tmp_path / "out.nc", "--plot", tmp_path / "out.png",
                   "--n-links", 20, "--n-phase", 4)
     assert proc.returncode == 2
     lines = proc.stderr.strip().splitlines()
@@ -75,6 +77,124 @@ def test_bad_input_exits_with_one_line_and_writes_nothing(tmp_path, make, messag
     (["--plot", "x.jpg"], "--plot"),
 ])
 def test_bad_options(tmp_path, args, message):
-    proc = oddehd("modulus", beat(tmp_path / "w.nc"), "-o", tmp_path / "o.nc", *args)
+    proc = oddehd_cli("modulus", beat(tmp_path / "w.nc"), "-o", tmp_path / "o.nc", *args)
     assert proc.returncode == 2 and message in proc.stderr
     assert not (tmp_path / "o.nc").exists()
+
+
+def test_version():
+    import oddehd
+
+    proc = oddehd_cli("--version")
+    assert proc.returncode == 0 and proc.stdout.strip() == f"oddehd {oddehd.__version__}"
+
+
+@pytest.mark.parametrize("option, link", [("-o", "same"), ("-o", "symlink"), ("-o", "hardlink"),
+                                          ("--plot", "symlink"), ("--plot", "hardlink")])
+def test_output_that_is_the_input_is_refused(tmp_path, option, link):
+    source = beat(tmp_path / "cell.nc")
+    before, mtime = source.read_bytes(), source.stat().st_mtime_ns
+    suffix = ".nc" if option == "-o" else ".png"
+    target = source if link == "same" else tmp_path / f"{link}{suffix}"
+    if link == "symlink":
+        target.symlink_to(source)
+    elif link == "hardlink":
+        os.link(source, target)
+    args = ["-o", target] if option == "-o" else ["-o", tmp_path / "out.nc", "--plot", target]
+    proc = oddehd_cli("modulus", source, *args, "--n-links", 20, "--n-phase", 4)
+    assert proc.returncode == 2, proc.stderr
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and f"{option if option != '-o' else '--output'} {target} is the " \
+        f"input file {source}" in lines[0], lines
+    assert source.read_bytes() == before and source.stat().st_mtime_ns == mtime
+    assert not (tmp_path / "out.nc").exists()
+
+
+@pytest.mark.parametrize("umask, mode", [(0o022, 0o644), (0o027, 0o640), (0o002, 0o664)])
+def test_outputs_get_the_mode_of_the_umask(tmp_path, umask, mode):
+    out, png = tmp_path / "m.nc", tmp_path / "m.png"
+    proc = subprocess.run(
+        [sys.executable, "-m", "oddehd.cli", "modulus", str(beat(tmp_path / "w.nc")), "-o",
+         str(out), "--plot", str(png), "--n-links", "20", "--n-phase", "4", "--n-nu-hat", "21"],
+        capture_output=True, text=True, timeout=300, preexec_fn=lambda: os.umask(umask))
+    assert proc.returncode == 0, proc.stderr
+    for path in (out, png):
+        assert stat.S_IMODE(path.stat().st_mode) == mode, path
+    # An existing output is replaced (atomically), with the same mode.
+    proc = oddehd_cli("modulus", tmp_path / "w.nc", "-o", out, "--n-links", 20, "--n-phase", 4,
+                      "--n-nu-hat", 21)
+    assert proc.returncode == 0 and xr.load_dataset(out).sizes["nu_hat"] == 21
+
+
+def one_period(path, n_frames, fraction=1.0):
+    """A beat sampled over ``fraction`` of one period at 1 Hz, end point left out."""
+    t = np.linspace(0, fraction, n_frames, endpoint=False)
+    s = np.linspace(0, 1, 50)
+    psi = 0.5 * np.sin(2 * np.pi * (1.5 * s[None] - t[:, None]))
+    xr.Dataset({"tangent_angle": (("time", "s"), psi)},
+               coords={"time": ("time", t, {"units": "s"}), "s": s}).to_netcdf(path)
+    return path
+
+
+@pytest.mark.parametrize("n_frames", [16, 64])
+def test_one_period_without_its_end_point_is_accepted(tmp_path, n_frames):
+    out = tmp_path / "m.nc"
+    proc = oddehd_cli("modulus", one_period(tmp_path / "w.nc", n_frames), "-o", out,
+                      "--n-links", 20, "--n-phase", 4, "--n-nu-hat", 21)
+    assert proc.returncode == 0, proc.stderr
+    ds = xr.load_dataset(out)
+    assert ds.attrs["cycles_in_record"] == pytest.approx(1.0, abs=1e-9)
+    assert ds.attrs["phase_frequency"] == pytest.approx(1.0, rel=0.01)
+    # One frame short of a period is still refused.
+    short = oddehd_cli("modulus", one_period(tmp_path / "s.nc", n_frames - 1,
+                                             (n_frames - 1) / n_frames),
+                       "-o", tmp_path / "s_out.nc", "--n-links", 20, "--n-phase", 4)
+    assert short.returncode == 2 and "not periodic" in short.stderr
+    assert not (tmp_path / "s_out.nc").exists()
+
+
+def test_a_still_waveform_is_no_beat(tmp_path):
+    t = np.arange(40) / 100.0
+    for name, frames in (("still", 40), ("static", 40)):
+        x = np.tile(np.linspace(0, 1, 30), (frames, 1))
+        y = 0.1 * x**2 if name == "still" else np.zeros_like(x)
+        path = tmp_path / f"{name}.nc"
+        xr.Dataset({"x": (("time", "point"), x), "y": (("time", "point"), y)},
+                   coords={"time": ("time", t, {"units": "s"})}).to_netcdf(path)
+        proc = oddehd_cli("modulus", path, "-o", tmp_path / "o.nc", "--n-links", 20)
+        assert proc.returncode == 2
+        assert proc.stderr.strip() == (f"oddehd: error: {path}: no beat: the shape does not "
+                                       "change in time")
+        assert not (tmp_path / "o.nc").exists()
+
+
+def test_random_points_are_flagged(tmp_path):
+    """Noise is accepted (it can cover 'a cycle'), but not silently."""
+    rng = np.random.default_rng(7)
+    t = np.arange(200) / 100.0
+    x = np.tile(np.linspace(0, 1, 30), (200, 1))
+    y = 0.05 * rng.standard_normal(x.shape)
+    path = tmp_path / "noise.nc"
+    xr.Dataset({"x": (("time", "point"), x), "y": (("time", "point"), y)},
+               coords={"time": ("time", t, {"units": "s"})}).to_netcdf(path)
+    out = tmp_path / "o.nc"
+    proc = oddehd_cli("modulus", path, "-o", out, "--n-links", 20, "--n-phase", 4,
+                      "--n-nu-hat", 21, "--smoothing-degree", 0)
+    assert proc.returncode == 0, proc.stderr
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("oddehd: warning:")
+    assert "not a two-mode limit cycle" in lines[0]
+    fraction = xr.load_dataset(out).attrs["variance_two_modes"]
+    assert fraction < 0.5 and f"{fraction:.0%}" in lines[0]
+
+
+def test_tangent_angle_arclength_outside_the_unit_interval_is_refused(tmp_path):
+    t = np.arange(60) / 100.0
+    s = np.linspace(0, 3, 50)
+    psi = 0.5 * np.sin(2 * np.pi * (0.5 * s[None] - 5 * t[:, None]))
+    path = tmp_path / "long.nc"
+    xr.Dataset({"tangent_angle": (("time", "s"), psi)},
+               coords={"time": ("time", t, {"units": "s"}), "s": s}).to_netcdf(path)
+    proc = oddehd_cli("modulus", path, "-o", tmp_path / "o.nc")
+    assert proc.returncode == 2
+    assert "arclength s runs over [0, 3]" in proc.stderr and "within [0, 1]" in proc.stderr

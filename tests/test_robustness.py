@@ -60,11 +60,36 @@ def test_missing_data_file_refused_before_any_job(tmp_path):
     assert not (workdir / "results").exists() and not (workdir / "figures").exists()
 
 
+def test_changed_data_file_refused_before_any_job(tmp_path):
+    """The shipped data are checked against human_sperm.data_sha256 before any job runs."""
+    workdir = copy_workflow(tmp_path)
+    data = workdir / "data" / "human_sperm" / "head_fixed_frame_smoothed.mat"
+    data.write_bytes(data.read_bytes() + b"\0")
+    proc = snakemake(workdir, "fig5", check=False)
+    text = proc.stdout + proc.stderr
+    assert proc.returncode != 0
+    assert "data/human_sperm/head_fixed_frame_smoothed.mat: SHA-256" in text, text
+    assert "human_sperm.data_sha256" in text
+    assert not (workdir / "results").exists() and not (workdir / "figures").exists()
+    # A checksum of null turns the check off (for users' own data).
+    edit_config(workdir, lambda c: c["human_sperm"].update(data_sha256=None))
+    assert snakemake(workdir, "--dry-run", "fig8").returncode == 0
+
+
+def test_no_data_path_turns_the_data_figures_off(tmp_path):
+    workdir = copy_workflow(tmp_path)
+    edit_config(workdir, lambda c: c["human_sperm"].update(data_path=None))
+    out = snakemake(workdir, "--dry-run")
+    text = out.stdout + out.stderr
+    assert "fig2_human_sperm_pca" not in text and "human_sperm/data" not in text
+    assert "fig8_human_sperm_model" in text
+
+
 def test_corrupt_data_file_fails_at_the_rule_that_reads_it(tmp_path):
     workdir = copy_workflow(tmp_path)
     bad = tmp_path / "corrupt.mat"
     bad.write_bytes(b"MATLAB 5.0 MAT-file, but then nothing sensible" * 20)
-    edit_config(workdir, lambda c: c["human_sperm"].update(data_path=str(bad)))
+    edit_config(workdir, lambda c: c["human_sperm"].update(data_path=str(bad), data_sha256=None))
     proc = snakemake(workdir, "results/human_sperm/data/waveform.nc", check=False)
     assert proc.returncode != 0
     log = (workdir / "logs" / "human_sperm" / "data" / "waveform.log").read_text()

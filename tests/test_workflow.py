@@ -2,22 +2,23 @@
 
 import json
 import re
+import shutil
 import subprocess
 import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
 import xarray as xr
 
-from conftest import ROOT, copy_workflow, edit_config, human_sperm_data, snakemake
+from conftest import HUMAN_SPERM_DATA, ROOT, copy_workflow, edit_config, snakemake
 from workflow_helpers import clone_built
 
 pytestmark = pytest.mark.workflow
 
 FIGURES = ["fig5_limit_cycle", "fig6_sinusoidal", "fig7_chlamydomonas", "fig8_human_sperm_model",
            "fig9_noise", "fig10_noise_moments", "fig3_elastic_matrix", "fig11_swimming_formula",
-           "fig12_convergence"]
-DATA_FIGURES = ["fig8_human_sperm_data", "fig2_human_sperm_pca"]
+           "fig12_convergence", "fig8_human_sperm_data", "fig2_human_sperm_pca"]
 
 
 def open_result(workdir, name):
@@ -34,12 +35,8 @@ def check_figures(workdir, stems):
 
 
 def test_all_figures_built(built_workflow):
+    """The default config builds every figure, those of the shipped data included."""
     check_figures(built_workflow, FIGURES)
-
-
-def test_data_figures_built(built_workflow):
-    human_sperm_data()
-    check_figures(built_workflow, DATA_FIGURES)
 
 
 def test_modulus_contract_and_provenance(built_workflow):
@@ -131,18 +128,46 @@ def test_changing_sperm_number_reruns_only_the_sinusoid(built_workflow, tmp_path
                                      "reproduce_all": 1}
     edit_config(workdir, lambda c: c["chlamydomonas"].update(sperm_number=1.0))
     edit_config(workdir, lambda c: c["plotting"].update(dpi=100))  # the built copy has 72
-    n_data = 2 if c_has_data(workdir) else 0
-    assert planned_jobs(workdir) == {"plot_fig5": 1, "plot_model_figure": 3 + n_data // 2,
-                                     "plot_noise": 1, "plot_verification": 1, "plot_sweep": 1,
-                                     "reproduce_all": 1} | (
-        {"plot_fig2": 1} if n_data else {})
+    assert planned_jobs(workdir) == PLOTS
 
 
-def c_has_data(workdir):
-    import yaml
+#: Every plotting job of the default workflow (and the target rule).
+PLOTS = {"plot_fig2": 1, "plot_fig5": 1, "plot_model_figure": 4, "plot_noise": 1,
+         "plot_verification": 1, "plot_sweep": 1, "reproduce_all": 1}
 
-    return bool(yaml.safe_load((workdir / "config" / "config.yaml").read_text())
-                ["human_sperm"]["data_path"])
+
+def edit_module(workdir, module, text):
+    """Append ``text`` to the copy's src/oddehd/<module>.py."""
+    path = workdir / "src" / "oddehd" / f"{module}.py"
+    path.write_text(path.read_text() + text)
+
+
+def test_a_library_change_reruns_exactly_the_jobs_that_run_it(built_workflow, tmp_path):
+    """Each rule depends on the digests of the oddehd modules its script imports
+    (directly or through each other): editing one reruns exactly its dependents."""
+    workdir = clone_built(built_workflow, tmp_path, package=True)
+    # The copy of the package is the same code: nothing to do.
+    assert "Nothing to be done" in snakemake(workdir, "--dry-run").stdout
+    # Comments and docstrings do not count.
+    path = workdir / "src" / "oddehd" / "hydrodynamics.py"
+    path.write_text(path.read_text().replace('"""Resistive', '"""Resistive (edited)', 1)
+                    .replace("    def shape_mobility(", "    # a comment\n    def shape_mobility("))
+    assert "(edited)" in path.read_text()
+    assert "Nothing to be done" in snakemake(workdir, "--dry-run").stdout
+    everything = planned_jobs(workdir, "--forceall")
+    edit_module(workdir, "noise", "\n_CHANGED = 1\n")
+    assert planned_jobs(workdir) == {"noise_statistics": 2, "plot_noise": 1, "reproduce_all": 1}
+    shutil.copy(ROOT / "src/oddehd/noise.py", workdir / "src/oddehd")
+    edit_module(workdir, "plotting", "\n_CHANGED = 1\n")
+    assert planned_jobs(workdir) == PLOTS
+    shutil.copy(ROOT / "src/oddehd/plotting.py", workdir / "src/oddehd")
+    edit_module(workdir, "hydrodynamics", "\n_CHANGED = 1\n")
+    # Everything built on the filament (waveforms use its joints), not the normal-form
+    # trajectory nor the noise.
+    not_filament = {"limit_cycle_trajectory", "plot_fig5", "noise_statistics", "plot_noise"}
+    expected = {rule: n for rule, n in everything.items() if rule not in not_filament}
+    assert planned_jobs(workdir) == expected
+    assert expected["modulus"] == 4 and expected["sweep_point"] == 8
 
 
 def test_figure_targets_build_only_what_they_need(tmp_path):
@@ -249,9 +274,8 @@ def test_fig8_model(built_workflow):
 def test_fig8_data_beat_frequency_and_direction(built_workflow):
     import scipy.io as sio
 
-    data = human_sperm_data()
     basis = check_sperm_result(built_workflow, "data")
-    measured = sio.loadmat(data.parent / "beat_frequencies.mat")["HF_Freq"][0, 7]
+    measured = sio.loadmat(HUMAN_SPERM_DATA.parent / "beat_frequencies.mat")["HF_Freq"][0, 7]
     assert basis.attrs["phase_frequency"] == pytest.approx(measured, rel=0.10)
     assert basis.attrs["variance_two_modes"] > 0.8
     # The limit cycle, run forward (ko > 0: counter-clockwise), predicts the next frame
@@ -338,15 +362,31 @@ def test_committed_rule_graph_is_current():
                                               .splitlines())
 
 
-def test_report_has_a_caption_for_every_figure(built_workflow):
+def caption_titles():
+    """Figure stem -> the bold title that opens its caption in workflow/report/."""
+    titles = {}
+    for caption in (ROOT / "workflow" / "report").glob("*.rst"):
+        text = caption.read_text()
+        if caption.stem == "model_figure":  # one template, a branch per figure
+            titles |= dict(re.findall(r'figure == "(\w+)" %}\s*\*\*(.+?)\*\*', text))
+        else:
+            titles[caption.stem] = text.split("**")[1]
+    return titles
+
+
+def test_report_has_a_clean_caption_for_every_figure(built_workflow):
+    """Every figure of the report has its own caption, rendered without a docutils message."""
     snakemake(built_workflow, "--report", "report.html")
     html = (built_workflow / "report.html").read_text()
-    for caption in (ROOT / "workflow" / "report").glob("*.rst"):
-        first = caption.read_text().split("**")[1] if caption.stem != "model_figure" else None
-        if first:
-            assert first in html, caption.name
-    for words in ("Sinusoidal flagellum", "Chlamydomonas model", "Dresdner-Katz"):
-        assert words in html
+    assert "System Message" not in html and "system-message" not in html
+    results = json.loads(html.split("var results = ", 1)[1].split("</script>", 1)[0]
+                         .strip().rstrip(";"))
+    captions = {Path(path).stem: entry["caption"] for path, entry in results.items()}
+    titles = caption_titles()
+    assert set(captions) == set(titles) == set(FIGURES) | {"sweep_sinusoidal"}
+    for stem, title in titles.items():
+        assert title in captions[stem], stem
+        assert sum(title in c for c in captions.values()) == 1, title
 
 
 def test_sweep_through_the_generic_cluster_executor(built_workflow, tmp_path):

@@ -1,5 +1,6 @@
 """Running the workflow in a temporary copy (used by the tests and refresh_baselines.py)."""
 
+import os
 import shutil
 import subprocess
 import sys
@@ -10,21 +11,35 @@ import yaml
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def copy_workflow(dest):
-    """Copy the Snakefile, workflow/, config/ and profiles/ (not results) to ``dest``."""
+#: What a clone holds that the workflow reads (not results).
+WORKFLOW_ITEMS = ("workflow", "config", "profiles", "data")
+
+
+def copy_workflow(dest, package=False):
+    """Copy the Snakefile, workflow/, config/, profiles/ and data/ (not results) to
+    ``dest``; with ``package`` also src/oddehd, which :func:`snakemake` then runs
+    instead of the installed package (so that a test may edit it)."""
     dest = Path(dest)
     shutil.copy(ROOT / "Snakefile", dest / "Snakefile")
-    for folder in ("workflow", "config", "profiles"):
+    for folder in WORKFLOW_ITEMS + (("src",) if package else ()):
         shutil.copytree(ROOT / folder, dest / folder,
-                        ignore=shutil.ignore_patterns("__pycache__"))
+                        ignore=shutil.ignore_patterns("__pycache__", "*.egg-info"))
     return dest
 
 
 def snakemake(workdir, *args, check=True):
-    """Run Snakemake in ``workdir``; returns the completed process (output as text)."""
+    """Run Snakemake in ``workdir``; returns the completed process (output as text).
+
+    Where ``workdir`` has its own src/ (``copy_workflow(..., package=True)``), the
+    workflow and its scripts import oddehd from there (PYTHONPATH comes first).
+    """
+    env = dict(os.environ)
+    if (Path(workdir) / "src" / "oddehd").is_dir():
+        env["PYTHONPATH"] = os.pathsep.join(
+            filter(None, [str(Path(workdir) / "src"), env.get("PYTHONPATH")]))
     proc = subprocess.run(
         [sys.executable, "-m", "snakemake", "--cores", "2", *args],
-        cwd=workdir, capture_output=True, text=True, timeout=600,
+        cwd=workdir, capture_output=True, text=True, timeout=600, env=env,
     )
     if check and proc.returncode != 0:
         raise AssertionError(f"snakemake {args} failed:\n{proc.stdout}\n{proc.stderr}")
@@ -43,24 +58,21 @@ def edit_config(workdir, change):
 TEST_DPI = 72
 
 
-def build_copy(dest, data=None):
-    """Copy the workflow to ``dest``, point it at ``data`` (or not), set TEST_DPI, run it."""
+def build_copy(dest):
+    """Copy the workflow to ``dest``, set TEST_DPI, run it (every figure, data included)."""
     workdir = copy_workflow(dest)
-
-    def change(config):
-        config["plotting"]["dpi"] = TEST_DPI
-        if data is not None:
-            config["human_sperm"]["data_path"] = str(data)
-
-    edit_config(workdir, change)
+    edit_config(workdir, lambda config: config["plotting"].update(dpi=TEST_DPI))
     snakemake(workdir)
     return workdir
 
 
-def clone_built(built, dest):
-    """Copy a built workflow copy with its config, results, figures and Snakemake state."""
+def clone_built(built, dest, package=False):
+    """Copy a built workflow copy with its config, results, figures and Snakemake state
+    (and, with ``package``, src/oddehd: see :func:`copy_workflow`)."""
     dest = Path(dest)
-    for item in ("Snakefile", "workflow", "config", "profiles", "results", "figures",
-                 ".snakemake"):
+    for item in ("Snakefile", *WORKFLOW_ITEMS, "results", "figures", ".snakemake"):
         subprocess.run(["cp", "-a", str(Path(built) / item), str(dest / item)], check=True)
+    if package:
+        shutil.copytree(ROOT / "src", dest / "src",
+                        ignore=shutil.ignore_patterns("__pycache__", "*.egg-info"))
     return dest

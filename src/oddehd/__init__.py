@@ -8,7 +8,11 @@ Modules, one per concept:
 - :mod:`oddehd.shape_basis` - PCA basis, apparent coordinates q
 - :mod:`oddehd.elasticity` - intrinsic elasticity K and the odd-elastic modulus
 - :mod:`oddehd.swimming` - free swimming along a shape gait
-- :mod:`oddehd.models` - parameter mappings to figure data
+- :mod:`oddehd.models` - parameter mappings to figure data (filament models, sweeps)
+- :mod:`oddehd.verification` - data of the verification figures (Figs 3, 11, 12)
+- :mod:`oddehd.noise`, :mod:`oddehd.sde` - the noisy limit cycle: closed forms, simulation
+- :mod:`oddehd.noise_statistics` - both side by side (Figs 9, 10)
+- :mod:`oddehd.loaders`, :mod:`oddehd.centreline` - users' waveform data
 - :mod:`oddehd.plotting` - figures (Dataset in, Figure out)
 """
 

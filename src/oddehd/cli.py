@@ -5,20 +5,108 @@
 Reads a waveform (MATLAB, NetCDF or CSV: docs/waveform_formats.md), builds the PCA
 basis and the limit cycle (the data's mean orbit in the (q1, q2) plane), and writes
 the odd-bending modulus on that limit cycle with provenance.  Bad input exits with
-status 2 and one line on standard error, before anything is written.
+status 2 and one line on standard error, before anything is written; an existing
+output file is replaced atomically, and never one that is the input.
 """
 
 from __future__ import annotations
 
 import argparse
+import os
 import sys
+import warnings
 from pathlib import Path
 
 import numpy as np
 
-from .loaders import WaveformError, load_waveform
+from . import __version__
+from .loaders import WaveformError, WaveformWarning, load_waveform
 from .models import basis_dataset, data_waveform, modulus_dataset
-from .provenance import git_commit, with_provenance
+from .provenance import code_digests, git_commit, with_provenance
+
+#: Below this fraction of the shape variance in the two leading PCA modes the beat is
+#: not a two-mode limit cycle (a warning; the fraction is recorded in the output).
+MIN_TWO_MODE_VARIANCE = 0.5
+#: Smallest change of a relative angle over the record (rad) that counts as motion.
+MIN_MOTION = 1e-9
+
+
+def cycles_in_record(q, time):
+    """Beat cycles a record covers in the (q1, q2) plane.
+
+    For uniformly sampled time the interval from the last sample back to the first
+    counts too (a period sampled with the end point left out is one whole cycle)
+    when its phase step is that of one sampling interval: at most 1.5 times the
+    larger of the first and last steps of the record.
+
+    Parameters
+    ----------
+    q : xarray.DataArray
+        Apparent coordinates on (``time``, ``mode``).
+    time : array_like
+
+    Returns
+    -------
+    float
+    """
+    phase = np.unwrap(np.arctan2(q.sel(mode=2).values, q.sel(mode=1).values))
+    travel = phase[-1] - phase[0]
+    turns = abs(travel) / (2 * np.pi)
+    dt = np.diff(np.asarray(time, dtype=float))
+    if np.allclose(dt, dt.mean(), rtol=1e-6, atol=0):
+        closing = np.mod(np.sign(travel) * (phase[0] - phase[-1]), 2 * np.pi)
+        steps = np.abs(np.diff(phase))
+        if closing <= 1.5 * max(steps[0], steps[-1]):
+            turns += closing / (2 * np.pi)
+    return float(turns)
+
+
+def waveform_basis(path, *, n_links=80, frame_rate=None, cell=None, smoothing_degree=5,
+                   plane_angle=None):
+    """PCA basis of a user's waveform file, scaled to the data's mean orbit, after the
+    checks that a beat needs.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        Waveform file (see :func:`oddehd.loaders.load_waveform`).
+    n_links : int
+    frame_rate, cell :
+        For MATLAB files.
+    smoothing_degree, plane_angle :
+        See :func:`oddehd.models.data_waveform`.
+
+    Returns
+    -------
+    xarray.Dataset
+        As :func:`oddehd.models.basis_dataset`, with ``cycles_in_record``.
+
+    Raises
+    ------
+    oddehd.loaders.WaveformError
+        For unusable data: no motion, or a record shorter than one beat cycle.
+
+    Warns
+    -----
+    oddehd.loaders.WaveformWarning
+        When the two leading modes hold less than half of the shape variance.
+    """
+    data = load_waveform(path, frame_rate=frame_rate, cell=cell)
+    sigma = data_waveform(data, n_links, smoothing_degree, plane_angle)
+    if float(np.ptp(sigma.sigma.values, axis=0).max()) <= MIN_MOTION:
+        raise WaveformError(f"{path}: no beat: the shape does not change in time")
+    basis = basis_dataset(sigma, scale_to_data_orbit=True)
+    turns = cycles_in_record(basis.q, sigma.time.values)
+    if turns < 1 - 1e-6:
+        raise WaveformError(f"{path}: not periodic: the record covers {turns:.2f} of a beat "
+                            "cycle in the (q1, q2) plane (need at least one)")
+    basis.attrs["cycles_in_record"] = turns
+    fraction = basis.attrs["variance_two_modes"]
+    if fraction < MIN_TWO_MODE_VARIANCE:
+        warnings.warn(f"{path}: the two leading PCA modes hold only {fraction:.0%} of the "
+                      "shape variance: the beat is not a two-mode limit cycle "
+                      "(recorded as variance_two_modes)", WaveformWarning, stacklevel=2)
+    return basis
 
 
 def modulus_from_file(path, *, n_links=80, sperm_number=3.0, drag_ratio=0.5, clamped=False,
@@ -55,17 +143,10 @@ def modulus_from_file(path, *, n_links=80, sperm_number=3.0, drag_ratio=0.5, cla
     Raises
     ------
     oddehd.loaders.WaveformError
-        For unusable data, including a record that does not complete one cycle.
+        For unusable data (:func:`waveform_basis`).
     """
-    data = load_waveform(path, frame_rate=frame_rate, cell=cell)
-    sigma = data_waveform(data, n_links, smoothing_degree, plane_angle)
-    basis = basis_dataset(sigma, scale_to_data_orbit=True)
-    q = basis.q
-    phase = np.unwrap(np.arctan2(q.sel(mode=2).values, q.sel(mode=1).values))
-    turns = abs(phase[-1] - phase[0]) / (2 * np.pi)
-    if turns < 1:
-        raise WaveformError(f"{path}: not periodic: the record covers {turns:.2f} of a beat "
-                            "cycle in the (q1, q2) plane (need at least one)")
+    basis = waveform_basis(path, n_links=n_links, frame_rate=frame_rate, cell=cell,
+                           smoothing_degree=smoothing_degree, plane_angle=plane_angle)
     ds = modulus_dataset(
         basis, {"n_links": n_links, "sperm_number": sperm_number, "drag_ratio": drag_ratio},
         clamped, {"ke": -1.0, "ko": 1.0, "kn": 1.0, "kno": 0.0, "kd": kd},
@@ -73,7 +154,6 @@ def modulus_from_file(path, *, n_links=80, sperm_number=3.0, drag_ratio=0.5, cla
          "n_nu_hat": n_nu_hat}, progress=progress,
     )
     ds.attrs |= basis.attrs
-    ds.attrs["cycles_in_record"] = float(turns)
     return ds
 
 
@@ -90,12 +170,16 @@ def _progress_bar(stream):
 
 def _parser():
     parser = argparse.ArgumentParser(prog="oddehd", description=__doc__.split("\n\n")[0])
+    parser.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
     sub = parser.add_subparsers(dest="command", required=True)
     m = sub.add_parser("modulus", help="odd-bending modulus of a waveform file",
                        description=modulus_from_file.__doc__.split("\n\n")[0])
     m.add_argument("input", type=Path, help="waveform file (.mat, .nc or .csv)")
-    m.add_argument("--output", "-o", type=Path, required=True, help="NetCDF file to write")
-    m.add_argument("--plot", type=Path, help="also write a PNG/PDF of the modulus")
+    m.add_argument("--output", "-o", type=Path, required=True,
+                   help="NetCDF file to write; an existing file is replaced atomically "
+                        "(never the input: that is an error)")
+    m.add_argument("--plot", type=Path,
+                   help="also write a PNG/PDF of the modulus (replaced likewise)")
     m.add_argument("--n-links", type=int, default=80, help="links of the filament (default 80)")
     m.add_argument("--sperm-number", type=float, default=3.0, help="Sp (default 3)")
     m.add_argument("--drag-ratio", type=float, default=0.5,
@@ -135,6 +219,18 @@ def _check(args):
     for ok, message in checks:
         if not ok:
             raise ValueError(message)
+    for option, path in (("--output", args.output), ("--plot", args.plot)):
+        if path is not None and _same_file(path, args.input):
+            raise ValueError(f"{option} {path} is the input file {args.input}: refusing to "
+                             "overwrite it; choose another name")
+
+
+def _same_file(a, b):
+    """Whether two paths name one file (also through symbolic or hard links)."""
+    try:
+        return os.path.samefile(a, b)
+    except OSError:  # one of them does not exist
+        return False
 
 
 def main(argv=None):
@@ -147,20 +243,28 @@ def main(argv=None):
         _check(args)
         show = not args.quiet and sys.stderr.isatty()
         progress = _progress_bar(sys.stderr) if show else None
-        ds = modulus_from_file(
-            args.input, n_links=args.n_links, sperm_number=args.sperm_number,
-            drag_ratio=args.drag_ratio, clamped=args.clamped, kd=args.kd,
-            frame_rate=args.frame_rate, cell=args.cell,
-            smoothing_degree=args.smoothing_degree or None, plane_angle=args.plane_angle,
-            n_phase=args.n_phase, nu_hat_max_over_2pi=args.nu_hat_max, n_nu_hat=args.n_nu_hat,
-            progress=progress,
-        )
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always", WaveformWarning)
+            ds = modulus_from_file(
+                args.input, n_links=args.n_links, sperm_number=args.sperm_number,
+                drag_ratio=args.drag_ratio, clamped=args.clamped, kd=args.kd,
+                frame_rate=args.frame_rate, cell=args.cell,
+                smoothing_degree=args.smoothing_degree or None, plane_angle=args.plane_angle,
+                n_phase=args.n_phase, nu_hat_max_over_2pi=args.nu_hat_max,
+                n_nu_hat=args.n_nu_hat, progress=progress,
+            )
     except (WaveformError, ValueError, OSError) as err:
         print("oddehd: error: " + " ".join(str(err).split()), file=sys.stderr)
         return 2
+    for w in caught:
+        if issubclass(w.category, WaveformWarning):
+            print("oddehd: warning: " + " ".join(str(w.message).split()), file=sys.stderr)
+        else:
+            warnings.showwarning(w.message, w.category, w.filename, w.lineno)
     params = {k: (str(v) if isinstance(v, Path) else v) for k, v in vars(args).items()}
     write_netcdf(with_provenance(ds, params, f"odd-bending modulus of {args.input.name}",
-                                 git_commit(Path(__file__).parent)), args.output)
+                                 git_commit(Path(__file__).parent), code_digests(__file__)),
+                 args.output)
     if args.plot:
         import matplotlib.pyplot as plt
 

@@ -26,15 +26,31 @@ import xarray as xr
 MIN_FRAMES = 8
 #: Fewest samples along the flagellum.
 MIN_POINTS = 4
+#: Rounding allowed on the normalised arclength's range [0, 1].
+S_TOLERANCE = 1e-9
 
 
 class WaveformError(ValueError):
     """A waveform file that cannot be used, with the reason."""
 
 
+class WaveformWarning(UserWarning):
+    """A waveform that can be used, but whose results need care (the reason says why)."""
+
+
 def _fail(path, message):
     # One line: messages of the underlying readers can span several.
     raise WaveformError(" ".join(f"{path}: {message}".split()))
+
+
+def _check_real(values, what, path):
+    """``values`` if they are real numbers, all finite; else a :class:`WaveformError`."""
+    if values.dtype.kind not in "iuf":
+        _fail(path, f"{what} is not real numbers (dtype {values.dtype})")
+    if not np.all(np.isfinite(values)):
+        bad = int(np.sum(~np.isfinite(values)))
+        _fail(path, f"{what} has {bad} NaN or infinite values")
+    return values
 
 
 def validate_waveform(ds, path="waveform"):
@@ -56,22 +72,22 @@ def validate_waveform(ds, path="waveform"):
     for name in names:
         if set(ds[name].dims) != set(dims):
             _fail(path, f"variable '{name}' has dims {ds[name].dims}, expected {dims}")
-        values = ds[name].values
-        if not np.issubdtype(values.dtype, np.number):
-            _fail(path, f"variable '{name}' is not numeric")
-        if not np.all(np.isfinite(values)):
-            bad = int(np.sum(~np.isfinite(values)))
-            _fail(path, f"variable '{name}' has {bad} NaN or infinite values")
+        _check_real(ds[name].values, f"variable '{name}'", path)
     n_time, n_along = ds.sizes["time"], ds.sizes[dims[1]]
     if n_time < MIN_FRAMES:
         _fail(path, f"too few frames: {n_time} (need at least {MIN_FRAMES})")
     if n_along < MIN_POINTS:
         _fail(path, f"too few points along the flagellum: {n_along} (need {MIN_POINTS})")
-    time = ds["time"].values
+    time = _check_real(ds["time"].values, "time", path)
     if not np.all(np.diff(time) > 0):
         _fail(path, "time is not strictly increasing")
-    if kind == "tangent_angle" and not np.all(np.diff(ds["s"].values) > 0):
-        _fail(path, "arclength s is not strictly increasing")
+    if kind == "tangent_angle":
+        s = _check_real(ds["s"].values, "arclength s", path)
+        if not np.all(np.diff(s) > 0):
+            _fail(path, "arclength s is not strictly increasing")
+        if not (s[0] >= -S_TOLERANCE and s[-1] <= 1 + S_TOLERANCE):
+            _fail(path, f"arclength s runs over [{s[0]:.4g}, {s[-1]:.4g}]: it must be the "
+                        "normalised arclength, within [0, 1] (divide by the flagellum length)")
     return kind
 
 
@@ -124,7 +140,7 @@ def _read_mat(path, frame_rate, cell):
         value = np.asarray(value)
         if value.ndim != 2:
             _fail(path, f"'{key}' must be 2-D (points x frames), got shape {value.shape}")
-        arrays[key.lower()] = value.T.astype(float)
+        arrays[key.lower()] = _check_real(value, f"'{key}'", path).T.astype(float)
     shapes = {k: v.shape for k, v in arrays.items()}
     if len(set(shapes.values())) != 1:
         _fail(path, f"X, Y, Z shapes differ: {shapes}")
@@ -161,10 +177,15 @@ def _read_csv(path):
 
 def _read_netcdf(path):
     try:
-        with xr.open_dataset(path) as ds:
-            return ds.load()
+        with xr.open_dataset(path, decode_timedelta=True) as ds:
+            ds = ds.load()
     except Exception as err:
         _fail(path, f"not a readable NetCDF file ({err})")
+    # CF times ("seconds since ...", or durations) -> seconds from the first frame.
+    if "time" in ds.coords and ds["time"].dtype.kind in "mM" and ds.sizes["time"]:
+        seconds = (ds["time"] - ds["time"][0]).values / np.timedelta64(1, "s")
+        ds = ds.assign_coords(time=("time", seconds, {"units": "s", "long_name": "time"}))
+    return ds
 
 
 def load_waveform(path, frame_rate=None, cell=None):

@@ -204,7 +204,7 @@ def plot_fig11(formula):
 def plot_fig12(convergence):
     """Convergence of the modulus with n_links (fixed physical waveform) and phase samples.
 
-    ``convergence`` maps a title to a Dataset of :func:`oddehd.models.convergence_dataset`.
+    ``convergence`` maps a title to a Dataset of :func:`oddehd.verification.convergence_dataset`.
     """
     fig, axes = plt.subplots(2, len(convergence), figsize=(4.2 * len(convergence), 6.4),
                              layout="constrained", squeeze=False)

@@ -2,11 +2,17 @@
 
 from __future__ import annotations
 
+import ast
+import functools
 import hashlib
 import json
 import subprocess
 from importlib import metadata
 from pathlib import Path
+
+#: This package's name and folder (the copy that is imported, editable or installed).
+PACKAGE = __package__ or "oddehd"
+PACKAGE_DIR = Path(__file__).resolve().parent
 
 #: Packages whose versions are recorded in every output file.
 RECORDED_PACKAGES = ("oddehd", "numpy", "scipy", "xarray", "netCDF4", "matplotlib")
@@ -45,7 +51,96 @@ def git_commit(path="."):
     return out.stdout.strip() or "unknown"
 
 
-def with_provenance(ds, params, title, commit="unknown"):
+def _module_file(module, package_dir):
+    """File of ``package.sub.module`` inside ``package_dir``, or None if it is not one."""
+    parts = module.split(".")[1:]
+    base = Path(package_dir).joinpath(*parts)
+    for path in (base.with_suffix(".py"), base / "__init__.py"):
+        if path.is_file():
+            return path
+    return None
+
+
+def _imported_modules(tree, module, package):
+    """Modules of ``package`` named by every import statement of ``tree`` (any depth)."""
+    parent = module.split(".")[:-1] if module else []
+    if module and module.count(".") == 0:  # the package's __init__
+        parent = [module]
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            yield from (a.name for a in node.names)
+        elif isinstance(node, ast.ImportFrom):
+            if node.level:
+                base = parent[:len(parent) - node.level + 1]
+                name = ".".join(base + ([node.module] if node.module else []))
+            else:
+                name = node.module or ""
+            if name.split(".")[0] != package:
+                continue
+            yield name
+            yield from (f"{name}.{a.name}" for a in node.names)  # submodules
+
+
+def _code_digest(tree):
+    """SHA-256 of a module's syntax tree without docstrings: comments, formatting and
+    documentation do not count, every statement that runs does."""
+    for node in ast.walk(tree):
+        if isinstance(node, (ast.Module, ast.ClassDef, ast.FunctionDef, ast.AsyncFunctionDef)):
+            body = node.body
+            if body and isinstance(body[0], ast.Expr) and isinstance(
+                    getattr(body[0], "value", None), ast.Constant) and isinstance(
+                    body[0].value.value, str):
+                node.body = body[1:] or [ast.Pass()]
+    return hashlib.sha256(ast.dump(tree).encode()).hexdigest()[:16]
+
+
+@functools.lru_cache(maxsize=None)
+def _module_info(path, module, package):
+    """(digest, imported module names) of one file; cached, as a workflow asks for the
+    same modules once per rule."""
+    tree = ast.parse(Path(path).read_text(), filename=str(path))
+    names = tuple(_imported_modules(tree, module, package))
+    return _code_digest(tree), names
+
+
+def code_digests(script, package_dir=PACKAGE_DIR, package=PACKAGE):
+    """Digest of a script and of every module of the package it runs.
+
+    The import closure is static: every ``import`` of the script and, in turn, of
+    each module it reaches (also imports inside functions) that names a module of
+    ``package``; the package's ``__init__`` always runs.  Used by the workflow as
+    a parameter of each rule, so that a change of the code a job runs reruns it,
+    and recorded in every output file.
+
+    Parameters
+    ----------
+    script : str or pathlib.Path
+        A Python file (a workflow script, or a module of the package).
+    package_dir : str or pathlib.Path
+        Folder of the package as imported (default: this package).
+    package : str
+
+    Returns
+    -------
+    dict
+        ``{"script": digest, "<package>/<module>.py": digest, ...}``, sorted.
+    """
+    package_dir, script = Path(package_dir), Path(script)
+    digests = {}
+    pending = [(None, script), (package, package_dir / "__init__.py")]
+    while pending:
+        module, path = pending.pop()
+        key = "script" if path == script else \
+            f"{package}/{path.relative_to(package_dir).as_posix()}"
+        if key in digests:
+            continue
+        digests[key], names = _module_info(path, module, package)
+        pending += [(name, found) for name in names
+                    if (found := _module_file(name, package_dir)) is not None]
+    return dict(sorted(digests.items()))
+
+
+def with_provenance(ds, params, title, commit="unknown", code=None):
     """Copy of ``ds`` with CF-1.8 global attributes and the parameters used.
 
     Parameters
@@ -57,6 +152,8 @@ def with_provenance(ds, params, title, commit="unknown"):
         What the dataset holds.
     commit : str
         Git commit of the code that produced it.
+    code : dict, optional
+        :func:`code_digests` of the code that ran (attribute ``code_sha256``).
 
     Returns
     -------
@@ -73,6 +170,8 @@ def with_provenance(ds, params, title, commit="unknown"):
         "parameters_sha256": parameter_hash(params),
         "git_commit": commit,
     }
+    if code is not None:
+        attrs["code_sha256"] = canonical_json(code)
     attrs |= {f"version_{k}": v for k, v in package_versions().items()}
     out = ds.copy()
     out.attrs = dict(ds.attrs) | attrs

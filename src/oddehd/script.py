@@ -14,7 +14,7 @@ import logging
 import sys
 from pathlib import Path
 
-from .provenance import git_commit
+from .provenance import git_commit, with_provenance
 
 
 def _pairs(items, what):
@@ -44,7 +44,12 @@ def _from_cli(argv, doc):
 
 
 def run(main, snakemake=None, doc=None, argv=None):
-    """Call ``main(input, output, params, commit)`` with dicts, logging to the rule's log.
+    """Call ``main(input, output, params, stamp)`` with dicts, logging to the rule's log.
+
+    ``stamp(ds, title, params=params)`` returns ``ds`` with the provenance attributes
+    (:func:`oddehd.provenance.with_provenance`): the parameters, the git commit and the
+    digests of the code that ran.  The ``code`` parameter that the workflow passes (so
+    that code changes rerun the rule) is taken out of ``params`` and recorded there.
 
     Parameters
     ----------
@@ -68,24 +73,29 @@ def run(main, snakemake=None, doc=None, argv=None):
                         format="%(asctime)s %(levelname)s %(name)s: %(message)s")
     logging.captureWarnings(True)
     logger = logging.getLogger(Path(sys.argv[0]).stem)
+    code = params.pop("code", None)
     logger.info("inputs %s outputs %s params %s", inputs, outputs, params)
+    commit = git_commit(Path(__file__).parent)
+
+    def stamp(ds, title, params=params):
+        return with_provenance(ds, params, title, commit, code)
+
     try:
-        main(inputs, outputs, params, git_commit(Path(__file__).parent))
+        main(inputs, outputs, params, stamp)
     except Exception:
         logger.exception("failed")
         raise
     logger.info("done")
 
 
-def derive(source, target, compute, params, title, commit):
-    """Read ``source``, write ``compute(dataset, **params)`` with provenance to ``target``.
+def derive(source, target, compute, params, title, stamp):
+    """Read ``source``, write ``compute(dataset, **params)``, stamped, to ``target``.
 
     The source's own parameters are recorded as the ``source_parameters`` attribute.
     """
     from .io import read_netcdf, write_netcdf
-    from .provenance import with_provenance
 
     ds_in = read_netcdf(source)
     ds = compute(ds_in, **params)
     ds.attrs["source_parameters"] = ds_in.attrs.get("parameters", "")
-    write_netcdf(with_provenance(ds, params, title, commit), target)
+    write_netcdf(stamp(ds, title), target)

@@ -1,15 +1,47 @@
+import hashlib
 import re
+from pathlib import Path
 
+from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
+
+from oddehd.provenance import code_digests
 
 # Refuse a bad config before any job runs; fills in the schema's defaults.
 validate(config, "../schemas/config.schema.yaml")
+
+SCRIPTS = Path(workflow.current_basedir).parent / "scripts"
+
+
+def code(script):
+    """Digests of a workflow script and of every oddehd module it imports, directly or
+    through other modules (:func:`oddehd.provenance.code_digests`), as a rule parameter:
+    a change of that code (not of comments or docstrings) reruns the rule's jobs."""
+    return code_digests(SCRIPTS / f"{script}.py")
+
+
+def checked_data(section, name):
+    """``section['data_path']`` after checking its SHA-256 against ``data_sha256``
+    (null skips the check); a missing file is left to Snakemake, which names it."""
+    path, expected = section["data_path"], section["data_sha256"]
+    if path and expected and Path(path).is_file():
+        actual = hashlib.sha256(Path(path).read_bytes()).hexdigest()
+        if actual != expected.lower():
+            raise WorkflowError(
+                f"{path}: SHA-256 {actual} does not match {name}.data_sha256 = {expected}; "
+                "the file is not the one the config names (restore it, or set "
+                f"{name}.data_sha256 to the new file's checksum, or to null)"
+            )
+    return path
+
+
+HUMAN_SPERM_DATA = checked_data(config["human_sperm"], "human_sperm")
 
 # Models whose PCA input is a generated travelling wave.
 TRAVELLING_WAVE_MODELS = ["sinusoidal", "chlamydomonas"]
 # Human sperm: the model waveform always, the measured data when a path is set.
 HUMAN_SPERM_SOURCES = ["model"] + (
-    ["data"] if config["human_sperm"]["data_path"] else []
+    ["data"] if HUMAN_SPERM_DATA else []
 )
 MODELS = TRAVELLING_WAVE_MODELS + [f"human_sperm/{s}" for s in HUMAN_SPERM_SOURCES]
 

@@ -13,6 +13,7 @@ rule plot_fig5:
     conda:
         "../envs/oddehd.yaml"
     params:
+        code=code("plot_fig5"),
         dpi=config["plotting"]["dpi"],
     message:
         "Fig. 5 inset"
@@ -36,6 +37,7 @@ rule plot_model_figure:
     conda:
         "../envs/oddehd.yaml"
     params:
+        code=code("plot_model_figure"),
         dpi=config["plotting"]["dpi"],
         note=lambda w: FIGURE_NOTES.get(w.figure, ""),
     message:
@@ -59,6 +61,7 @@ rule plot_fig2:
     conda:
         "../envs/oddehd.yaml"
     params:
+        code=code("plot_fig2"),
         dpi=config["plotting"]["dpi"],
         note=PUBLIC_DATA_NOTE,
     message:
@@ -89,6 +92,7 @@ rule plot_noise:
     conda:
         "../envs/oddehd.yaml"
     params:
+        code=code("plot_noise"),
         dpi=config["plotting"]["dpi"],
     message:
         "Figs 9 and 10: noisy limit cycle"
@@ -126,6 +130,7 @@ rule plot_verification:
     conda:
         "../envs/oddehd.yaml"
     params:
+        code=code("plot_verification"),
         dpi=config["plotting"]["dpi"],
     message:
         "Figs 3, 11 and 12: verification"
@@ -148,6 +153,7 @@ rule plot_sweep:
     conda:
         "../envs/oddehd.yaml"
     params:
+        code=code("plot_sweep"),
         dpi=config["plotting"]["dpi"],
         title="sinusoidal model, modulus peaks (n_links = first of sweeps.sinusoidal.n_links)",
     message:

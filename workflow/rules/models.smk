@@ -8,6 +8,7 @@ rule travelling_wave:
     conda:
         "../envs/oddehd.yaml"
     params:
+        code=code("travelling_wave"),
         n_links=lambda w: section(w.model)["n_links"],
         waveform=lambda w: section(w.model)["waveform"],
     message:
@@ -18,7 +19,7 @@ rule travelling_wave:
 
 rule human_sperm_data_waveform:
     input:
-        data=config["human_sperm"]["data_path"] or [],
+        data=HUMAN_SPERM_DATA or [],
     output:
         waveform="results/human_sperm/data/waveform.nc",
     log:
@@ -26,6 +27,7 @@ rule human_sperm_data_waveform:
     conda:
         "../envs/oddehd.yaml"
     params:
+        code=code("human_sperm_data"),
         n_links=config["human_sperm"]["n_links"],
         data=config["human_sperm"]["data"],
     message:
@@ -42,6 +44,7 @@ rule human_sperm_model_waveform:
     conda:
         "../envs/oddehd.yaml"
     params:
+        code=code("human_sperm_model"),
         n_links=config["human_sperm"]["n_links"],
         dresdner_katz=config["human_sperm"]["dresdner_katz"],
     message:
@@ -60,6 +63,7 @@ rule shape_basis:
     conda:
         "../envs/oddehd.yaml"
     params:
+        code=code("shape_basis"),
         scale_to_data_orbit=lambda w: section(w.model)["scale_to_data_orbit"],
     message:
         "{wildcards.model}: PCA shape basis"
@@ -77,6 +81,7 @@ rule modulus:
     conda:
         "../envs/oddehd.yaml"
     params:
+        code=code("modulus"),
         filament=lambda w: filament_params(w.model),
         clamped=lambda w: section(w.model)["clamped"],
         elasticity=lambda w: section(w.model)["elasticity"],
@@ -97,6 +102,7 @@ rule swimming:
     conda:
         "../envs/oddehd.yaml"
     params:
+        code=code("swimming"),
         filament=lambda w: filament_params(w.model),
         clamped=lambda w: section(w.model)["clamped"],
         elasticity=lambda w: section(w.model)["elasticity"],

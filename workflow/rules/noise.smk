@@ -9,6 +9,7 @@ rule noise_statistics:
         "../envs/oddehd.yaml"
     threads: 2
     params:
+        code=code("noise_statistics"),
         kind=lambda w: w.kind,
         elasticity=config["noise"]["elasticity"],
         D_r=config["noise"]["D_r"],

@@ -6,6 +6,7 @@ rule limit_cycle_trajectory:
     conda:
         "../envs/oddehd.yaml"
     params:
+        code=code("limit_cycle_trajectory"),
         elasticity=config["limit_cycle_trajectory"]["elasticity"],
         q0=config["limit_cycle_trajectory"]["q0"],
         t_end=config["limit_cycle_trajectory"]["t_end"],

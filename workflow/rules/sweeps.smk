@@ -14,6 +14,7 @@ rule sweep_point:
         mem_mb=1000,
         runtime=10,
     params:
+        code=code("sweep_point"),
         model=lambda w: sweep_base(w.model),
         sperm_number=lambda w: float(w.sp),
         wavenumber_over_2pi=lambda w: float(w.nu),
@@ -35,6 +36,8 @@ rule sweep_combine:
         model="|".join(TRAVELLING_WAVE_MODELS),
     conda:
         "../envs/oddehd.yaml"
+    params:
+        code=code("sweep_combine"),
     message:
         "sweep {wildcards.model}: combine the points"
     script:

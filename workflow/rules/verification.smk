@@ -6,6 +6,7 @@ rule elastic_matrix:
     conda:
         "../envs/oddehd.yaml"
     params:
+        code=code("elastic_matrix"),
         model=config["sinusoidal"],
         settings=config["verification"]["elastic_matrix"],
     message:
@@ -24,6 +25,7 @@ rule swimming_formula:
     conda:
         "../envs/oddehd.yaml"
     params:
+        code=code("swimming_formula"),
         filament=filament_params("sinusoidal"),
         elasticity=config["sinusoidal"]["elasticity"],
         radii=config["verification"]["swimming_formula"]["radii"],
@@ -44,6 +46,7 @@ rule convergence:
     conda:
         "../envs/oddehd.yaml"
     params:
+        code=code("convergence"),
         model=lambda w: section(w.model),
         n_links_values=config["verification"]["convergence"]["n_links"],
         n_phase_values=config["verification"]["convergence"]["n_phase"],

@@ -243,10 +243,17 @@ properties:
     properties:
       data_path:
         type: ["string", "null"]
-        default: null
+        default: data/human_sperm/head_fixed_frame_smoothed.mat
         description: >-
-          MATLAB/NetCDF/CSV waveform file (e.g. head_fixed_frame_smoothed.mat of
-          the public data set); null skips the data figures.
+          MATLAB/NetCDF/CSV waveform file; the default is the public CC0 data set
+          shipped in data/human_sperm/; null skips the data figures.
+      data_sha256:
+        type: ["string", "null"]
+        pattern: "^[0-9a-fA-F]{64}$"
+        default: 2626a5a663a495561a1564d2c332c0544a14f5f489cf846cc7c14176606cd303
+        description: >-
+          SHA-256 of data_path, checked before any job runs (the default is that of
+          the shipped file, see data/human_sperm/SHA256SUMS); null skips the check.
       data:
         type: object
         additionalProperties: false

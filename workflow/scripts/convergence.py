@@ -1,14 +1,13 @@
 """Fig. 12 data: the modulus against n_links and the number of phase samples."""
 
 from oddehd.io import write_netcdf
-from oddehd.models import convergence_dataset
-from oddehd.provenance import with_provenance
+from oddehd.verification import convergence_dataset
 from oddehd.script import run
 
 
-def main(input, output, params, commit):
+def main(input, output, params, stamp):
     ds = convergence_dataset(**params)
-    write_netcdf(with_provenance(ds, params, "convergence of the modulus", commit),
+    write_netcdf(stamp(ds, "convergence of the modulus"),
                  output["convergence"])
 
 

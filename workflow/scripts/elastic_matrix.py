@@ -1,12 +1,12 @@
 """Fig. 3 data: intrinsic elastic matrix of the sinusoidal model at a small n_links."""
 
 from oddehd.io import write_netcdf
-from oddehd.models import elastic_matrix_dataset, travelling_wave_basis
-from oddehd.provenance import with_provenance
+from oddehd.models import travelling_wave_basis
+from oddehd.verification import elastic_matrix_dataset
 from oddehd.script import run
 
 
-def main(input, output, params, commit):
+def main(input, output, params, stamp):
     model, settings = params["model"], params["settings"]
     n = settings["n_links"]
     ds = elastic_matrix_dataset(
@@ -15,7 +15,7 @@ def main(input, output, params, commit):
         model["clamped"], model["elasticity"], settings["n_phase"],
         model["modulus"]["nu_hat_max_over_2pi"], model["modulus"]["n_nu_hat"],
     )
-    write_netcdf(with_provenance(ds, params, "elastic matrix (Fig. 3)", commit), output["matrix"])
+    write_netcdf(stamp(ds, "elastic matrix (Fig. 3)"), output["matrix"])
 
 
 if __name__ == "__main__":

@@ -3,16 +3,15 @@
 from oddehd.io import write_netcdf
 from oddehd.loaders import load_waveform
 from oddehd.models import data_waveform
-from oddehd.provenance import with_provenance
 from oddehd.script import run
 
 
-def main(input, output, params, commit):
+def main(input, output, params, stamp):
     opts = params["data"]
     data = load_waveform(input["data"], frame_rate=opts["frame_rate"], cell=opts["cell"])
     ds = data_waveform(data, params["n_links"], opts["smoothing_degree"], opts["plane_angle"])
     ds.attrs["source_file"] = str(input["data"])
-    write_netcdf(with_provenance(ds, params, "human sperm waveform (data)", commit),
+    write_netcdf(stamp(ds, "human sperm waveform (data)"),
                  output["waveform"])
 
 

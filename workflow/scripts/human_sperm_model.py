@@ -2,14 +2,12 @@
 
 from oddehd.io import write_netcdf
 from oddehd.models import dresdner_katz_waveform
-from oddehd.provenance import with_provenance
 from oddehd.script import run
 
 
-def main(input, output, params, commit):
+def main(input, output, params, stamp):
     ds = dresdner_katz_waveform(params["n_links"], **params["dresdner_katz"])
-    write_netcdf(with_provenance(ds, params, "human sperm waveform (Dresdner-Katz model)",
-                                 commit), output["waveform"])
+    write_netcdf(stamp(ds, "human sperm waveform (Dresdner-Katz model)"), output["waveform"])
 
 
 if __name__ == "__main__":

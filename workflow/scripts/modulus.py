@@ -4,9 +4,9 @@ from oddehd.models import modulus_dataset
 from oddehd.script import derive, run
 
 
-def main(input, output, params, commit):
+def main(input, output, params, stamp):
     derive(input["basis"], output["modulus"], modulus_dataset, params, "odd-bending modulus",
-           commit)
+           stamp)
 
 
 if __name__ == "__main__":

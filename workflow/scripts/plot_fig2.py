@@ -5,7 +5,7 @@ from oddehd.plotting import plot_fig2
 from oddehd.script import run
 
 
-def main(input, output, params, commit):
+def main(input, output, params, stamp):
     fig = plot_fig2(read_netcdf(input["basis"]), note=params["note"])
     save_figure(fig, [output["pdf"], output["png"]], dpi=params["dpi"])
 

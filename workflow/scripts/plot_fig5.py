@@ -5,7 +5,7 @@ from oddehd.plotting import plot_fig5
 from oddehd.script import run
 
 
-def main(input, output, params, commit):
+def main(input, output, params, stamp):
     ds = read_netcdf(input["trajectory"])
     fig = plot_fig5(ds, ds.attrs["limit_cycle_radius"])
     save_figure(fig, [output["pdf"], output["png"]], dpi=params["dpi"])

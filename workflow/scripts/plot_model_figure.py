@@ -5,7 +5,7 @@ from oddehd.plotting import plot_model_figure
 from oddehd.script import run
 
 
-def main(input, output, params, commit):
+def main(input, output, params, stamp):
     fig = plot_model_figure(
         read_netcdf(input["modulus"]), read_netcdf(input["swimming"]), note=params["note"]
     )

@@ -5,7 +5,7 @@ from oddehd.plotting import plot_fig9, plot_fig10
 from oddehd.script import run
 
 
-def main(input, output, params, commit):
+def main(input, output, params, stamp):
     multiplicative = read_netcdf(input["multiplicative"])
     save_figure(plot_fig9(multiplicative), [output["fig9_pdf"], output["fig9_png"]],
                 dpi=params["dpi"])

@@ -5,7 +5,7 @@ from oddehd.plotting import plot_sweep
 from oddehd.script import run
 
 
-def main(input, output, params, commit):
+def main(input, output, params, stamp):
     fig = plot_sweep(read_netcdf(input["sweep"]), params["title"])
     save_figure(fig, [output["pdf"], output["png"]], dpi=params["dpi"])
 

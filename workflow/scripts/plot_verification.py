@@ -5,7 +5,7 @@ from oddehd.plotting import plot_fig3, plot_fig11, plot_fig12
 from oddehd.script import run
 
 
-def main(input, output, params, commit):
+def main(input, output, params, stamp):
     dpi = params["dpi"]
     save_figure(plot_fig3(read_netcdf(input["matrix"])), [output["fig3_pdf"], output["fig3_png"]],
                 dpi=dpi)

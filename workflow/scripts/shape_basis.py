@@ -4,8 +4,8 @@ from oddehd.models import basis_dataset
 from oddehd.script import derive, run
 
 
-def main(input, output, params, commit):
-    derive(input["waveform"], output["basis"], basis_dataset, params, "PCA shape basis", commit)
+def main(input, output, params, stamp):
+    derive(input["waveform"], output["basis"], basis_dataset, params, "PCA shape basis", stamp)
 
 
 if __name__ == "__main__":

@@ -3,15 +3,14 @@
 import xarray as xr
 
 from oddehd.io import read_netcdf, write_netcdf
-from oddehd.provenance import with_provenance
 from oddehd.script import run
 
 
-def main(input, output, params, commit):
+def main(input, output, params, stamp):
     points = [read_netcdf(path) for path in sorted(input["points"])]
     ds = xr.combine_by_coords([p.drop_attrs() for p in points], combine_attrs="drop")
     points_params = [p.attrs["parameters"] for p in points]
-    write_netcdf(with_provenance(ds, {"points": points_params}, "parameter sweep", commit),
+    write_netcdf(stamp(ds, "parameter sweep", params={"points": points_params}),
                  output["sweep"])
 
 

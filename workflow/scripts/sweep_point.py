@@ -2,13 +2,12 @@
 
 from oddehd.io import write_netcdf
 from oddehd.models import sweep_point_dataset
-from oddehd.provenance import with_provenance
 from oddehd.script import run
 
 
-def main(input, output, params, commit):
+def main(input, output, params, stamp):
     ds = sweep_point_dataset(**params)
-    write_netcdf(with_provenance(ds, params, "sweep point", commit), output["point"])
+    write_netcdf(stamp(ds, "sweep point"), output["point"])
 
 
 if __name__ == "__main__":

@@ -4,8 +4,8 @@ from oddehd.models import swimming_dataset
 from oddehd.script import derive, run
 
 
-def main(input, output, params, commit):
-    derive(input["basis"], output["swimming"], swimming_dataset, params, "free swimming", commit)
+def main(input, output, params, stamp):
+    derive(input["basis"], output["swimming"], swimming_dataset, params, "free swimming", stamp)
 
 
 if __name__ == "__main__":

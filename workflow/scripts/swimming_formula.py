@@ -1,12 +1,12 @@
 """Fig. 11 data: the swimming formula (Eq. M05d) against free swimming."""
 
-from oddehd.models import swimming_formula_dataset
+from oddehd.verification import swimming_formula_dataset
 from oddehd.script import derive, run
 
 
-def main(input, output, params, commit):
+def main(input, output, params, stamp):
     derive(input["basis"], output["formula"], swimming_formula_dataset, params,
-           "swimming formula", commit)
+           "swimming formula", stamp)
 
 
 if __name__ == "__main__":

@@ -3,12 +3,11 @@
 import numpy as np
 
 from oddehd.io import write_netcdf
-from oddehd.provenance import with_provenance
 from oddehd.script import run
 from oddehd.waveforms import travelling_wave
 
 
-def main(input, output, params, commit):
+def main(input, output, params, stamp):
     wave = params["waveform"]
     sigma = travelling_wave(
         params["n_links"],
@@ -17,7 +16,7 @@ def main(input, output, params, commit):
         mean=wave["mean"],
         n_frames=wave["n_frames"],
     )
-    ds = with_provenance(sigma.to_dataset(), params, "travelling-wave waveform", commit)
+    ds = stamp(sigma.to_dataset(), "travelling-wave waveform")
     write_netcdf(ds, output["waveform"])
 
 

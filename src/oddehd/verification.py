@@ -1,0 +1,140 @@
+"""Beyond the paper's figures: the data of the verification figures (Figs 3, 11, 12).
+
+Fig. 3 draws a real intrinsic elastic matrix, Fig. 11 checks the swimming formula
+(Eqs. M05-M05d) against free swimming, Fig. 12 the convergence of the modulus.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import xarray as xr
+
+from .gauge import curvature, mean_body_velocity
+from .models import basis_dataset, build_filament, modulus_dataset, nu_hat_grid
+from .normal_form import NormalForm
+from .swimming import CircleGait, swim
+from .waveforms import travelling_wave
+
+
+def swimming_formula_dataset(basis, filament, elasticity, radii, n_steps):
+    """Swimming formula (Eqs. M05-M05d) against free swimming as the cycle shrinks.
+
+    For each limit-cycle radius ``r`` (``kn = |ke| / r^2``) the filament swims one
+    beat along the circle of radius r; its mean body velocity is compared with
+    ``F_12 J``, ``J = ko r^2 / 2 + kno r^4 / 2``, ``F_12`` the curvature of the
+    connection at the mean shape (:func:`oddehd.gauge.curvature`).
+    """
+    fil = build_filament(filament, elasticity)
+    f12 = curvature(fil, basis)
+    ko, kno = float(elasticity["ko"]), float(elasticity.get("kno", 0.0))
+    radii = np.asarray(radii, dtype=float)
+    sim, predicted = [], []
+    for r in radii:
+        gait = CircleGait(basis.sigma0.values, basis.W.values[:, :2], r, ko + kno * r**2)
+        run = swim(fil, gait, gait.period, int(n_steps))
+        sim.append(mean_body_velocity(run, gait.period))
+        predicted.append(f12 * (ko / 2 * r**2 + kno / 2 * r**4))
+    return xr.Dataset(
+        {
+            "velocity_sim": (("r", "component"), np.array(sim),
+                             {"long_name": "mean body velocity, free swimming", "units": "1"}),
+            "velocity_formula": (("r", "component"), np.array(predicted),
+                                 {"long_name": "F_12 J (Eq. M05d)", "units": "1"}),
+            "curvature": ("component", f12,
+                          {"long_name": "curvature F_12 of the connection at the mean shape",
+                           "units": "1"}),
+        },
+        coords={"r": ("r", radii, {"long_name": "limit-cycle radius", "units": "1"}),
+                "component": ("component", ["v_x", "v_y", "omega"],
+                              {"long_name": "body-frame component"})},
+    )
+
+
+def convergence_dataset(model, n_links_values, n_phase_values, nu_hat_max_over_2pi, n_nu_hat):
+    """The modulus on the limit cycle against n_links at a fixed physical waveform.
+
+    ``model`` is a config section of a travelling-wave model.  The waveform of
+    the paper (orthonormal W, limit cycle r = sqrt(|ke|/kn)) has a relative-angle
+    amplitude r sqrt(2/(n-1)), whose curvature grows like sqrt(n); here the
+    curvature amplitude is held at the value of the model's own ``n_links`` and
+    the basis is scaled to that orbit (W not orthonormal), so that only the
+    discretisation changes.  The modulus is also computed for each phase-sample
+    count at the model's ``n_links``.
+
+    Returns
+    -------
+    xarray.Dataset
+        ``modulus_real``, ``modulus_imag`` on (``n_links``, ``nu_hat``) and on
+        (``n_phase``, ``nu_hat``).
+    """
+    e = model["elasticity"]
+    r_lc = NormalForm.from_mapping(e).limit_cycle_radius
+    n_ref = int(model["n_links"])
+    wave = model["waveform"]
+    nu = 2 * np.pi * float(wave["wavenumber_over_2pi"])
+    # Curvature amplitude and mean curvature of the reference discretisation.
+    kappa1 = r_lc * np.sqrt(2.0 / (n_ref - 1)) * n_ref
+    kappa0 = float(wave["mean"]) * n_ref
+    unit_cycle = dict(e) | {"kn": -float(e["ke"])}  # r = 1 in the scaled basis
+    nu_hat = nu_hat_grid(nu_hat_max_over_2pi, n_nu_hat)
+
+    def modulus(n, n_phase):
+        sigma = travelling_wave(n, nu, kappa1 / n, mean=kappa0 / n).to_dataset()
+        basis = basis_dataset(sigma, scale_to_data_orbit=True)
+        fil = dict(model) | {"n_links": n}
+        ds = modulus_dataset(basis, {k: fil[k] for k in ("n_links", "sperm_number", "drag_ratio")},
+                             model["clamped"], unit_cycle,
+                             {"radii": [1.0], "n_phase": n_phase,
+                              "nu_hat_max_over_2pi": nu_hat_max_over_2pi, "n_nu_hat": n_nu_hat})
+        return ds.isel(r=0)
+
+    by_n = [modulus(int(n), int(model["modulus"]["n_phase"])) for n in n_links_values]
+    by_phase = [modulus(n_ref, int(p)) for p in n_phase_values]
+    attrs = {"units": "1"}
+    return xr.Dataset(
+        {
+            "modulus_real": (("n_links", "nu_hat"), [d.modulus_real.values for d in by_n],
+                             attrs | {"long_name": "Re of the modulus on the limit cycle"}),
+            "modulus_imag": (("n_links", "nu_hat"), [d.modulus_imag.values for d in by_n],
+                             attrs | {"long_name": "Im of the modulus on the limit cycle"}),
+            "modulus_real_phase": (("n_phase", "nu_hat"), [d.modulus_real.values for d in by_phase],
+                                   attrs | {"long_name": "Re of the modulus, by phase samples"}),
+            "modulus_imag_phase": (("n_phase", "nu_hat"), [d.modulus_imag.values for d in by_phase],
+                                   attrs | {"long_name": "Im of the modulus, by phase samples"}),
+        },
+        coords={
+            "n_links": ("n_links", np.asarray(n_links_values, int), {"long_name": "links"}),
+            "n_phase": ("n_phase", np.asarray(n_phase_values, int),
+                        {"long_name": "phase samples"}),
+            "nu_hat": ("nu_hat", nu_hat, {"long_name": "wavenumber across the diagonal",
+                                          "units": "rad"}),
+        },
+    )
+
+
+def elastic_matrix_dataset(basis, filament, clamped, elasticity, n_phase, nu_hat_max_over_2pi,
+                           n_nu_hat):
+    """Intrinsic elastic matrix on the limit cycle, its parts and 2-D transform (Fig. 3).
+
+    ``K``, its symmetric and antisymmetric parts on (``s``, ``s_prime``), and
+    ``|FFT2(K)|`` on (``nu_s``, ``nu_s_prime``) (fftshifted, radians per length).
+    """
+    ds = modulus_dataset(basis, filament, clamped, elasticity,
+                         {"radii": [1.0], "n_phase": n_phase,
+                          "nu_hat_max_over_2pi": nu_hat_max_over_2pi, "n_nu_hat": n_nu_hat})
+    k = ds.K.isel(r=0).values
+    n = k.shape[0]
+    freq = 2 * np.pi * np.fft.fftshift(np.fft.fftfreq(n, d=float(ds.s[1] - ds.s[0])))
+    spectrum = np.abs(np.fft.fftshift(np.fft.fft2(k)))
+    out = ds.isel(r=0).drop_vars("r")
+    out["K_even"] = (("s", "s_prime"), (k + k.T) / 2,
+                     {"long_name": "symmetric (reciprocal) part of K", "units": "1"})
+    out["K_odd"] = (("s", "s_prime"), (k - k.T) / 2,
+                    {"long_name": "antisymmetric (non-reciprocal) part of K", "units": "1"})
+    out["K_spectrum"] = (("nu_s", "nu_s_prime"), spectrum,
+                         {"long_name": "|2-D Fourier transform of K|", "units": "1"})
+    out = out.assign_coords(nu_s=("nu_s", freq, {"long_name": "wavenumber along s",
+                                                 "units": "rad"}),
+                            nu_s_prime=("nu_s_prime", freq,
+                                        {"long_name": "wavenumber along s'", "units": "rad"}))
+    return out
