@@ -15,8 +15,9 @@ SCRIPTS = Path(workflow.current_basedir).parent / "scripts"
 
 def code(script):
     """Digests of a workflow script and of every oddehd module it imports, directly or
-    through other modules (:func:`oddehd.provenance.code_digests`), as a rule parameter:
-    a change of that code (not of comments or docstrings) reruns the rule's jobs."""
+    through other modules (oddehd.provenance.code_digests).  Passed as the parameter
+    'code' of each rule, so that a change of that code (not of its comments or
+    docstrings) reruns the jobs that run it."""
     return code_digests(SCRIPTS / f"{script}.py")
 
 
