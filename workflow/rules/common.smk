@@ -41,9 +41,7 @@ HUMAN_SPERM_DATA = checked_data(config["human_sperm"], "human_sperm")
 # Models whose PCA input is a generated travelling wave.
 TRAVELLING_WAVE_MODELS = ["sinusoidal", "chlamydomonas"]
 # Human sperm: the model waveform always, the measured data when a path is set.
-HUMAN_SPERM_SOURCES = ["model"] + (
-    ["data"] if HUMAN_SPERM_DATA else []
-)
+HUMAN_SPERM_SOURCES = ["model"] + (["data"] if HUMAN_SPERM_DATA else [])
 MODELS = TRAVELLING_WAVE_MODELS + [f"human_sperm/{s}" for s in HUMAN_SPERM_SOURCES]
 
 # Figures of waveforms + modulus: figure stem -> model, and a line for the figure.
