@@ -379,8 +379,8 @@ def test_report_has_a_clean_caption_for_every_figure(built_workflow):
     snakemake(built_workflow, "--report", "report.html")
     html = (built_workflow / "report.html").read_text()
     assert "System Message" not in html and "system-message" not in html
-    results = json.loads(html.split("var results = ", 1)[1].split("</script>", 1)[0]
-                         .strip().rstrip(";"))
+    script = html.split('<script id="results">', 1)[1].split("</script>", 1)[0]
+    results = json.loads(script.strip().removeprefix("var results = ").rstrip(";"))
     captions = {Path(path).stem: entry["caption"] for path, entry in results.items()}
     titles = caption_titles()
     assert set(captions) == set(titles) == set(FIGURES) | {"sweep_sinusoidal"}
