@@ -39,6 +39,20 @@ def test_all_figures_built(built_workflow):
     check_figures(built_workflow, FIGURES)
 
 
+def test_outputs_get_the_mode_of_the_umask(built_workflow):
+    """Not the private 0600 of a temporary file: collaborators can read the results."""
+    import os
+    import stat
+
+    mask = os.umask(0)
+    os.umask(mask)
+    files = [p for folder in ("results", "figures") for p in (built_workflow / folder).rglob("*")
+             if p.is_file()]
+    assert len(files) > 40
+    modes = {stat.S_IMODE(p.stat().st_mode) for p in files}
+    assert modes == {0o666 & ~mask}, {oct(m) for m in modes}
+
+
 def test_modulus_contract_and_provenance(built_workflow):
     ds = open_result(built_workflow, "sinusoidal/modulus.nc")
     for name in ("modulus_real", "modulus_imag"):
