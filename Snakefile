@@ -22,6 +22,7 @@ include: "workflow/rules/figures.smk"
 localrules:
     reproduce_all,
     plot_fig2,
+    plot_fig13,
     plot_fig5,
     plot_model_figure,
     plot_noise,
@@ -37,6 +38,7 @@ localrules:
     fig10,
     fig11,
     fig12,
+    fig13,
     sweeps,
 
 

@@ -75,6 +75,13 @@ human_sperm:
     smoothing_degree: 5
     plane_angle: null
   dresdner_katz: {a: 0.1087, b: 0.0543, k: 6.283185307179586, n_frames: 64, n_points: 2001}
+  # Fig. 13 (beyond the paper): the noisy limit cycle inferred from the data (SFI).
+  noise_fit:
+    noise: [additive, multiplicative]
+    estimators: [linear, parametric]
+    select_model: true
+    simulation: {n_traj: 256, n_periods: 200, steps_per_period: 200, seed: 20261215}
+    histogram: {r_max: 2.0, n_r: 25, q_max: 1.8, n_q: 25}
   elasticity: {ke: -1.0, ko: 1.0, kn: 1.0, kno: 0.0, kd: 0.1}
   modulus:
     radii: [1.0]

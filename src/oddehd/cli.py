@@ -1,10 +1,13 @@
-"""``oddehd``: the odd-elastic modulus of your own flagellar waveform.
+"""``oddehd``: the odd-elastic modulus and the noisy limit cycle of your own data.
 
     oddehd modulus INPUT --output OUT.nc [--plot OUT.png] [options]
+    oddehd noise INPUT --output OUT.nc [--noise additive|multiplicative] [--plot P.png]
 
-Reads a waveform (MATLAB, NetCDF or CSV: docs/waveform_formats.md), builds the PCA
-basis and the limit cycle (the data's mean orbit in the (q1, q2) plane), and writes
-the odd-bending modulus on that limit cycle with provenance.  Bad input exits with
+``modulus`` reads a waveform (MATLAB, NetCDF or CSV: docs/waveform_formats.md),
+builds the PCA basis and the limit cycle (the data's mean orbit in the (q1, q2)
+plane), and writes the odd-bending modulus on that limit cycle with provenance.
+``noise`` fits the stochastic normal form to the data's q(t) (from a waveform, or a
+NetCDF file with q on (time, mode)) with StochasticForceInference.  Bad input exits with
 status 2 and one line on standard error, before anything is written; an existing
 output file is replaced atomically, and never one that is the input.
 """
@@ -168,6 +171,58 @@ def _progress_bar(stream):
     return show
 
 
+def noise_from_file(path, *, noise=("additive", "multiplicative"),
+                    estimator=("linear", "parametric"), select_model=True, n_links=80,
+                    frame_rate=None, cell=None, smoothing_degree=5, plane_angle=None):
+    """The noisy limit cycle inferred from a trajectory or waveform file (Fig. 13 data).
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        A NetCDF file with ``q`` on (``time``, ``mode``) and a ``time`` coordinate
+        (such as the workflow's ``shape_basis.nc``), or any waveform file that
+        :func:`modulus_from_file` reads (its PCA as there: :func:`waveform_basis`).
+    noise, estimator, select_model :
+        See :func:`oddehd.inference.fit_normal_form`.
+    n_links, frame_rate, cell, smoothing_degree, plane_angle :
+        For waveform files, as :func:`waveform_basis`.
+
+    Returns
+    -------
+    xarray.Dataset
+        :func:`oddehd.noise_statistics.noise_fit_dataset`.
+    """
+    from .loaders import is_trajectory_file, load_trajectory
+    from .noise_statistics import noise_fit_dataset
+
+    if is_trajectory_file(path):
+        q = load_trajectory(path)
+    else:
+        q = waveform_basis(path, n_links=n_links, frame_rate=frame_rate, cell=cell,
+                           smoothing_degree=smoothing_degree, plane_angle=plane_angle).q
+    return noise_fit_dataset(q, noise, estimator, select_model)
+
+
+def _waveform_options(parser):
+    """Options of both commands: output, plot and how a waveform file is read."""
+    parser.add_argument("--output", "-o", type=Path, required=True,
+                        help="NetCDF file to write; an existing file is replaced atomically "
+                             "(never the input: that is an error)")
+    parser.add_argument("--plot", type=Path,
+                        help="also write a PNG/PDF figure (replaced likewise)")
+    parser.add_argument("--n-links", type=int, default=80,
+                        help="links of the filament (default 80)")
+    parser.add_argument("--frame-rate", type=float, help="frames per second (MATLAB input)")
+    parser.add_argument("--cell", type=int, help="MATLAB cell index (when several hold data)")
+    parser.add_argument("--smoothing-degree", type=int, default=5,
+                        help="Legendre degree of the tangent-angle fit, 0 for none (default 5)")
+    parser.add_argument("--plane-angle", type=float,
+                        help="3-D data: projection plane direction in (y, z), degrees "
+                             "(default: the most two-dimensional plane)")
+    parser.add_argument("--quiet", action="store_true",
+                        help="no progress bar (shown only on a terminal anyway)")
+
+
 def _parser():
     parser = argparse.ArgumentParser(prog="oddehd", description=__doc__.split("\n\n")[0])
     parser.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
@@ -175,47 +230,46 @@ def _parser():
     m = sub.add_parser("modulus", help="odd-bending modulus of a waveform file",
                        description=modulus_from_file.__doc__.split("\n\n")[0])
     m.add_argument("input", type=Path, help="waveform file (.mat, .nc or .csv)")
-    m.add_argument("--output", "-o", type=Path, required=True,
-                   help="NetCDF file to write; an existing file is replaced atomically "
-                        "(never the input: that is an error)")
-    m.add_argument("--plot", type=Path,
-                   help="also write a PNG/PDF of the modulus (replaced likewise)")
-    m.add_argument("--n-links", type=int, default=80, help="links of the filament (default 80)")
+    _waveform_options(m)
     m.add_argument("--sperm-number", type=float, default=3.0, help="Sp (default 3)")
     m.add_argument("--drag-ratio", type=float, default=0.5,
                    help="xi_par / xi_perp (default 0.5)")
     m.add_argument("--clamped", action="store_true", help="clamped base instead of free")
     m.add_argument("--kd", type=float, default=0.1, help="damping of other modes (default 0.1)")
-    m.add_argument("--frame-rate", type=float, help="frames per second (MATLAB input)")
-    m.add_argument("--cell", type=int, help="MATLAB cell index (when several hold data)")
-    m.add_argument("--smoothing-degree", type=int, default=5,
-                   help="Legendre degree of the tangent-angle fit, 0 for none (default 5)")
-    m.add_argument("--plane-angle", type=float,
-                   help="3-D data: projection plane direction in (y, z), degrees "
-                        "(default: the most two-dimensional plane)")
     m.add_argument("--n-phase", type=int, default=64, help="phase samples (default 64)")
     m.add_argument("--nu-hat-max", type=float, default=4.0,
                    help="largest nu_hat / 2 pi (default 4)")
     m.add_argument("--n-nu-hat", type=int, default=321, help="nu_hat samples (default 321)")
-    m.add_argument("--quiet", action="store_true",
-                   help="no progress bar (shown only on a terminal anyway)")
+    n = sub.add_parser("noise", help="the noisy limit cycle inferred from a trajectory "
+                                     "or waveform (StochasticForceInference)",
+                       description=noise_from_file.__doc__.split("\n\n")[0])
+    n.add_argument("input", type=Path,
+                   help="NetCDF with q on (time, mode), or a waveform file (.mat, .nc, .csv)")
+    _waveform_options(n)
+    n.add_argument("--noise", choices=["additive", "multiplicative"],
+                   help="noise model (default: both)")
+    n.add_argument("--estimator", choices=["linear", "parametric"],
+                   help="SFI estimator family (default: both)")
+    n.add_argument("--no-model-selection", action="store_true",
+                   help="skip the PASTIS selection among general cubic drifts")
     return parser
 
 
 def _check(args):
     """Argument errors (before any file is read)."""
     checks = [(args.n_links >= 3, "--n-links must be at least 3"),
-              (args.sperm_number > 0, "--sperm-number must be positive"),
-              (args.drag_ratio > 0, "--drag-ratio must be positive"),
-              (args.kd >= 0, "--kd must be non-negative"),
-              (args.n_phase >= 1, "--n-phase must be at least 1"),
-              (args.n_nu_hat >= 3, "--n-nu-hat must be at least 3"),
-              (args.nu_hat_max > 0, "--nu-hat-max must be positive"),
               (args.smoothing_degree >= 0, "--smoothing-degree must be >= 0"),
               (args.output.suffix == ".nc", "--output must end in .nc"),
               (args.plot is None or args.plot.suffix in (".png", ".pdf"),
                "--plot must end in .png or .pdf"),
               (args.output.parent.is_dir(), f"--output: no folder {args.output.parent}")]
+    if args.command == "modulus":
+        checks += [(args.sperm_number > 0, "--sperm-number must be positive"),
+                   (args.drag_ratio > 0, "--drag-ratio must be positive"),
+                   (args.kd >= 0, "--kd must be non-negative"),
+                   (args.n_phase >= 1, "--n-phase must be at least 1"),
+                   (args.n_nu_hat >= 3, "--n-nu-hat must be at least 3"),
+                   (args.nu_hat_max > 0, "--nu-hat-max must be positive")]
     for ok, message in checks:
         if not ok:
             raise ValueError(message)
@@ -233,27 +287,54 @@ def _same_file(a, b):
         return False
 
 
+def _compute(args):
+    """(dataset, title, figure function) of the command."""
+    reading = dict(n_links=args.n_links, frame_rate=args.frame_rate, cell=args.cell,
+                   smoothing_degree=args.smoothing_degree or None,
+                   plane_angle=args.plane_angle)
+    if args.command == "noise":
+        from .plotting import plot_fig13
+
+        ds = noise_from_file(
+            args.input, noise=args.noise or ("additive", "multiplicative"),
+            estimator=args.estimator or ("linear", "parametric"),
+            select_model=not args.no_model_selection, **reading)
+        return ds, f"noisy limit cycle inferred from {args.input.name}", (
+            lambda: plot_fig13(ds, note=args.input.name))
+    show = not args.quiet and sys.stderr.isatty()
+    ds = modulus_from_file(
+        args.input, sperm_number=args.sperm_number, drag_ratio=args.drag_ratio,
+        clamped=args.clamped, kd=args.kd, n_phase=args.n_phase,
+        nu_hat_max_over_2pi=args.nu_hat_max, n_nu_hat=args.n_nu_hat,
+        progress=_progress_bar(sys.stderr) if show else None, **reading)
+
+    def figure():
+        import matplotlib.pyplot as plt
+
+        from .plotting import plot_modulus
+
+        fig, ax = plt.subplots(figsize=(4.2, 3.2), layout="constrained")
+        plot_modulus(ax, ds, float(ds.r[0]))
+        ax.set_title(f"{args.input.name}: limit cycle")
+        ax.legend(fontsize="small")
+        return fig
+
+    return ds, f"odd-bending modulus of {args.input.name}", figure
+
+
 def main(argv=None):
     """Entry point of the ``oddehd`` command."""
+    from numpy.linalg import LinAlgError
+
     from .io import save_figure, write_netcdf
-    from .plotting import plot_modulus
 
     args = _parser().parse_args(argv)
     try:
         _check(args)
-        show = not args.quiet and sys.stderr.isatty()
-        progress = _progress_bar(sys.stderr) if show else None
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always", WaveformWarning)
-            ds = modulus_from_file(
-                args.input, n_links=args.n_links, sperm_number=args.sperm_number,
-                drag_ratio=args.drag_ratio, clamped=args.clamped, kd=args.kd,
-                frame_rate=args.frame_rate, cell=args.cell,
-                smoothing_degree=args.smoothing_degree or None, plane_angle=args.plane_angle,
-                n_phase=args.n_phase, nu_hat_max_over_2pi=args.nu_hat_max,
-                n_nu_hat=args.n_nu_hat, progress=progress,
-            )
-    except (WaveformError, ValueError, OSError) as err:
+            ds, title, figure = _compute(args)
+    except (WaveformError, ValueError, OSError, LinAlgError) as err:
         print("oddehd: error: " + " ".join(str(err).split()), file=sys.stderr)
         return 2
     for w in caught:
@@ -262,17 +343,10 @@ def main(argv=None):
         else:
             warnings.showwarning(w.message, w.category, w.filename, w.lineno)
     params = {k: (str(v) if isinstance(v, Path) else v) for k, v in vars(args).items()}
-    write_netcdf(with_provenance(ds, params, f"odd-bending modulus of {args.input.name}",
-                                 git_commit(Path(__file__).parent), code_digests(__file__)),
-                 args.output)
+    write_netcdf(with_provenance(ds, params, title, git_commit(Path(__file__).parent),
+                                 code_digests(__file__)), args.output)
     if args.plot:
-        import matplotlib.pyplot as plt
-
-        fig, ax = plt.subplots(figsize=(4.2, 3.2), layout="constrained")
-        plot_modulus(ax, ds, float(ds.r[0]))
-        ax.set_title(f"{args.input.name}: limit cycle")
-        ax.legend(fontsize="small")
-        save_figure(fig, [args.plot])
+        save_figure(figure(), [args.plot])
     return 0
 
 

@@ -28,6 +28,8 @@ MIN_FRAMES = 8
 MIN_POINTS = 4
 #: Rounding allowed on the normalised arclength's range [0, 1].
 S_TOLERANCE = 1e-9
+#: Fewest samples of a q(t) trajectory for the noise inference.
+MIN_SAMPLES = 16
 
 
 class WaveformError(ValueError):
@@ -222,3 +224,59 @@ def load_waveform(path, frame_rate=None, cell=None):
         _fail(path, f"unknown waveform format '{suffix}' (use .mat, .nc or .csv)")
     validate_waveform(ds, path)
     return ds
+
+
+def is_trajectory_file(path):
+    """Whether ``path`` is a NetCDF file holding a ``q`` trajectory (such as the
+    workflow's ``shape_basis.nc``) rather than a waveform."""
+    path = Path(path)
+    if path.suffix.lower() != ".nc" or not path.is_file():
+        return False
+    try:
+        with xr.open_dataset(path) as ds:
+            return "q" in ds.data_vars
+    except Exception:  # unreadable: let the waveform reader name the problem
+        return False
+
+
+def load_trajectory(path):
+    """Read the apparent coordinates ``q`` on (``time``, ``mode``) from a NetCDF file.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+
+    Returns
+    -------
+    xarray.DataArray
+        ``q`` with its ``time`` coordinate (uniform, increasing) and at least two
+        modes, all values finite.
+
+    Raises
+    ------
+    WaveformError
+        Naming the file and what is wrong.
+    """
+    path = Path(path)
+    if not path.is_file():
+        raise WaveformError(f"{path}: no such file")
+    ds = _read_netcdf(path)
+    if "q" not in ds.data_vars:
+        _fail(path, f"missing variable 'q' (found {sorted(ds.data_vars)})")
+    q = ds["q"]
+    if set(q.dims) != {"time", "mode"}:
+        _fail(path, f"variable 'q' has dims {q.dims}, expected ('time', 'mode')")
+    if "time" not in ds.coords:
+        _fail(path, "'q' has no 'time' coordinate")
+    _check_real(q.values, "variable 'q'", path)
+    if q.sizes["mode"] < 2:
+        _fail(path, f"'q' has {q.sizes['mode']} mode; need the two of the (q1, q2) plane")
+    if q.sizes["time"] < MIN_SAMPLES:
+        _fail(path, f"too few samples: {q.sizes['time']} (need at least {MIN_SAMPLES})")
+    time = _check_real(q["time"].values, "time", path)
+    steps = np.diff(time)
+    if not np.all(steps > 0):
+        _fail(path, "time is not strictly increasing")
+    if not np.allclose(steps, steps.mean(), rtol=1e-6, atol=0):
+        _fail(path, "time is not uniformly sampled (the inference needs a fixed interval)")
+    return q.transpose("time", "mode")

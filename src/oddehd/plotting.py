@@ -258,3 +258,93 @@ def plot_sweep(sweep, title=""):
     if title:
         fig.suptitle(title, fontsize="small")
     return fig
+
+
+def plot_fig13(fit, note=""):
+    """Fig. 13: the noisy limit cycle inferred from data.
+
+    (a) the data's (q1, q2) with the inferred drift (streamlines) and limit cycle;
+    (b) the data's radial density against the inferred models' closed forms and
+    simulations; (c) the elastic constants with standard errors, by noise model and
+    estimator; (d) the noise strengths and the entropy production, SFI's estimate and
+    the normal form's closed form.  ``fit`` is
+    :func:`oddehd.noise_statistics.noise_fit_dataset`.
+    """
+    fig, axes = plt.subplots(1, 4, figsize=(15.0, 3.6), layout="constrained")
+    best = fit.attrs["figure_estimator"]
+    units = fit.ke.attrs["units"]
+    colours = {"additive": "tab:red", "multiplicative": "tab:blue"}
+    ax = axes[0]
+    model = fit.noise.values[-1]
+    ax.streamplot(fit.q1.values, fit.q2.values, fit.f1.sel(noise=model).values.T,
+                  fit.f2.sel(noise=model).values.T, color="0.7", density=0.8, linewidth=0.6)
+    q = fit.q_data.values
+    ax.plot(q[:, 0], q[:, 1], ".", ms=2, color="k", label="data")
+    phi = np.linspace(0, 2 * np.pi, 200)
+    for noise in fit.noise.values:
+        radius = float(fit.limit_cycle_radius.sel(noise=noise))
+        if np.isfinite(radius):
+            ax.plot(radius * np.cos(phi), radius * np.sin(phi), color=colours[noise], lw=1.2,
+                    label=f"limit cycle ({noise})")
+    ax.set_aspect("equal")
+    ax.set_xlim(float(fit.q1.min()), float(fit.q1.max()))
+    ax.set_ylim(float(fit.q2.min()), float(fit.q2.max()))
+    ax.set_xlabel("$q_1$")
+    ax.set_ylabel("$q_2$")
+    ax.legend(fontsize="x-small", loc="upper right")
+    ax.set_title(f"(a) data, inferred drift ({model}, {best})", fontsize="small")
+    ax = axes[1]
+    r = fit.r.values
+    ax.bar(r, fit.radial_density_data, width=float(r[1] - r[0]), color="0.85",
+           edgecolor="0.6", label="data")
+    for noise in fit.noise.values:
+        ax.plot(r, fit.radial_density_theory.sel(noise=noise), "-", color=colours[noise],
+                label=f"{noise}, closed form")
+        ax.plot(r, fit.radial_density_sim.sel(noise=noise), "o", ms=3, mfc="none",
+                color=colours[noise], label=f"{noise}, SDE")
+    ax.set_xlabel("$r$")
+    ax.set_ylabel("density per $dr$")
+    ax.legend(fontsize="x-small")
+    ax.set_title(f"(b) radial density ({best})", fontsize="small")
+    ax = axes[2]
+    names = ["ke", "ko", "kn", "kno"]
+    labels = {"ke": "$k^e$", "ko": "$k^o$", "kn": "$k^n$", "kno": "$k^{no}$"}
+    rows = [(noise, est) for noise in fit.noise.values for est in fit.estimator.values]
+    for k, (noise, est) in enumerate(rows):
+        y = np.arange(len(names)) + (k - (len(rows) - 1) / 2) * 0.18
+        ax.errorbar([float(fit[n].sel(noise=noise, estimator=est)) for n in names], y,
+                    xerr=[float(fit[f"{n}_stderr"].sel(noise=noise, estimator=est))
+                          for n in names], fmt="o" if est == "linear" else "s", ms=3,
+                    mfc="none" if est == "linear" else colours[noise], color=colours[noise],
+                    capsize=2, label=f"{noise}, {est}")
+    ax.axvline(0, color="0.7", lw=0.6)
+    ax.set_yticks(range(len(names)), [labels[n] for n in names])
+    ax.set_xlabel(f"value ({units})")
+    ax.legend(fontsize="x-small")
+    ax.set_title("(c) normal form, $\\pm$ 1 s.e.", fontsize="small")
+    ax = axes[3]
+    entries = []
+    for name in ("D", "D_r", "D_theta"):
+        if name in fit:
+            for est in fit.estimator.values:
+                entries.append((f"{name} ({est})", float(fit[name].sel(estimator=est)),
+                                float(fit[f"{name}_stderr"].sel(estimator=est)), "0.5"))
+    for noise, est in rows:
+        entries.append((f"$\\dot e_p$ NF {noise[:4]}. ({est})",
+                        float(fit.entropy_production_normal_form.sel(noise=noise, estimator=est)),
+                        float(fit.entropy_production_normal_form_stderr.sel(noise=noise,
+                                                                            estimator=est)),
+                        colours[noise]))
+    if "entropy_production_sfi" in fit:
+        entries.append(("$\\dot e_p$ SFI (linear)", float(fit.entropy_production_sfi),
+                        float(fit.entropy_production_sfi_stderr), "k"))
+    y = np.arange(len(entries))
+    ax.barh(y, [e[1] for e in entries], xerr=[e[2] for e in entries],
+            color=[e[3] for e in entries], alpha=0.6, capsize=2)
+    ax.set_yticks(y, [e[0] for e in entries], fontsize="x-small")
+    ax.set_xscale("log")
+    ax.set_xlabel(f"{units}")
+    ax.set_title("(d) noise and entropy production", fontsize="small")
+    if note:
+        fig.suptitle(note, fontsize="small")
+    return fig

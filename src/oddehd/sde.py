@@ -93,6 +93,26 @@ def _step_cartesian(model, q1, q2, ke, ko, kn, kno, s_r, s_t, w1, w2, dt):
     return q1 + 0.5 * (f1 + h1) * dt + 0.5 * (g1 + e1), q2 + 0.5 * (f2 + h2) * dt + 0.5 * (g2 + e2)
 
 
+@nb.njit(inline="always")
+def _step_polar(u, th, r2, ke, ko, kn, kno, s_r, s_t, w1, w2, dt):
+    """One stochastic Heun step of the multiplicative model in (u = ln r, theta), where
+    its noise is additive; returns (u, theta, r**2)."""
+    fu, ft = -(ke + kn * r2), ko + kno * r2
+    up = u + fu * dt + s_r * w1
+    r2p = np.exp(2.0 * up)
+    un = u + 0.5 * (fu - (ke + kn * r2p)) * dt + s_r * w1
+    thn = th + 0.5 * (ft + ko + kno * r2p) * dt + s_t * w2
+    return un, thn, np.exp(2.0 * un)
+
+
+@nb.njit(inline="always")
+def _seed_state(seed, i):
+    """Start of trajectory ``i``'s splitmix64 stream."""
+    state = np.uint64(seed) * _GOLDEN + np.uint64(i + 1) * np.uint64(0xD1B54A32D192ED03)
+    state, _ = _splitmix(state)
+    return state
+
+
 @nb.njit(parallel=True, cache=True, fastmath=True)
 def _run(model, ke, ko, kn, kno, d_r, d_t, q0, n_traj, n_burn, n_steps, dt, seed,
          sample_every, r_max, n_r, q_max, n_q, n_chunks):
@@ -108,21 +128,14 @@ def _run(model, ke, ko, kn, kno, d_r, d_t, q0, n_traj, n_burn, n_steps, dt, seed
     dr_bin, dq_bin = r_max / n_r, 2.0 * q_max / n_q
     for chunk in nb.prange(n_chunks):
         for i in range(chunk, n_traj, n_chunks):
-            state = np.uint64(seed) * _GOLDEN + np.uint64(i + 1) * np.uint64(0xD1B54A32D192ED03)
-            state, _ = _splitmix(state)
+            state = _seed_state(seed, i)
             u, th, r2 = np.log(q0), 0.0, q0 * q0  # polar state (multiplicative model)
             q1, q2 = q0, 0.0  # Cartesian state (other models)
             for k in range(n_burn + n_steps):
                 state, z1, z2 = _normal_pair(state)
                 w1, w2 = z1 * sq, z2 * sq
                 if model == 0:
-                    # Heun in (u, theta), where the noise is additive.
-                    fu, ft = -(ke + kn * r2), ko + kno * r2
-                    up = u + fu * dt + s_r * w1
-                    r2p = np.exp(2.0 * up)
-                    un = u + 0.5 * (fu - (ke + kn * r2p)) * dt + s_r * w1
-                    thn = th + 0.5 * (ft + ko + kno * r2p) * dt + s_t * w2
-                    r2n = np.exp(2.0 * un)
+                    un, thn, r2n = _step_polar(u, th, r2, ke, ko, kn, kno, s_r, s_t, w1, w2, dt)
                     ra, rb = np.sqrt(r2), np.sqrt(r2n)
                     n1 = n2 = 0.0
                 else:
@@ -172,6 +185,84 @@ def _run(model, ke, ko, kn, kno, d_r, d_t, q0, n_traj, n_burn, n_steps, dt, seed
     return inc, mom, n_samples, hist_r, hist_q, cur1, cur2
 
 
+@nb.njit(parallel=True, cache=True, fastmath=True)
+def _trajectories(model, ke, ko, kn, kno, d_r, d_t, q0, n_traj, n_burn, n_samples, dt, seed,
+                  sample_every):
+    out = np.empty((n_traj, n_samples, 2))
+    s_r, s_t = np.sqrt(2.0 * d_r), np.sqrt(2.0 * d_t)
+    sq = np.sqrt(dt)
+    for i in nb.prange(n_traj):
+        state = _seed_state(seed, i)
+        u, th, r2 = np.log(q0), 0.0, q0 * q0
+        q1, q2 = q0, 0.0
+        for k in range(n_burn + n_samples * sample_every):
+            j = k - n_burn
+            if j >= 0 and j % sample_every == 0:
+                if model == 0:
+                    r = np.sqrt(r2)
+                    q1, q2 = r * np.cos(th), r * np.sin(th)
+                out[i, j // sample_every, 0] = q1
+                out[i, j // sample_every, 1] = q2
+            state, z1, z2 = _normal_pair(state)
+            w1, w2 = z1 * sq, z2 * sq
+            if model == 0:
+                u, th, r2 = _step_polar(u, th, r2, ke, ko, kn, kno, s_r, s_t, w1, w2, dt)
+            else:
+                q1, q2 = _step_cartesian(model, q1, q2, ke, ko, kn, kno, s_r, s_t, w1, w2, dt)
+    return out
+
+
+def _check(model, D_r, D_theta, dt, n_traj, min_traj):
+    if model not in MODELS:
+        raise ValueError(f"model must be one of {sorted(MODELS)}, got {model!r}")
+    if not (D_r > 0 and D_theta > 0 and dt > 0 and n_traj >= min_traj):
+        raise ValueError(f"need D_r, D_theta, dt > 0 and n_traj >= {min_traj}")
+    if model == "additive" and D_r != D_theta:
+        raise ValueError("additive noise has one strength: D_r must equal D_theta")
+
+
+def trajectories(model, ke, ko, kn, kno, D_r, D_theta, *, n_samples, sample_interval,
+                 n_traj=1, steps_per_sample=20, t_burn=20.0, seed=0, q0=None):
+    """Sampled trajectories ``q(t)`` of the noisy limit cycle (for inference tests).
+
+    The same Heun scheme and random streams as :func:`simulate`, integrated with
+    ``steps_per_sample`` steps between samples.
+
+    Parameters
+    ----------
+    model : {"multiplicative", "literal", "additive"}
+    ke, ko, kn, kno, D_r, D_theta : float
+        As :func:`simulate` (rates in the inverse unit of ``sample_interval``).
+    n_samples : int
+        Samples per trajectory, ``sample_interval`` apart, after ``t_burn``.
+    n_traj : int
+        Independent trajectories (streams 0 .. n_traj - 1 of ``seed``).
+    q0 : float, optional
+        Initial radius on the q1 axis (default ``sqrt(|ke| / kn)``, or 0.5).
+
+    Returns
+    -------
+    xarray.DataArray
+        ``q`` on (``trajectory``, ``time``, ``mode``).
+    """
+    _check(model, D_r, D_theta, sample_interval, n_traj, 1)
+    if q0 is None:
+        q0 = np.sqrt(-ke / kn) if ke < 0 else 0.5
+    dt = sample_interval / int(steps_per_sample)
+    out = _trajectories(MODELS[model], float(ke), float(ko), float(kn), float(kno),
+                        float(D_r), float(D_theta), float(q0), int(n_traj),
+                        int(round(t_burn / dt)), int(n_samples), float(dt), int(seed),
+                        int(steps_per_sample))
+    return xr.DataArray(
+        out, dims=("trajectory", "time", "mode"), name="q",
+        coords={"time": ("time", np.arange(int(n_samples)) * float(sample_interval)),
+                "mode": ("mode", [1, 2])},
+        attrs={"long_name": "apparent shape coordinates", "units": "1", "model": model,
+               "ke": ke, "ko": ko, "kn": kn, "kno": kno, "D_r": D_r, "D_theta": D_theta,
+               "seed": seed},
+    )
+
+
 def simulate(model, ke, ko, kn, kno, D_r, D_theta, *, n_traj=2048, t_burn=20.0, t_run=200.0,
              dt=1e-3, seed=0, q0=None, sample_every=10, r_max=3.0, n_r=60, q_max=2.5, n_q=40):
     """Simulate the noisy limit cycle and estimate its steady-state statistics.
@@ -207,12 +298,7 @@ def simulate(model, ke, ko, kn, kno, D_r, D_theta, *, n_traj=2048, t_burn=20.0, 
         force), each with ``<name>_stderr``; ``radial_density`` (per dr) on
         ``r``, ``areal_density`` and current ``j1, j2`` on (``q1``, ``q2``).
     """
-    if model not in MODELS:
-        raise ValueError(f"model must be one of {sorted(MODELS)}, got {model!r}")
-    if not (D_r > 0 and D_theta > 0 and dt > 0 and n_traj >= N_CHUNKS):
-        raise ValueError("need D_r, D_theta, dt > 0 and n_traj >= 64")
-    if model == "additive" and D_r != D_theta:
-        raise ValueError("additive noise has one strength: D_r must equal D_theta")
+    _check(model, D_r, D_theta, dt, n_traj, N_CHUNKS)
     if q0 is None:
         q0 = np.sqrt(-ke / kn) if ke < 0 else 0.5
     n_burn, n_steps = int(round(t_burn / dt)), int(round(t_run / dt))

@@ -13,4 +13,12 @@ dependencies:
       - matplotlib==3.11.2
       - numba==0.68.1
       - pandas==3.1.2
+      - StochasticForceInference==2.0.4
+      - jax==0.10.2
+      - jaxlib==0.10.2
+      - equinox==0.13.8
+      - jaxtyping==0.3.11
+      - opt_einsum==3.4.0
+      - ml_dtypes==0.7.0
+      - wadler_lindig==0.1.8
       - -e ../..

@@ -77,6 +77,9 @@ FIGURE_FILES = {
     "fig3": figure_files("fig3_elastic_matrix"),
     "fig11": figure_files("fig11_swimming_formula"),
     "fig12": figure_files("fig12_convergence"),
+    "fig13": (
+        figure_files("fig13_noise_from_data") if "data" in HUMAN_SPERM_SOURCES else []
+    ),
     "sweeps": figure_files("sweep_sinusoidal"),
 }
 FIGURES = [path for paths in FIGURE_FILES.values() for path in paths]

@@ -70,6 +70,30 @@ rule plot_fig2:
         "../scripts/plot_fig2.py"
 
 
+rule plot_fig13:
+    input:
+        fit="results/human_sperm/data/noise_fit.nc",
+    output:
+        pdf="figures/fig13_noise_from_data.pdf",
+        png=report(
+            "figures/fig13_noise_from_data.png",
+            caption="../report/fig13_noise_from_data.rst",
+            category="Figures",
+        ),
+    log:
+        "logs/figures/fig13_noise_from_data.log",
+    conda:
+        "../envs/oddehd.yaml"
+    params:
+        code=code("plot_fig13"),
+        dpi=config["plotting"]["dpi"],
+        note=PUBLIC_DATA_NOTE,
+    message:
+        "Fig. 13: the noisy limit cycle inferred from the human sperm data"
+    script:
+        "../scripts/plot_fig13.py"
+
+
 rule plot_noise:
     input:
         multiplicative="results/noise/multiplicative.nc",
@@ -210,6 +234,11 @@ rule fig11:
 rule fig12:
     input:
         FIGURE_FILES["fig12"],
+
+
+rule fig13:
+    input:
+        FIGURE_FILES["fig13"],
 
 
 rule sweeps:

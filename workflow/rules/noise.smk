@@ -21,3 +21,22 @@ rule noise_statistics:
         "{wildcards.kind} noise: closed forms and SDE simulation"
     script:
         "../scripts/noise_statistics.py"
+
+
+rule noise_fit:
+    input:
+        basis="results/human_sperm/data/shape_basis.nc",
+    output:
+        fit="results/human_sperm/data/noise_fit.nc",
+    log:
+        "logs/human_sperm/data/noise_fit.log",
+    conda:
+        "../envs/oddehd.yaml"
+    threads: 2
+    params:
+        code=code("noise_fit"),
+        settings=config["human_sperm"]["noise_fit"],
+    message:
+        "human sperm data: the noisy limit cycle inferred with SFI"
+    script:
+        "../scripts/noise_fit.py"

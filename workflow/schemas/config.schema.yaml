@@ -297,6 +297,56 @@ properties:
             minimum: 50
             default: 2001
             description: Samples along x used to compute the tangent angle.
+      noise_fit:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: >-
+          Fig. 13 (beyond the paper): the stochastic normal form inferred from the
+          data's q(t) with StochasticForceInference (oddehd.inference).
+        properties:
+          noise:
+            type: array
+            items: {enum: [additive, multiplicative]}
+            minItems: 1
+            uniqueItems: true
+            default: [additive, multiplicative]
+            description: Noise models to fit (both are drawn in Fig. 13).
+          estimators:
+            type: array
+            items: {enum: [linear, parametric]}
+            minItems: 1
+            uniqueItems: true
+            default: [linear, parametric]
+            description: >-
+              SFI estimator families; the figure uses the one recommended for the
+              sampling (parametric below 20 samples per beat).
+          select_model:
+            type: boolean
+            default: true
+            description: >-
+              Sparsify a general cubic drift with PASTIS: does the data support terms
+              beyond the normal form?
+          simulation:
+            type: object
+            additionalProperties: false
+            default: {}
+            description: Simulation of each inferred SDE (Fig. 13 b).
+            properties:
+              n_traj: {type: integer, minimum: 64, default: 256, description: Trajectories.}
+              n_periods: {type: integer, minimum: 10, default: 200, description: Beat periods per trajectory, after a tenth as many of burn-in.}
+              steps_per_period: {type: integer, minimum: 20, default: 200, description: Heun steps per beat period.}
+              seed: {type: integer, minimum: 0, default: 20261215, description: Seed of the simulation.}
+          histogram:
+            type: object
+            additionalProperties: false
+            default: {}
+            description: Radial histograms and drift grid (in units of the mean orbit).
+            properties:
+              r_max: {type: number, exclusiveMinimum: 0, default: 2.0, description: Largest radius of the histograms.}
+              n_r: {type: integer, minimum: 5, default: 25, description: Radial bins.}
+              q_max: {type: number, exclusiveMinimum: 0, default: 1.8, description: Half-width of the drift-field grid.}
+              n_q: {type: integer, minimum: 5, default: 25, description: Grid points per axis.}
   noise:
     type: object
     additionalProperties: false

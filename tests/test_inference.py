@@ -1,0 +1,201 @@
+"""The stochastic normal form inferred with SFI, validated on our own simulator.
+
+Trajectories of known parameters come from :func:`oddehd.sde.trajectories` (the
+engine checked against the closed forms in test_sde.py).  Fine sampling: 128
+samples per period, 100 periods: the linear diffusion estimates carry a bias of
+relative order (2 pi / samples per period)^2 (1 % at 64), which must stay below
+their standard error for the coverage check to be honest (docs/noise_inference.md).
+"""
+
+import numpy as np
+import pytest
+import xarray as xr
+
+from oddehd.inference import (
+    ELASTIC,
+    NORMAL_FORM_TERMS,
+    areal_velocity,
+    fit_normal_form,
+)
+from oddehd.noise import NoisyLimitCycle
+from oddehd.sde import trajectories
+
+TRUTH = {"ke": -1.0, "ko": 1.0, "kn": 1.0, "kno": 0.5}
+NOISE = {"additive": {"D": 0.2}, "multiplicative": {"D_r": 0.1, "D_theta": 0.2}}
+PERIOD = 2 * np.pi / (TRUTH["ko"] + TRUTH["kno"] * 1.0)
+SAMPLES_PER_PERIOD, N_PERIODS, N_SEEDS = 128, 100, 20
+
+
+def simulated(model, n_traj=1, seed=0, samples_per_period=SAMPLES_PER_PERIOD,
+              n_periods=N_PERIODS, noise=None):
+    d = noise or NOISE[model]
+    d_r, d_t = (d["D"], d["D"]) if model == "additive" else (d["D_r"], d["D_theta"])
+    return trajectories(model, *TRUTH.values(), d_r, d_t,
+                        n_samples=int(samples_per_period * n_periods),
+                        sample_interval=PERIOD / samples_per_period, n_traj=n_traj, seed=seed)
+
+
+def z_scores(fit, model, estimator="linear"):
+    """(estimate - truth) / standard error of every parameter of one fit."""
+    out = {}
+    for name, value in (TRUTH | NOISE[model]).items():
+        sel = dict(noise=model, estimator=estimator) if name in ELASTIC else dict(
+            estimator=estimator)
+        out[name] = float((fit[name].sel(**sel) - value) / fit[f"{name}_stderr"].sel(**sel))
+    return out
+
+
+@pytest.fixture(scope="module", params=["additive", "multiplicative"])
+def seeds(request):
+    """The fits of N_SEEDS independent fine-sampled trajectories of one noise model."""
+    model = request.param
+    q = simulated(model, n_traj=N_SEEDS, seed=11)
+    return model, [fit_normal_form(q.isel(trajectory=i), noise=model, estimator="linear",
+                                   select_model=False) for i in range(N_SEEDS)]
+
+
+def test_every_parameter_within_three_standard_errors(seeds):
+    model, fits = seeds
+    z = z_scores(fits[0], model)
+    assert max(abs(v) for v in z.values()) < 3, z
+    assert fits[0].attrs["recommended_estimator"] == "linear"
+    # The phase speed ko + kno r^2 is a little above 1.5 (<r^2> > 1 with noise).
+    assert fits[0].attrs["samples_per_period"] == pytest.approx(SAMPLES_PER_PERIOD, rel=0.1)
+
+
+def test_standard_errors_are_honest(seeds):
+    """About 95 % of the 2-sigma intervals contain the truth, and the z-scores have unit
+    spread, over N_SEEDS seeds and every parameter (pooled)."""
+    model, fits = seeds
+    z = np.array([list(z_scores(fit, model).values()) for fit in fits])
+    coverage = np.mean(np.abs(z) < 2)
+    assert coverage > 0.88, (coverage, z.round(2))
+    assert 0.8 < z.std() < 1.2, z.std()
+    # No elastic constant is biased (3 standard errors of the mean z); the noise
+    # strengths carry the linear estimator's known (2 pi / samples per period)^2 bias.
+    mean = dict(zip(TRUTH | NOISE[model], z.mean(axis=0)))
+    assert all(abs(mean[k]) < 3 / np.sqrt(N_SEEDS) for k in TRUTH), mean
+    assert all(abs(mean[k]) < 1.0 for k in NOISE[model]), mean
+
+
+def test_the_ito_shift_of_multiplicative_noise_is_applied():
+    """With D_r != D_theta the Ito drift's linear coefficient is -(ke - D_r + D_theta):
+    the same data read as additive noise (no shift) give ke higher by D_theta - D_r."""
+    noise = {"D_r": 0.05, "D_theta": 0.45}
+    q = simulated("multiplicative", seed=3, noise=noise).isel(trajectory=0)
+    fit = fit_normal_form(q, estimator="linear", select_model=False)
+    ke, err = fit.ke.sel(estimator="linear"), fit.ke_stderr.sel(estimator="linear")
+    assert abs(float(ke.sel(noise="multiplicative")) - TRUTH["ke"]) < 3 * float(
+        err.sel(noise="multiplicative"))
+    shift = float(fit.D_theta.sel(estimator="linear") - fit.D_r.sel(estimator="linear"))
+    assert shift == pytest.approx(noise["D_theta"] - noise["D_r"], rel=0.1)
+    assert float(ke.sel(noise="additive") - ke.sel(noise="multiplicative")) == pytest.approx(
+        shift, rel=1e-9)
+    assert float(ke.sel(noise="additive")) - TRUTH["ke"] > 3 * float(
+        err.sel(noise="multiplicative"))
+
+
+@pytest.mark.parametrize("model", ["additive", "multiplicative"])
+def test_a_pure_normal_form_gains_no_cubic_terms(model):
+    """PASTIS on a general cubic drift keeps the normal form's four terms, nothing else."""
+    fit = fit_normal_form(simulated(model, seed=5).isel(trajectory=0), noise=model,
+                          estimator="linear")
+    kept = fit.pastis_kept.to_series()
+    assert int(fit.n_terms_beyond_normal_form) == 0, kept[kept > 0]
+    assert kept[list(NORMAL_FORM_TERMS)].all()
+
+
+def realized(x, model):
+    """The entropy production that SFI's estimator targets on one record: the projected
+    velocity f_theta J q contracted with the constant mean diffusion, at the true
+    parameters on the record's own samples (so the record's fluctuation cancels)."""
+    r2 = (x**2).sum(axis=1)
+    r2_f2 = np.mean(r2 * (TRUTH["ko"] + TRUTH["kno"] * r2) ** 2)
+    d = NOISE[model]
+    mean_d = d["D"] if model == "additive" else (d["D_r"] + d["D_theta"]) * np.mean(r2) / 2
+    return r2_f2 / mean_d
+
+
+@pytest.fixture(scope="module")
+def long_records():
+    """Fits of 1000-period records: additive at 64 and 128 samples per period, and
+    multiplicative at 128."""
+    out = {}
+    for model, samples in (("additive", 64), ("additive", 128), ("multiplicative", 128)):
+        q = simulated(model, seed=21, samples_per_period=samples, n_periods=1000)
+        q = q.isel(trajectory=0)
+        out[model, samples] = (q.values, fit_normal_form(q, noise=model, estimator="linear",
+                                                         select_model=False))
+    return out
+
+
+def test_entropy_production_of_the_normal_form(long_records):
+    """The closed form at the inferred parameters agrees with the truth within its
+    (delta-method) standard error, for both noise models."""
+    for (model, samples), (_, fit) in long_records.items():
+        d = NOISE[model]
+        truth = NoisyLimitCycle(*TRUTH.values(), kind=model, D_r=d.get("D", d.get("D_r")),
+                                D_theta=d.get("D", d.get("D_theta"))).entropy_production
+        sel = dict(noise=model, estimator="linear")
+        value = float(fit.entropy_production_normal_form.sel(**sel))
+        err = float(fit.entropy_production_normal_form_stderr.sel(**sel))
+        assert abs(value - truth) < 3 * err, (model, samples, value, err, truth)
+        assert err < 0.05 * truth
+
+
+def test_sfi_entropy_production_converges_at_first_order(long_records):
+    """SFI's estimate (Stratonovich velocity moments projected on the normal-form basis,
+    contracted with the mean diffusion) is biased low, and the bias falls at least as
+    fast as the sampling interval (to 3 % at 128 samples per period).  For multiplicative noise it is the
+    constant-diffusion quantity <r^2 f_theta^2> / D_mean, not the closed form
+    <f_theta^2> / D_theta."""
+    bias = {}
+    for key, (x, fit) in long_records.items():
+        bias[key] = float(fit.entropy_production_sfi) / realized(x, key[0]) - 1
+    assert -0.12 < bias["additive", 64] < -0.04, bias
+    assert 1.4 < bias["additive", 64] / bias["additive", 128] < 4.5, bias
+    assert -0.1 < bias["multiplicative", 128] < 0, bias
+    d = NOISE["multiplicative"]
+    closed = NoisyLimitCycle.multiplicative(*TRUTH.values(), d["D_r"], d["D_theta"])
+    x, fit = long_records["multiplicative", 128]
+    assert abs(float(fit.entropy_production_sfi) / closed.entropy_production - 1) > 0.15
+
+
+def test_coarse_sampling_parametric_beats_linear():
+    """At the human sperm record's sampling (8.8 frames per beat) the linear estimator's
+    Euler secant underestimates the phase speed; the parametric one (RK4 flow) does not."""
+    q = simulated("multiplicative", seed=4, samples_per_period=8.8, n_periods=400)
+    fit = fit_normal_form(q.isel(trajectory=0), noise="multiplicative", select_model=False)
+    assert fit.attrs["recommended_estimator"] == "parametric"
+    omega = (fit.ko + fit.kno * np.sqrt(np.abs(fit.ke / fit.kn)) ** 2).sel(
+        noise="multiplicative")
+    true_omega = TRUTH["ko"] + TRUTH["kno"]
+    err = np.abs(omega - true_omega)
+    assert float(err.sel(estimator="parametric")) < 0.5 * float(err.sel(estimator="linear"))
+    assert float(err.sel(estimator="parametric")) < 0.05 * true_omega
+
+
+def test_areal_velocity_of_sampled_circles_is_exact():
+    """J = omega r^2 / 2 on a circle at any sampling (the polygon would lose
+    sin(dtheta) / dtheta)."""
+    for samples in (8.8, 64):
+        t = np.arange(500) / samples
+        x = 1.3 * np.stack([np.cos(2 * np.pi * t), np.sin(2 * np.pi * t)], axis=1)
+        j, err = areal_velocity(x, 1 / samples)
+        assert j == pytest.approx(np.pi * 1.3**2, rel=1e-12) and err < 1e-12
+
+
+@pytest.mark.parametrize("change, message", [
+    (lambda q: q.isel(time=slice(0, 10)), "at least 16"),
+    (lambda q: q.assign_coords(time=q.time ** 1.1), "uniform"),
+    (lambda q: q.isel(mode=[0]), "two modes"),
+    (lambda q: q.where(q.time != q.time[5]), "NaN"),
+    (lambda q: q.rename(mode="m"), "dims"),
+])
+def test_bad_trajectories_are_refused(change, message):
+    q = xr.DataArray(np.ones((40, 3)), dims=("time", "mode"),
+                     coords={"time": np.arange(40) * 0.1, "mode": [1, 2, 3]})
+    with pytest.raises(ValueError, match=message):
+        fit_normal_form(change(q))
+    with pytest.raises(ValueError, match="noise must be among"):
+        fit_normal_form(q, noise="pink")
