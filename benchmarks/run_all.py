@@ -5,7 +5,8 @@
 1. shape mobility at n_links = 80 and 320 against one numpy.linalg.inv (bench_mobility);
 2. the modulus: time per phase sample at n_links = 80;
 3. SDE trajectory-steps per second (bench_sde);
-4. wall time of `snakemake reproduce_all --cores 2` in a fresh clone of this
+4. a fit of the stochastic normal form to 10^5 samples (bench_inference);
+5. wall time of `snakemake reproduce_all --cores 2` in a fresh clone of this
    repository (goal < 60 s) and of the no-op rerun (goal < 3 s).
 """
 
@@ -21,6 +22,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).parent))
 
+import bench_inference  # noqa: E402
 import bench_mobility  # noqa: E402
 import bench_sde  # noqa: E402
 
@@ -64,6 +66,8 @@ def main():
           "(n_links = 80) ==")
     print("\n== SDE ==")
     bench_sde.main()
+    print("\n== noise inference (SFI) ==")
+    bench_inference.main()
     if not args.skip_workflow:
         full, noop = workflow_times()
         print(f"\n== workflow: reproduce_all --cores 2 from a fresh clone {full:.1f} s "

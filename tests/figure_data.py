@@ -60,6 +60,12 @@ FIGURES = {
                                 {"velocity_sim": EXACT, "velocity_formula": EXACT}, {})],
     "sweep_sinusoidal": [("sweeps/sinusoidal.nc", {
         "odd_position": EXACT, "odd_height": EXACT, "even_height": EXACT}, {})],
+    "fig13_noise_from_data": [("human_sperm/data/noise_fit.nc", {
+        **{n: ("stderr", f"{n}_stderr") for n in ("ke", "ko", "kn", "kno", "D", "D_r", "D_theta",
+                                                   "entropy_production_normal_form")},
+        "J": EXACT, "entropy_production_sfi": ("stderr", "entropy_production_sfi_stderr"),
+        "pastis_kept": EXACT, "radial_density_data": EXACT, "radial_density_theory": STAT,
+        "radial_density_sim": STAT}, {})],
     "fig12_convergence": [(f"verification/convergence_{m}.nc",
                            {"modulus_real": EXACT, "modulus_imag": EXACT},
                            {"nu_hat": slice(None, None, 4)})

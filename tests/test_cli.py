@@ -198,3 +198,76 @@ def test_tangent_angle_arclength_outside_the_unit_interval_is_refused(tmp_path):
     proc = oddehd_cli("modulus", path, "-o", tmp_path / "o.nc")
     assert proc.returncode == 2
     assert "arclength s runs over [0, 3]" in proc.stderr and "within [0, 1]" in proc.stderr
+
+
+def trajectory_file(path, n=3200, **change):
+    """A NetCDF q(t) of the noisy normal form (ke=-1, ko=1, kn=1, kno=0.5), 64 samples
+    per period, with one defect applied by ``change``."""
+    from oddehd.sde import trajectories
+
+    period = 2 * np.pi / 1.5
+    q = trajectories("multiplicative", -1.0, 1.0, 1.0, 0.5, 0.1, 0.1, n_samples=n,
+                     sample_interval=period / 64, seed=2).isel(trajectory=0)
+    ds = xr.Dataset({"q": q.assign_coords(time=q.time.assign_attrs(units="s"))})
+    for name, fn in change.items():
+        ds = fn(ds)
+    ds.to_netcdf(path)
+    return path
+
+
+def test_noise_of_a_trajectory(tmp_path):
+    """In-process (SFI's compiled kernels are then shared with the other tests)."""
+    import contextlib
+    import io
+
+    from oddehd.cli import main
+
+    out, png = tmp_path / "fit.nc", tmp_path / "fit.png"
+    err = io.StringIO()
+    with contextlib.redirect_stderr(err):
+        status = main(["noise", str(trajectory_file(tmp_path / "q.nc")), "-o", str(out),
+                       "--plot", str(png), "--estimator", "linear", "--noise",
+                       "multiplicative"])
+    assert status == 0, err.getvalue()
+    ds = xr.load_dataset(out)
+    for name in ("ke", "ko", "kn", "kno", "D_r", "D_theta", "J", "entropy_production_sfi",
+                 "entropy_production_normal_form"):
+        assert f"{name}_stderr" in ds and ds[name].attrs["units"] == "s-1", name
+    truth = {"ke": -1.0, "ko": 1.0, "kn": 1.0, "kno": 0.5, "D_r": 0.1, "D_theta": 0.1}
+    for name, value in truth.items():
+        assert abs(float(ds[name].squeeze()) - value) < 4 * float(ds[f"{name}_stderr"].squeeze())
+    assert "D" not in ds and list(ds.noise.values) == ["multiplicative"]
+    assert '"command":"noise"' in ds.attrs["parameters"] and "code_sha256" in ds.attrs
+    assert png.read_bytes().startswith(b"\x89PNG")
+
+
+@pytest.mark.parametrize("change, message", [
+    ({"drop": lambda ds: ds.rename(q="p")}, "or a trajectory 'q' on (time, mode)"),
+    ({"dims": lambda ds: ds.rename(mode="m")}, "dims"),
+    ({"nan": lambda ds: ds.where(ds.time != ds.time[7])}, "NaN"),
+    ({"short": lambda ds: ds.isel(time=slice(0, 10))}, "too few samples"),
+    ({"jitter": lambda ds: ds.assign_coords(time=ds.time * (1 + 1e-3 * np.sin(ds.time)))},
+     "not uniformly sampled"),
+    ({"back": lambda ds: ds.isel(time=[1, 0] + list(range(2, ds.sizes["time"])))},
+     "not strictly increasing"),
+    ({"one_mode": lambda ds: ds.isel(mode=[0])}, "need the two"),
+])
+def test_noise_bad_input_exits_with_one_line_and_writes_nothing(tmp_path, change, message):
+    source = trajectory_file(tmp_path / "q.nc", n=200, **change)
+    before = set(tmp_path.iterdir())
+    proc = oddehd_cli("noise", source, "-o", tmp_path / "out.nc", "--plot", tmp_path / "o.png")
+    assert proc.returncode == 2
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("oddehd: error:") and message in lines[0]
+    assert str(source) in lines[0]
+    assert set(tmp_path.iterdir()) == before
+
+
+def test_noise_refuses_to_overwrite_its_input_and_bad_options(tmp_path):
+    source = trajectory_file(tmp_path / "q.nc", n=200)
+    before = source.read_bytes()
+    for args in (["-o", source], ["-o", tmp_path / "o.nc", "--noise", "pink"],
+                 ["-o", tmp_path / "o.txt"]):
+        proc = oddehd_cli("noise", source, *args)
+        assert proc.returncode == 2 and len(proc.stderr.strip().splitlines()) == 1, proc.stderr
+    assert source.read_bytes() == before and not (tmp_path / "o.nc").exists()

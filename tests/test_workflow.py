@@ -18,7 +18,8 @@ pytestmark = pytest.mark.workflow
 
 FIGURES = ["fig5_limit_cycle", "fig6_sinusoidal", "fig7_chlamydomonas", "fig8_human_sperm_model",
            "fig9_noise", "fig10_noise_moments", "fig3_elastic_matrix", "fig11_swimming_formula",
-           "fig12_convergence", "fig8_human_sperm_data", "fig2_human_sperm_pca"]
+           "fig12_convergence", "fig8_human_sperm_data", "fig2_human_sperm_pca",
+           "fig13_noise_from_data"]
 
 
 def open_result(workdir, name):
@@ -434,3 +435,41 @@ def test_sweep_data(built_workflow):
     # nu/2pi = 1.5 on the limit cycle: the odd peak near the wave's wavenumber.
     assert float(ds.odd_position.sel(wavenumber_over_2pi=1.5, r=1.0).isel(
         n_links=0, sperm_number=0)) == pytest.approx(1.5, abs=0.3)
+
+
+def test_noise_fit_of_the_human_sperm_data(built_workflow, tmp_path):
+    """results/human_sperm/data/noise_fit.nc: the contract, a limit cycle at the measured
+    beat frequency, and the same fit from `oddehd noise shape_basis.nc -o fit.nc`."""
+    import contextlib
+    import io
+
+    import scipy.io as sio
+
+    from oddehd.cli import main
+
+    ds = open_result(built_workflow, "human_sperm/data/noise_fit.nc")
+    assert set(ds.noise.values) == {"additive", "multiplicative"}
+    assert set(ds.estimator.values) == {"linear", "parametric"}
+    for name in ("ke", "ko", "kn", "kno", "D", "D_r", "D_theta", "J",
+                 "entropy_production_sfi", "entropy_production_normal_form"):
+        for var in (name, f"{name}_stderr"):
+            assert ds[var].attrs["units"] == "s-1" and "long_name" in ds[var].attrs, var
+    assert ds.attrs["samples_per_period"] == pytest.approx(90 / 10.26, rel=0.02)
+    assert ds.attrs["recommended_estimator"] == "parametric"
+    assert ds.attrs["paper_time_unit"] > 0 and "git_commit" in ds.attrs
+    fit = ds.sel(noise="multiplicative", estimator="parametric")
+    assert float(fit.ke) < 0 < float(fit.kn)  # a limit cycle
+    measured = sio.loadmat(HUMAN_SPERM_DATA.parent / "beat_frequencies.mat")["HF_Freq"][0, 7]
+    omega = float(fit.ko + fit.kno * fit.limit_cycle_radius ** 2)
+    assert omega / (2 * np.pi) == pytest.approx(measured, rel=0.1)
+    assert float(fit.entropy_production_normal_form) > 0 and float(ds.J) > 0
+    # The command on the workflow's shape basis gives the same fit.
+    out = tmp_path / "fit.nc"
+    with contextlib.redirect_stderr(io.StringIO()):
+        status = main(["noise", str(built_workflow / "results/human_sperm/data/shape_basis.nc"),
+                       "-o", str(out)])
+    assert status == 0
+    cli = xr.load_dataset(out)
+    for name in ("ke", "ko", "kn", "kno", "D", "D_r", "D_theta", "pastis_kept",
+                 "entropy_production_normal_form", "entropy_production_sfi", "J"):
+        np.testing.assert_allclose(cli[name], ds[name], rtol=1e-9, err_msg=name)

@@ -192,14 +192,17 @@ def noise_from_file(path, *, noise=("additive", "multiplicative"),
     xarray.Dataset
         :func:`oddehd.noise_statistics.noise_fit_dataset`.
     """
-    from .loaders import is_trajectory_file, load_trajectory
+    from .loaders import MissingVariableError, is_trajectory_file, load_trajectory
     from .noise_statistics import noise_fit_dataset
 
     if is_trajectory_file(path):
         q = load_trajectory(path)
     else:
-        q = waveform_basis(path, n_links=n_links, frame_rate=frame_rate, cell=cell,
-                           smoothing_degree=smoothing_degree, plane_angle=plane_angle).q
+        try:
+            q = waveform_basis(path, n_links=n_links, frame_rate=frame_rate, cell=cell,
+                               smoothing_degree=smoothing_degree, plane_angle=plane_angle).q
+        except MissingVariableError as err:
+            raise MissingVariableError(f"{err}; or a trajectory 'q' on (time, mode)") from None
     return noise_fit_dataset(q, noise, estimator, select_model)
 
 
@@ -223,8 +226,15 @@ def _waveform_options(parser):
                         help="no progress bar (shown only on a terminal anyway)")
 
 
+class _Parser(argparse.ArgumentParser):
+    """argparse with the command's one-line error discipline (no usage block)."""
+
+    def error(self, message):
+        self.exit(2, f"oddehd: error: {' '.join(message.split())} (see {self.prog} --help)\n")
+
+
 def _parser():
-    parser = argparse.ArgumentParser(prog="oddehd", description=__doc__.split("\n\n")[0])
+    parser = _Parser(prog="oddehd", description=__doc__.split("\n\n")[0])
     parser.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
     sub = parser.add_subparsers(dest="command", required=True)
     m = sub.add_parser("modulus", help="odd-bending modulus of a waveform file",

@@ -184,9 +184,10 @@ def _fit(x, dt, estimator, noise, bases):
         inf.compute_diffusion_constant()
         inf.infer_force_linear(normal_form)
         entropy = inf.compute_entropy_production()
-        for model in noise:  # SFI fits diffusion once per object
-            fit = _collection(x, dt)
-            fit.compute_diffusion_constant()
+        for k, model in enumerate(noise):  # SFI fits diffusion once per object
+            fit = inf if k == 0 else _collection(x, dt)
+            if k:
+                fit.compute_diffusion_constant()
             d, var = _diffusion(fit, diffusion[model], linear=True)
             fits[model] = (_sandwich(inf, fit, normal_form, x, dt), d, var)
     else:
@@ -200,8 +201,9 @@ def _fit(x, dt, estimator, noise, bases):
     return np.asarray(inf.force_coefficients, dtype=float), fits, entropy
 
 
-def _select_cubic(x, dt, estimator, bases, p=0.05):
-    """Terms of the general cubic drift that PASTIS keeps (a boolean per term)."""
+def _select_cubic(x, dt, estimator, bases, p=0.05, max_k=10):
+    """Terms of the general cubic drift that PASTIS keeps (a boolean per term); the
+    beam search stops at ``max_k`` terms (2.5 times the normal form's four)."""
     _, cubic, _ = bases
     inf = _collection(x, dt)
     if estimator == "linear":
@@ -209,7 +211,7 @@ def _select_cubic(x, dt, estimator, bases, p=0.05):
         inf.infer_force_linear(cubic)
     else:
         inf.infer_force(cubic, eiv=False, n_substeps=2)
-    inf.sparsify_force(criterion="PASTIS", p=p)
+    inf.sparsify_force(criterion="PASTIS", p=p, max_k=max_k)
     kept = np.zeros(len(NORMAL_FORM_TERMS) + len(COMPLEMENT_TERMS), dtype=bool)
     kept[np.asarray(inf.force_support, dtype=int)] = True
     return kept

@@ -36,6 +36,10 @@ class WaveformError(ValueError):
     """A waveform file that cannot be used, with the reason."""
 
 
+class MissingVariableError(WaveformError):
+    """A file without the variables a waveform needs."""
+
+
 class WaveformWarning(UserWarning):
     """A waveform that can be used, but whose results need care (the reason says why)."""
 
@@ -70,7 +74,8 @@ def validate_waveform(ds, path="waveform"):
         names = [n for n in ("x", "y", "z") if n in ds]
     else:
         missing = "'tangent_angle', or 'x' and 'y'"
-        _fail(path, f"missing variable: need {missing}; found {sorted(ds.data_vars)}")
+        raise MissingVariableError(f"{path}: missing variable: need {missing}; found "
+                                   f"{sorted(ds.data_vars)}")
     for name in names:
         if set(ds[name].dims) != set(dims):
             _fail(path, f"variable '{name}' has dims {ds[name].dims}, expected {dims}")
