@@ -148,7 +148,7 @@ def test_changing_sperm_number_reruns_only_the_sinusoid(built_workflow, tmp_path
 
 #: Every plotting job of the default workflow (and the target rule).
 PLOTS = {"plot_fig2": 1, "plot_fig5": 1, "plot_model_figure": 4, "plot_noise": 1,
-         "plot_verification": 1, "plot_sweep": 1, "reproduce_all": 1}
+         "plot_verification": 1, "plot_sweep": 1, "plot_fig13": 1, "reproduce_all": 1}
 
 
 def edit_module(workdir, module, text):
@@ -171,7 +171,9 @@ def test_a_library_change_reruns_exactly_the_jobs_that_run_it(built_workflow, tm
     assert "Nothing to be done" in snakemake(workdir, "--dry-run").stdout
     everything = planned_jobs(workdir, "--forceall")
     edit_module(workdir, "noise", "\n_CHANGED = 1\n")
-    assert planned_jobs(workdir) == {"noise_statistics": 2, "plot_noise": 1, "reproduce_all": 1}
+    # The noise simulations, and the fit to the data, which uses the closed forms.
+    assert planned_jobs(workdir) == {"noise_statistics": 2, "plot_noise": 1, "noise_fit": 1,
+                                     "plot_fig13": 1, "reproduce_all": 1}
     shutil.copy(ROOT / "src/oddehd/noise.py", workdir / "src/oddehd")
     edit_module(workdir, "plotting", "\n_CHANGED = 1\n")
     assert planned_jobs(workdir) == PLOTS
