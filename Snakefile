@@ -15,6 +15,7 @@ include: "workflow/rules/models.smk"
 include: "workflow/rules/noise.smk"
 include: "workflow/rules/verification.smk"
 include: "workflow/rules/sweeps.smk"
+include: "workflow/rules/hydrodynamics.smk"
 include: "workflow/rules/figures.smk"
 
 
@@ -23,6 +24,7 @@ localrules:
     reproduce_all,
     plot_fig2,
     plot_fig13,
+    plot_fig14,
     plot_fig5,
     plot_model_figure,
     plot_noise,
@@ -39,6 +41,7 @@ localrules:
     fig11,
     fig12,
     fig13,
+    fig14,
     sweeps,
 
 

@@ -6,7 +6,8 @@
 2. the modulus: time per phase sample at n_links = 80;
 3. SDE trajectory-steps per second (bench_sde);
 4. a fit of the stochastic normal form to 10^5 samples (bench_inference);
-5. wall time of `snakemake reproduce_all --cores 2` in a fresh clone of this
+5. the Stokeslet shape mobility against one Cholesky solve of its mobility (bench_stokeslets);
+6. wall time of `snakemake reproduce_all --cores 2` in a fresh clone of this
    repository (goal < 60 s) and of the no-op rerun (goal < 3 s).
 """
 
@@ -25,6 +26,7 @@ sys.path.insert(0, str(Path(__file__).parent))
 import bench_inference  # noqa: E402
 import bench_mobility  # noqa: E402
 import bench_sde  # noqa: E402
+import bench_stokeslets  # noqa: E402
 
 from oddehd.elasticity import intrinsic_elasticity  # noqa: E402
 from oddehd.hydrodynamics import Filament  # noqa: E402
@@ -68,6 +70,8 @@ def main():
     bench_sde.main()
     print("\n== noise inference (SFI) ==")
     bench_inference.main()
+    print("\n== regularized Stokeslets ==")
+    bench_stokeslets.main()
     if not args.skip_workflow:
         full, noop = workflow_times()
         print(f"\n== workflow: reproduce_all --cores 2 from a fresh clone {full:.1f} s "

@@ -18,6 +18,7 @@ sinusoidal:
   sperm_number: 3.0
   drag_ratio: 0.5
   clamped: false
+  hydrodynamics: rft
   waveform:
     wavenumber_over_2pi: 1.5
     mean: 0.0
@@ -41,6 +42,7 @@ chlamydomonas:
   sperm_number: 1.0
   drag_ratio: 0.5
   clamped: true
+  hydrodynamics: rft
   waveform:
     wavenumber_over_2pi: 1.0
     mean: -0.025  # C0 = -1/40 per joint
@@ -68,6 +70,7 @@ human_sperm:
   sperm_number: 3.0
   drag_ratio: 0.5
   clamped: false
+  hydrodynamics: rft
   scale_to_data_orbit: true  # the limit cycle is the data's mean orbit
   data:
     frame_rate: 90.0
@@ -105,6 +108,24 @@ noise:
   simulation: {n_traj: 4096, t_burn: 10.0, t_run: 100.0, dt: 0.002, seed: 20261214, sample_every: 10}
   histogram: {r_max: 3.0, n_r: 60, q_max: 2.5, n_q: 40}
 
+# Hydrodynamic models by name (beyond the paper).  Each model section above uses one
+# (hydrodynamics: rft, the paper's); Fig. 14 compares those in fig14.models; sweeps can
+# take several.  Human sperm: head radius ~ 0.05, flagellum radius ~ 0.01 flagellum lengths.
+hydrodynamics:
+  rft: {model: rft, head_radius: 0.0, filament_radius: 0.01, points_per_link: 5, head_points: 200}
+  rft_head: {model: rft, head_radius: 0.05, filament_radius: 0.01, points_per_link: 5, head_points: 200}
+  stokeslets: {model: stokeslets, head_radius: 0.0, filament_radius: 0.01, points_per_link: 5, head_points: 200}
+  stokeslets_head: {model: stokeslets, head_radius: 0.05, filament_radius: 0.01, points_per_link: 5, head_points: 200}
+
+# Fig. 14: the sinusoid (r = 0 and the limit cycle) and the human sperm model waveform
+# (its limit cycle) under each model.
+fig14:
+  models: [rft, rft_head, stokeslets, stokeslets_head]
+  sinusoidal_radii: [0.0, 1.0]
+  n_phase: 32
+  nu_hat_max_over_2pi: 4.0
+  n_nu_hat: 161
+
 # Verification (paper Sec. IV, Eqs. M04-M05d): Fig. 3 with a real K, the swimming formula
 # (Fig. 11) and convergence of the modulus (Fig. 12).  They use the sinusoidal and
 # Chlamydomonas sections for the physics.
@@ -121,7 +142,9 @@ sweeps:
     sperm_number: [2.0, 3.0, 4.0]
     wavenumber_over_2pi: [1.0, 1.5]
     n_links: [40]
+    hydrodynamics: [rft]
   chlamydomonas:
     sperm_number: [1.0, 2.0]
     wavenumber_over_2pi: [1.0]
     n_links: [40]
+    hydrodynamics: [rft]

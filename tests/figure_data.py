@@ -66,6 +66,10 @@ FIGURES = {
         "J": EXACT, "entropy_production_sfi": ("stderr", "entropy_production_sfi_stderr"),
         "pastis_kept": EXACT, "radial_density_data": EXACT, "radial_density_theory": STAT,
         "radial_density_sim": STAT}, {})],
+    "fig14_hydrodynamics": [(f"hydrodynamics/{m}.nc", {
+        "modulus_real": EXACT, "modulus_imag": EXACT, "odd_height": EXACT,
+        "odd_position": EXACT}, {"nu_hat": slice(None, None, 2)})
+        for m in ("sinusoidal", "human_sperm/model")],
     "fig12_convergence": [(f"verification/convergence_{m}.nc",
                            {"modulus_real": EXACT, "modulus_imag": EXACT},
                            {"nu_hat": slice(None, None, 4)})
@@ -83,6 +87,9 @@ def extract(results, figure):
     for path, variables, subset in FIGURES[figure]:
         with xr.open_dataset(Path(results) / path) as ds:
             ds = ds.isel({k: v for k, v in subset.items() if k in ds.dims}).load()
+        # Dims are named per file, so that two files of one figure may differ in size.
+        prefix = _key(path, "")
+        ds = ds.rename_dims({d: prefix + d for d in ds.dims})
         for name, tol in variables.items():
             out[_key(path, name)] = ds[name].drop_vars(list(ds[name].coords)).variable
             if isinstance(tol, tuple) and tol[0] == "stderr":

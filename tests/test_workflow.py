@@ -19,7 +19,7 @@ pytestmark = pytest.mark.workflow
 FIGURES = ["fig5_limit_cycle", "fig6_sinusoidal", "fig7_chlamydomonas", "fig8_human_sperm_model",
            "fig9_noise", "fig10_noise_moments", "fig3_elastic_matrix", "fig11_swimming_formula",
            "fig12_convergence", "fig8_human_sperm_data", "fig2_human_sperm_pca",
-           "fig13_noise_from_data"]
+           "fig13_noise_from_data", "fig14_hydrodynamics"]
 
 
 def open_result(workdir, name):
@@ -66,7 +66,10 @@ def test_modulus_contract_and_provenance(built_workflow):
     for name in ds.data_vars:
         assert "units" in ds[name].attrs, name
     params = json.loads(ds.attrs["parameters"])
-    assert params["filament"] == {"n_links": 80, "sperm_number": 3.0, "drag_ratio": 0.5}
+    assert params["filament"] == {"n_links": 80, "sperm_number": 3.0, "drag_ratio": 0.5,
+                                  "hydrodynamics": {"model": "rft", "head_radius": 0.0,
+                                                    "filament_radius": 0.01,
+                                                    "points_per_link": 5, "head_points": 200}}
     assert params["modulus"]["n_phase"] == 64
     assert re.fullmatch(r"[0-9a-f]{64}", ds.attrs["parameters_sha256"])
     assert ds.attrs["Conventions"].startswith("CF-1.")
@@ -425,7 +428,7 @@ def test_sweep_through_the_generic_cluster_executor(built_workflow, tmp_path):
 def test_sweep_data(built_workflow):
     """Points combined on a grid; at a prescribed waveform the modulus scales as Sp^4
     (Q^-1 is proportional to xi_perp) and the peak positions do not move with Sp."""
-    ds = open_result(built_workflow, "sweeps/sinusoidal.nc")
+    ds = open_result(built_workflow, "sweeps/sinusoidal.nc").sel(hydrodynamics="rft")
     assert (ds.sizes["sperm_number"], ds.sizes["wavenumber_over_2pi"]) == (3, 2)
     sp = ds.sperm_number.values
     h = ds.odd_height.isel(n_links=0)
@@ -475,3 +478,27 @@ def test_noise_fit_of_the_human_sperm_data(built_workflow, tmp_path):
     for name in ("ke", "ko", "kn", "kno", "D", "D_r", "D_theta", "pastis_kept",
                  "entropy_production_normal_form", "entropy_production_sfi", "J"):
         np.testing.assert_allclose(cli[name], ds[name], rtol=1e-9, err_msg=name)
+
+
+def test_fig14_hydrodynamics(built_workflow):
+    """The modulus under four hydrodynamic models: the real part vanishes on the free
+    limit cycle without a head (RFT and Stokeslets), not with one; the odd peak stays at
+    the wavenumber and grows with nonlocal hydrodynamics and with a head."""
+    sin = open_result(built_workflow, "hydrodynamics/sinusoidal.nc")
+    sperm = open_result(built_workflow, "hydrodynamics/human_sperm/model.nc")
+    assert list(sin.hydrodynamics.values) == ["rft", "rft_head", "stokeslets", "stokeslets_head"]
+    assert int(sin.n_excluded_phase_samples.sum() + sperm.n_excluded_phase_samples.sum()) == 0
+    cycle = sin.isel(r=1)
+    ratio = (np.abs(cycle.modulus_real).max("nu_hat")
+             / np.abs(cycle.modulus_imag).max("nu_hat")).to_series()
+    assert ratio["rft"] < 1e-12 and ratio["stokeslets"] < 1e-12, ratio
+    assert ratio["rft_head"] > 0.05 and ratio["stokeslets_head"] > 0.05, ratio
+    for ds in (cycle, sperm.isel(r=0)):
+        height = ds.odd_height.to_series()
+        assert height["stokeslets"] > 1.2 * height["rft"], height
+        assert height["rft_head"] > height["rft"] and height["stokeslets_head"] > height["stokeslets"]
+        assert np.ptp(ds.odd_position.values) <= 0.1 + 1e-9
+    # The RFT column is Fig. 6's modulus (32 phase samples there 64, nu_hat every other).
+    fig6 = open_result(built_workflow, "sinusoidal/modulus.nc").isel(r=1, nu_hat=slice(None, None, 2))
+    np.testing.assert_allclose(cycle.sel(hydrodynamics="rft").modulus_imag, fig6.modulus_imag,
+                               rtol=1e-6, atol=1e-9 * float(np.abs(fig6.modulus_imag).max()))

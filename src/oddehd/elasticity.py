@@ -15,8 +15,14 @@ antisymmetric (non-reciprocal) part and is odd.
 
 from __future__ import annotations
 
+import warnings
+
 import numpy as np
 import xarray as xr
+
+
+class GeometryWarning(UserWarning):
+    """Phase samples left out of an average because the shape is outside the model."""
 
 
 def intrinsic_elasticity(filament, basis, normal_form, q, clamped=False):
@@ -92,7 +98,10 @@ def modulus_on_circles(filament, basis, normal_form, radii, n_phase, nu_hat, cla
     -------
     xarray.Dataset
         ``modulus_real``, ``modulus_imag`` on (``r``, ``nu_hat``) and the
-        averaged matrix ``K`` on (``r``, ``s``, ``s_prime``).
+        averaged matrix ``K`` on (``r``, ``s``, ``s_prime``), averaged over the
+        phase samples whose shape the filament's hydrodynamics can describe
+        (:meth:`oddehd.hydrodynamics.Filament.geometry_problem`); the others are
+        counted in ``n_excluded_phase_samples`` with a :class:`GeometryWarning`.
     """
     if n_phase < 1:
         raise ValueError(f"n_phase must be at least 1, got {n_phase}")
@@ -100,15 +109,24 @@ def modulus_on_circles(filament, basis, normal_form, radii, n_phase, nu_hat, cla
     s = basis.s.values
     q = np.zeros((n_phase, s.size))
     k_mean = np.empty((len(radii), s.size, s.size))
+    excluded = np.zeros(len(radii), dtype=int)
     total = len(radii) * n_phase
     for i, r in enumerate(radii):
         q[:, 0], q[:, 1] = r * np.cos(phi), r * np.sin(phi)
         k_sum = np.zeros((s.size, s.size))
         for j, qj in enumerate(q):
-            k_sum += intrinsic_elasticity(filament, basis, normal_form, qj, clamped)
+            # Shapes the hydrodynamics cannot describe are left out, and counted.
+            problem = filament.geometry_problem(basis.sigma0.values + basis.W.values @ qj)
+            if problem is None:
+                k_sum += intrinsic_elasticity(filament, basis, normal_form, qj, clamped)
+            else:
+                excluded[i] += 1
+                warnings.warn(f"r = {r:g}, phase {phi[j]:.3f}: {problem}; phase sample "
+                              "left out of the average", GeometryWarning, stacklevel=2)
             if progress is not None:
                 progress(i * n_phase + j + 1, total)
-        k_mean[i] = k_sum / n_phase
+        kept = n_phase - excluded[i]
+        k_mean[i] = k_sum / kept if kept else np.nan
     nu_hat = np.asarray(nu_hat, dtype=float)
     kappa = np.stack(
         [odd_elastic_modulus(k, s, nu_hat, filament.link_length) for k in k_mean]
@@ -131,6 +149,12 @@ def modulus_on_circles(filament, basis, normal_form, radii, n_phase, nu_hat, cla
                 ("r", "s", "s_prime"),
                 k_mean,
                 {"long_name": "phase-averaged intrinsic elastic matrix", "units": "1"},
+            ),
+            "n_excluded_phase_samples": (
+                "r",
+                excluded,
+                {"long_name": "phase samples left out (shape outside the hydrodynamic "
+                              "model: self-crossing or inside the head)", "units": "1"},
             ),
         },
         coords={

@@ -1,4 +1,5 @@
-"""Resistive-force-theory hydrodynamics of the planar N-link filament.
+"""Hydrodynamics of the planar N-link filament: resistive force theory or regularized
+Stokeslets, with or without a head.
 
 The filament of length ``ell = 1`` is made of ``n_links`` rigid links of length
 ``h = 1 / n_links`` (Moreau, Giraldi & Gadêlha 2018).  Its configuration is
@@ -20,6 +21,15 @@ so that ``xi_perp = Sp**4 |ke| / |ko|`` with ``Sp`` the sperm number.
 Assembly costs O(n_links**2): each coordinate of ``z`` moves a tail of links
 rigidly, so every entry of ``M`` is a quadratic form of one suffix sum of the
 links' 3x3 resistances, and the shape mobility is dominated by one inversion.
+
+``hydrodynamics="stokeslets"`` replaces RFT by the method of regularized
+Stokeslets (:mod:`oddehd.stokeslets`): point forces at ``points_per_link`` points
+per link (blob ``eps = filament_radius``), and the head as surface points, in one
+solve, so that all parts interact.  With the point velocities ``u = T zdot``
+(every coordinate moves a tail of points rigidly) and the point mobility
+``u = S f``, the generalised forces are ``T^T f`` and ``M = T^T S^-1 T``.  Both
+models take the viscosity from :func:`viscosity`, so that a straight filament has
+the RFT drag ``xi_perp`` across it.
 """
 
 from __future__ import annotations
@@ -31,6 +41,41 @@ from scipy.linalg import lapack
 
 #: Number of rigid-body coordinates (x1, y1, theta1) of a planar filament.
 N_RIGID = 3
+#: Hydrodynamic models of :class:`Filament`.
+HYDRODYNAMICS = ("rft", "stokeslets")
+
+
+def viscosity(xi_perp, filament_radius, length=1.0):
+    """Viscosity at which a straight filament has the perpendicular drag ``xi_perp``
+    per unit length.
+
+    The filament of the Stokeslet model (a line of blobs of radius ``a``) has the
+    drag of the prolate spheroid of semi-axes ``length / 2`` and ``a`` (Chwang & Wu
+    1975; :mod:`oddehd.stokeslets`), so ``mu = xi_perp length / F_perp(mu = 1)``.
+    Calibrated on the straight rod, not on a wave, it needs no wavelength (unlike
+    Lighthill's or Gray & Hancock's coefficients) and makes a straight filament
+    equally draggy in both models; what differs is then nonlocal.
+
+    Parameters
+    ----------
+    xi_perp : float
+        RFT perpendicular drag per length (``Sp^4 |ke| / |ko|``, paper units).
+    filament_radius : float
+        In units of the flagellum length.
+    length : float
+
+    Returns
+    -------
+    float
+    """
+    from .stokeslets import spheroid_drag
+
+    return float(xi_perp * length / spheroid_drag(length, filament_radius)[1])
+
+
+class GeometryError(ValueError):
+    """A shape that the hydrodynamic model cannot describe (the filament crosses
+    itself or enters the head)."""
 
 
 def spd_inverse(a):
@@ -109,19 +154,51 @@ class Filament:
     ke_over_ko : float
         ``|ke| / |ko|``, which converts the sperm number into a drag
         coefficient in the paper's units (1 for all figures of the paper).
+    hydrodynamics : {"rft", "stokeslets"}
+        Local resistive force theory (``drag_ratio`` applies), or regularized
+        Stokeslets (the drag ratio follows from the geometry).
+    head_radius : float
+        Radius of a rigid spherical head behind the base, moving with the first
+        link (0: none).  RFT: Stokes drag 6 pi mu a, 8 pi mu a^3 without
+        interaction; Stokeslets: a surface of ``head_points`` in the same solve.
+        With a clamped base the head is a fixed cell body.
+    filament_radius : float
+        Radius of the flagellum (Stokeslets, and the viscosity of the head's drag).
+    points_per_link : int
+        Stokeslets along each link.
+    head_points : int
+        Surface points of the head (Stokeslets).
     """
 
     n_links: int
     sperm_number: float
     drag_ratio: float = 0.5
     ke_over_ko: float = 1.0
+    hydrodynamics: str = "rft"
+    head_radius: float = 0.0
+    filament_radius: float = 0.01
+    points_per_link: int = 5
+    head_points: int = 200
 
     def __post_init__(self):
         if int(self.n_links) != self.n_links or self.n_links < 3:
             raise ValueError(f"n_links must be an integer >= 3, got {self.n_links!r}")
-        for name in ("sperm_number", "drag_ratio", "ke_over_ko"):
+        for name in ("sperm_number", "drag_ratio", "ke_over_ko", "filament_radius"):
             if not getattr(self, name) > 0:
                 raise ValueError(f"{name} must be positive, got {getattr(self, name)!r}")
+        if self.hydrodynamics not in HYDRODYNAMICS:
+            raise ValueError(f"hydrodynamics must be one of {HYDRODYNAMICS}, "
+                             f"got {self.hydrodynamics!r}")
+        if not self.head_radius >= 0:
+            raise ValueError(f"head_radius must be non-negative, got {self.head_radius!r}")
+        if int(self.points_per_link) != self.points_per_link or self.points_per_link < 1:
+            raise ValueError(f"points_per_link must be a positive integer, "
+                             f"got {self.points_per_link!r}")
+        spacing = 1.0 / (self.n_links * self.points_per_link)
+        if self.hydrodynamics == "stokeslets" and self.filament_radius < spacing:
+            raise ValueError(
+                f"Stokeslets {spacing:.3g} apart are too sparse for the blob of radius "
+                f"filament_radius = {self.filament_radius}: raise points_per_link")
 
     @property
     def n_shape(self):
@@ -143,6 +220,58 @@ class Filament:
         """Tangential drag coefficient per unit length."""
         return self.drag_ratio * self.xi_perp
 
+    @property
+    def viscosity(self):
+        """Viscosity of the fluid in the paper's units (:func:`viscosity`)."""
+        return viscosity(self.xi_perp, self.filament_radius)
+
+    def head_centre(self, sigma, origin=(0.0, 0.0), angle=0.0):
+        """Centre of the head, ``head_radius`` behind the base along the first link."""
+        del sigma  # the head moves with the first link only
+        t = np.array([np.cos(angle), np.sin(angle)])
+        return np.asarray(origin, dtype=float) - self.head_radius * t
+
+    def geometry_problem(self, sigma):
+        """Why a shape is outside the model, or ``None``.
+
+        The filament must not cross itself (for Stokeslets: no two points further
+        apart along it than four radii may come closer than two radii) and must
+        stay out of the head.
+
+        Returns
+        -------
+        str or None
+        """
+        sigma = self._check_sigma(sigma)
+        nodes = centreline(sigma)
+        if _segments_cross(nodes, link_angles(sigma)):
+            return "the filament crosses itself"
+        if self.hydrodynamics == "stokeslets":
+            p, s = self._points(sigma)
+            dist = np.hypot(*(p[:, None, :] - p[None, :, :]).transpose(2, 0, 1))
+            far = np.abs(s[:, None] - s[None, :]) > 4 * self.filament_radius
+            if np.any(far & (dist < 2 * self.filament_radius)):
+                return "two parts of the filament overlap"
+        if self.head_radius > 0:
+            radius = self.head_radius + (self.filament_radius
+                                         if self.hydrodynamics == "stokeslets" else 0.0)
+            centre = self.head_centre(sigma)
+            beyond = nodes[2:]  # the first link starts on the head's surface
+            if np.any(np.hypot(*(beyond - centre).T) < radius):
+                return "the filament enters the head"
+        return None
+
+    def _points(self, sigma, origin=(0.0, 0.0), angle=0.0):
+        """Stokeslet positions along the links (n_links * points_per_link, 2) and
+        their arclengths."""
+        k = self.points_per_link
+        theta = link_angles(sigma, angle)
+        starts = centreline(sigma, origin, angle)[:-1]
+        frac = (np.arange(k) + 0.5) / k * self.link_length
+        t = np.stack([np.cos(theta), np.sin(theta)], axis=-1)
+        points = starts[:, None, :] + frac[None, :, None] * t[:, None, :]
+        s = (np.arange(self.n_links)[:, None] * self.link_length + frac[None, :]).ravel()
+        return points.reshape(-1, 2), s
     def _check_sigma(self, sigma):
         sigma = np.asarray(sigma, dtype=float)
         if sigma.shape != (self.n_shape,):
@@ -169,6 +298,8 @@ class Filament:
         numpy.ndarray, shape (n_links + 2, n_links + 2)
         """
         sigma = self._check_sigma(sigma)
+        if self.hydrodynamics == "stokeslets":
+            return self._stokeslet_resistance(sigma, origin, angle)
         n, h = self.n_links, self.link_length
         xp, xn = self.xi_par, self.xi_perp
 
@@ -193,6 +324,9 @@ class Filament:
         tw[:, 0, 2] = -p[:, 1]
         tw[:, 1, 2] = p[:, 0]
         r = np.swapaxes(tw, 1, 2) @ r @ tw
+        if self.head_radius > 0:  # Stokes drag of the head, moving with link 0
+            r[0] += _sphere_twist_resistance(self.head_centre(sigma, origin, angle),
+                                             self.head_radius, self.viscosity)
         # tail[m]: resistance of the links m, m+1, ... (those distal to joint m).
         tail = np.cumsum(r[::-1], axis=0)[::-1]
 
@@ -200,12 +334,51 @@ class Filament:
         # x1, y1 and theta1 move all links, sigma_k the links k.. (rotation about
         # P_k).  Columns are ordered by first moved link, so for a <= b
         # M[a, b] = xi_a . tail[first_b] xi_b, a product of rank 3.
-        xi = np.empty((n + 2, 3))
-        xi[:2] = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]
-        xi[2:, 0], xi[2:, 1], xi[2:, 2] = p[:, 1], -p[:, 0], 1.0
-        first = np.concatenate(([0, 0], np.arange(n)))
+        xi, first = _coordinate_twists(p)
         upper = xi @ np.einsum("bkl,bl->kb", tail[first], xi)
         return np.triu(upper) + np.triu(upper, 1).T
+
+    def _stokeslet_resistance(self, sigma, origin, angle, head_centre=None):
+        """``M = T^T S^-1 T`` with regularized Stokeslets (module docstring); the head,
+        moving with the first link, is centred at ``head_centre`` (default
+        :meth:`head_centre`)."""
+        from scipy.linalg import blas, cho_factor, cho_solve
+
+        from .stokeslets import LINE_BLOB_PER_RADIUS, regularized_stokeslet, sphere_surface
+
+        n, k = self.n_links, self.points_per_link
+        pts, _ = self._points(sigma, origin, angle)
+        link = np.repeat(np.arange(n), k)
+        points = np.column_stack([pts, np.zeros(len(pts))])
+        eps = np.full(len(pts), LINE_BLOB_PER_RADIUS * self.filament_radius)
+        planar = np.ones(len(pts), dtype=bool)
+        if self.head_radius > 0:
+            if head_centre is None:
+                head_centre = self.head_centre(sigma, origin, angle)
+            head, head_eps = sphere_surface(self.head_points, self.head_radius)
+            c, s = np.cos(angle), np.sin(angle)  # the head turns with the first link
+            head = head @ np.array([[c, s, 0.0], [-s, c, 0.0], [0.0, 0.0, 1.0]])
+            head[:, :2] += head_centre
+            points = np.concatenate([points, head])
+            eps = np.concatenate([eps, head_eps])
+            planar = np.concatenate([planar, np.zeros(len(head), dtype=bool)])
+            link = np.concatenate([link, np.zeros(len(head), dtype=int)])
+        # Point velocities: coordinate b moves the points of links >= first[b] with
+        # the twist xi[b] (about the origin): u = v0 + omega e_z x p.
+        xi, first = _coordinate_twists(centreline(sigma, origin, angle)[:-1])
+        moved = link[:, None] >= first[None, :]
+        u_x = (xi[:, 0][None, :] - xi[:, 2][None, :] * points[:, 1:2]) * moved
+        u_y = (xi[:, 1][None, :] + xi[:, 2][None, :] * points[:, 0:1]) * moved
+        rows = [u_x, u_y, np.zeros_like(u_x)]
+        t = np.stack(rows, axis=1)  # (point, component, coordinate)
+        keep = np.ones((len(points), 3), dtype=bool)
+        keep[planar, 2] = False
+        t = t[keep]
+        s = regularized_stokeslet(points, eps, self.viscosity, planar=planar)
+        # scipy's BLAS throughout: numpy and scipy each bundle an OpenBLAS thread pool,
+        # and alternating between them costs more than the products themselves.
+        m = blas.dgemm(1.0, t, cho_solve(cho_factor(s), t), trans_a=True)
+        return 0.5 * (m + m.T)
 
     def shape_resistance(self, sigma, clamped=False):
         """Inverse shape mobility ``Q^{-1}`` (no matrix inversion needed).
@@ -247,3 +420,51 @@ class Filament:
         m = self.resistance(sigma)
         r = N_RIGID
         return -np.linalg.solve(m[:r, :r], m[:r, r:] @ np.asarray(sigma_dot, float))
+
+
+def _coordinate_twists(starts):
+    """Twists (about the origin) of the coordinates z and the first link each moves.
+
+    x1, y1 translate every link; theta1 and sigma_k rotate the links from 0 and k on
+    about the start of that link: twist (P_y, -P_x, 1).
+    """
+    n = starts.shape[0]
+    xi = np.empty((n + 2, 3))
+    xi[:2] = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]
+    xi[2:, 0], xi[2:, 1], xi[2:, 2] = starts[:, 1], -starts[:, 0], 1.0
+    return xi, np.concatenate(([0, 0], np.arange(n)))
+
+
+def _sphere_twist_resistance(centre, radius, viscosity):
+    """3x3 resistance of a sphere for twists (v0, omega) about the origin: Stokes drag
+    6 pi mu a on the velocity of its centre, 8 pi mu a^3 on the rotation."""
+    c = np.asarray(centre, dtype=float)
+    ft, fr = 6 * np.pi * viscosity * radius, 8 * np.pi * viscosity * radius**3
+    jc = np.array([-c[1], c[0]])  # velocity of the centre per unit omega
+    r = np.zeros((3, 3))
+    r[:2, :2] = ft * np.eye(2)
+    r[:2, 2] = r[2, :2] = ft * jc
+    r[2, 2] = ft * (jc @ jc) + fr
+    return r
+
+
+def _segments_cross(nodes, theta):
+    """Whether two non-adjacent segments of the polyline ``nodes`` (n + 1, 2), of link
+    angles ``theta``, cross.
+
+    A polyline whose link directions span less than pi is monotone along the
+    bisecting direction and cannot cross itself (the common case, checked in O(n));
+    otherwise every pair of non-adjacent segments is tested.
+    """
+    if np.ptp(theta) < np.pi:
+        return False
+
+    def orient(p, q, r):
+        return np.sign((q[..., 0] - p[..., 0]) * (r[..., 1] - p[..., 1])
+                       - (q[..., 1] - p[..., 1]) * (r[..., 0] - p[..., 0]))
+
+    a, b = nodes[:-1], nodes[1:]
+    i, j = np.triu_indices(len(a), k=2)
+    p1, p2, q1, q2 = a[i], b[i], a[j], b[j]
+    return bool(np.any((orient(p1, p2, q1) * orient(p1, p2, q2) < 0)
+                       & (orient(q1, q2, p1) * orient(q1, q2, p2) < 0)))

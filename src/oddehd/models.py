@@ -24,16 +24,35 @@ from .swimming import CircleGait, rotate, swim
 from .waveforms import travelling_wave
 
 
+#: Keys of a model section that define its filament (:func:`build_filament`).
+FILAMENT_KEYS = ("n_links", "sperm_number", "drag_ratio", "hydrodynamics")
+
+
+def filament_of(section):
+    """The filament mapping of a model section (its :data:`FILAMENT_KEYS`)."""
+    return {k: section[k] for k in FILAMENT_KEYS if k in section}
+
+
 def build_filament(filament, elasticity):
     """:class:`Filament` in the paper's units (``xi_perp = Sp**4 |ke| / |ko|``).
 
-    ``filament`` holds ``n_links``, ``sperm_number`` and ``drag_ratio``.
+    ``filament`` holds ``n_links``, ``sperm_number``, ``drag_ratio`` and optionally
+    ``hydrodynamics``: a mapping with ``model`` (``"rft"`` or ``"stokeslets"``),
+    ``head_radius``, ``filament_radius``, ``points_per_link``, ``head_points``
+    (absent: the paper's RFT without a head).
     """
+    hydro = dict(filament.get("hydrodynamics") or {})
+    options = {key: cast(hydro[name]) for key, name, cast in (
+        ("hydrodynamics", "model", str), ("head_radius", "head_radius", float),
+        ("filament_radius", "filament_radius", float),
+        ("points_per_link", "points_per_link", int), ("head_points", "head_points", int))
+        if name in hydro}
     return Filament(
         n_links=int(filament["n_links"]),
         sperm_number=float(filament["sperm_number"]),
         drag_ratio=float(filament["drag_ratio"]),
         ke_over_ko=abs(float(elasticity["ke"]) / float(elasticity["ko"])),
+        **options,
     )
 
 
@@ -228,19 +247,23 @@ def modulus_peaks(modulus):
     )
 
 
-def sweep_point_dataset(model, sperm_number, wavenumber_over_2pi, n_links):
+def sweep_point_dataset(model, sperm_number, wavenumber_over_2pi, n_links,
+                        hydrodynamics=("rft", {})):
     """Modulus and its peaks for one point of a parameter sweep of a travelling-wave model.
 
-    ``model`` is the config section (its own values of the three swept
-    parameters, if present, are replaced).
+    ``model`` is the config section (its own values of the swept parameters, if
+    present, are replaced); ``hydrodynamics`` is ``(name, mapping)`` of the
+    hydrodynamic model (:func:`build_filament`).
     """
-    point = dict(model) | {"sperm_number": float(sperm_number), "n_links": int(n_links)}
+    name, hydro = hydrodynamics
+    point = dict(model) | {"sperm_number": float(sperm_number), "n_links": int(n_links),
+                           "hydrodynamics": dict(hydro)}
     point["waveform"] = dict(model["waveform"]) | {
         "wavenumber_over_2pi": float(wavenumber_over_2pi)}
     basis = travelling_wave_basis(point)
-    ds = modulus_dataset(basis, {k: point[k] for k in ("n_links", "sperm_number", "drag_ratio")},
-                         point["clamped"], point["elasticity"], point["modulus"])
+    ds = modulus_dataset(basis, filament_of(point), point["clamped"], point["elasticity"],
+                         point["modulus"])
     ds = ds.drop_vars("K").merge(modulus_peaks(ds))
     return ds.expand_dims(sperm_number=[float(sperm_number)],
                           wavenumber_over_2pi=[float(wavenumber_over_2pi)],
-                          n_links=[int(n_links)])
+                          n_links=[int(n_links)], hydrodynamics=[str(name)])

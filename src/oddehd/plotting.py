@@ -237,9 +237,10 @@ def plot_fig12(convergence):
 def plot_sweep(sweep, title=""):
     """Positions and heights of the odd and even modulus peaks against the sperm number.
 
-    One colour per wavenumber, one line style per radius r (first n_links).
+    One colour per wavenumber, one line style per radius r (first n_links, first
+    hydrodynamic model).
     """
-    ds = sweep.isel(n_links=0)
+    ds = sweep.isel(n_links=0, hydrodynamics=0)
     fig, axes = plt.subplots(2, 2, figsize=(7.6, 5.6), layout="constrained", sharex=True)
     styles = ["-", "--", ":", "-."]
     colours = plt.cm.plasma(np.linspace(0.0, 0.8, ds.sizes["wavenumber_over_2pi"]))
@@ -347,4 +348,32 @@ def plot_fig13(fit, note=""):
     ax.set_title("(d) noise and entropy production", fontsize="small")
     if note:
         fig.suptitle(note, fontsize="small")
+    return fig
+
+
+def plot_fig14(sinusoidal, sperm):
+    """Fig. 14: the odd-bending modulus under each hydrodynamic model.
+
+    (a, b) the sinusoid at r = 0 and on its limit cycle; (c) the human sperm model
+    waveform on its limit cycle.  Real part dashed, imaginary part solid, a colour
+    per model.  Datasets on (``hydrodynamics``, ``r``, ``nu_hat``).
+    """
+    panels = [(sinusoidal, float(r), f"({'ab'[k]}) sinusoid, $r/r_{{lc}}$ = "
+               f"{float(r) / sinusoidal.attrs['limit_cycle_radius']:g}")
+              for k, r in enumerate(sinusoidal.r.values[:2])]
+    panels.append((sperm, float(sperm.r.values[0]), "(c) human sperm model, limit cycle"))
+    fig, axes = plt.subplots(1, len(panels), figsize=(4.0 * len(panels), 3.2),
+                             layout="constrained")
+    colours = plt.cm.tab10(np.arange(10))
+    for ax, (ds, r, title) in zip(axes, panels):
+        k = ds.nu_hat / (2 * np.pi)
+        for i, name in enumerate(ds.hydrodynamics.values):
+            m = ds.sel(hydrodynamics=name, r=r)
+            ax.plot(k, m.modulus_imag, "-", color=colours[i], lw=1.1, label=f"{name}: Im")
+            ax.plot(k, m.modulus_real, "--", color=colours[i], lw=1.0, label=f"{name}: Re")
+        ax.axhline(0, color="0.7", lw=0.6)
+        ax.set_xlabel("$\\hat\\nu / 2\\pi$")
+        ax.set_title(title, fontsize="small")
+    axes[0].set_ylabel("odd-bending modulus")
+    axes[-1].legend(fontsize="xx-small", ncol=2)
     return fig

@@ -34,27 +34,22 @@ SURFACE_BLOB_PER_SPACING = 0.35
 
 @nb.njit(cache=True)
 def _assemble(x, e2, offset, n_comp, scale):
-    """Fill the (reduced) mobility matrix pair by pair: O(n^2), no temporaries."""
+    """Fill the (reduced) mobility matrix row by row: O(n^2), no temporaries."""
     n = x.shape[0]
     m = offset[-1] + n_comp[-1]
     s = np.empty((m, m))
-    d = np.empty(3)
     for i in range(n):
-        for j in range(i, n):
-            r2 = 0.0
-            for k in range(3):
-                d[k] = x[i, k] - x[j, k]
-                r2 += d[k] * d[k]
+        for j in range(n):
+            d0, d1, d2 = x[i, 0] - x[j, 0], x[i, 1] - x[j, 1], x[i, 2] - x[j, 2]
+            r2 = d0 * d0 + d1 * d1 + d2 * d2
             b2 = 0.5 * (e2[i] + e2[j])
-            inv = scale / (r2 + b2) ** 1.5
+            inv = scale / ((r2 + b2) * np.sqrt(r2 + b2))
             diagonal = (r2 + 2.0 * b2) * inv
+            d = (d0, d1, d2)
             for a in range(n_comp[i]):
                 for b in range(n_comp[j]):
-                    v = d[a] * d[b] * inv
-                    if a == b:
-                        v += diagonal
-                    s[offset[i] + a, offset[j] + b] = v
-                    s[offset[j] + b, offset[i] + a] = v
+                    s[offset[i] + a, offset[j] + b] = d[a] * d[b] * inv + (
+                        diagonal if a == b else 0.0)
     return s
 
 
@@ -83,14 +78,6 @@ def regularized_stokeslet(points, eps, viscosity, planar=None):
     return _assemble(x, e2, offset, n_comp, 1.0 / (8 * np.pi * viscosity))
 
 
-def component_mask(planar):
-    """Which of the 3 n components are kept (z dropped for points in the plane)."""
-    planar = np.asarray(planar, dtype=bool)
-    keep = np.ones((planar.size, 3), dtype=bool)
-    keep[planar, 2] = False
-    return keep.ravel()
-
-
 def sphere_surface(n_points, radius, centre=(0.0, 0.0, 0.0)):
     """Quasi-uniform points on a sphere, mirror-symmetric about the plane z = c_z.
 
@@ -116,22 +103,30 @@ def sphere_surface(n_points, radius, centre=(0.0, 0.0, 0.0)):
     return np.asarray(centre, dtype=float) + radius * unit, eps
 
 
-def rigid_drag(points, eps, viscosity):
-    """Force and torque about the origin on a rigid body of surface points, for unit
-    translation along x and unit rotation about z (used to validate the method).
+def rigid_resistance(points, eps, viscosity):
+    """Planar resistance of a rigid body of Stokeslets: the 3x3 matrix of force
+    (x, y) and torque (z) about the origin for unit twists (v_x, v_y, omega_z).
+
+    Parameters
+    ----------
+    points : array_like, shape (n, 3)
+    eps : array_like, shape (n,)
+    viscosity : float
 
     Returns
     -------
-    (float, float)
-        ``F_x`` for ``U = e_x`` and ``T_z`` for ``Omega = e_z``.
+    numpy.ndarray, shape (3, 3)
     """
     x = np.asarray(points, dtype=float)
     factor = cho_factor(regularized_stokeslet(x, eps, viscosity))
-    u_t = np.tile([1.0, 0.0, 0.0], x.shape[0])
-    u_r = np.cross([0.0, 0.0, 1.0], x).ravel()
-    f_t = cho_solve(factor, u_t).reshape(-1, 3)
-    f_r = cho_solve(factor, u_r).reshape(-1, 3)
-    return float(f_t[:, 0].sum()), float(np.cross(x, f_r)[:, 2].sum())
+    twists = np.zeros((x.shape[0], 3, 3))  # (point, component, twist)
+    twists[:, 0, 0] = twists[:, 1, 1] = 1.0
+    twists[:, 0, 2], twists[:, 1, 2] = -x[:, 1], x[:, 0]
+    t = twists.reshape(-1, 3)
+    f = cho_solve(factor, t).reshape(x.shape[0], 3, 3)
+    force = f[:, :2].sum(axis=0)
+    torque = (x[:, 0, None] * f[:, 1] - x[:, 1, None] * f[:, 0]).sum(axis=0)
+    return np.vstack([force, torque])
 
 
 def spheroid_drag(length, radius, viscosity=1.0):

@@ -10,7 +10,7 @@ import numpy as np
 import xarray as xr
 
 from .gauge import curvature, mean_body_velocity
-from .models import basis_dataset, build_filament, modulus_dataset, nu_hat_grid
+from .models import basis_dataset, build_filament, filament_of, modulus_dataset, nu_hat_grid
 from .normal_form import NormalForm
 from .swimming import CircleGait, swim
 from .waveforms import travelling_wave
@@ -82,8 +82,7 @@ def convergence_dataset(model, n_links_values, n_phase_values, nu_hat_max_over_2
         sigma = travelling_wave(n, nu, kappa1 / n, mean=kappa0 / n).to_dataset()
         basis = basis_dataset(sigma, scale_to_data_orbit=True)
         fil = dict(model) | {"n_links": n}
-        ds = modulus_dataset(basis, {k: fil[k] for k in ("n_links", "sperm_number", "drag_ratio")},
-                             model["clamped"], unit_cycle,
+        ds = modulus_dataset(basis, filament_of(fil), model["clamped"], unit_cycle,
                              {"radii": [1.0], "n_phase": n_phase,
                               "nu_hat_max_over_2pi": nu_hat_max_over_2pi, "n_nu_hat": n_nu_hat})
         return ds.isel(r=0)

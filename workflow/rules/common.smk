@@ -38,6 +38,26 @@ def checked_data(section, name):
 
 HUMAN_SPERM_DATA = checked_data(config["human_sperm"], "human_sperm")
 
+# Named hydrodynamic models; every reference to one must name an entry.
+HYDRO = config["hydrodynamics"]
+for where, names in [
+    *[
+        (f"{m}.hydrodynamics", [config[m]["hydrodynamics"]])
+        for m in ("sinusoidal", "chlamydomonas", "human_sperm")
+    ],
+    ("fig14.models", config["fig14"]["models"]),
+    *[
+        (f"sweeps.{m}.hydrodynamics", g["hydrodynamics"])
+        for m, g in config["sweeps"].items()
+    ],
+]:
+    for name in names:
+        if name not in HYDRO:
+            raise WorkflowError(
+                f"{where}: no hydrodynamic model {name!r} in the hydrodynamics section "
+                f"(defined: {sorted(HYDRO)})"
+            )
+
 # Models whose PCA input is a generated travelling wave.
 TRAVELLING_WAVE_MODELS = ["sinusoidal", "chlamydomonas"]
 # Human sperm: the model waveform always, the measured data when a path is set.
@@ -77,6 +97,7 @@ FIGURE_FILES = {
     "fig3": figure_files("fig3_elastic_matrix"),
     "fig11": figure_files("fig11_swimming_formula"),
     "fig12": figure_files("fig12_convergence"),
+    "fig14": figure_files("fig14_hydrodynamics"),
     "fig13": (
         figure_files("fig13_noise_from_data") if "data" in HUMAN_SPERM_SOURCES else []
     ),
@@ -91,14 +112,39 @@ wildcard_constraints:
 
 
 def section(model):
-    """Config section of a model ('human_sperm/data' -> config['human_sperm'])."""
-    return config[model.split("/")[0]]
+    """Config section of a model ('human_sperm/data' -> config['human_sperm']), with
+    its hydrodynamic model's name resolved to the model's parameters."""
+    sec = config[model.split("/")[0]]
+    return sec | {"hydrodynamics": HYDRO[sec["hydrodynamics"]]}
 
 
-def filament_params(model):
-    """Filament parameters of a model, passed explicitly to the scripts."""
+def filament_params(model, hydrodynamics=None):
+    """Filament parameters of a model (optionally with another hydrodynamic model),
+    passed explicitly to the scripts."""
+    params = {
+        key: section(model)[key]
+        for key in ("n_links", "sperm_number", "drag_ratio", "hydrodynamics")
+    }
+    if hydrodynamics is not None:
+        params["hydrodynamics"] = HYDRO[hydrodynamics]
+    return params
+
+
+# Waveforms of Fig. 14 and the radii (in units of the limit cycle) drawn for each.
+FIG14_WAVEFORMS = {
+    "sinusoidal": config["fig14"]["sinusoidal_radii"],
+    "human_sperm/model": [1.0],
+}
+
+
+def fig14_modulus(model):
+    """Modulus settings of a Fig. 14 waveform."""
+    settings = config["fig14"]
     return {
-        key: section(model)[key] for key in ("n_links", "sperm_number", "drag_ratio")
+        "radii": FIG14_WAVEFORMS[model],
+        "n_phase": settings["n_phase"],
+        "nu_hat_max_over_2pi": settings["nu_hat_max_over_2pi"],
+        "n_nu_hat": settings["n_nu_hat"],
     }
 
 
@@ -106,11 +152,12 @@ def sweep_points(model):
     """Files of every point of a model's sweep."""
     grid = config["sweeps"][model]
     return expand(
-        "results/sweeps/{model}/sp{sp}_nu{nu}_n{n}.nc",
+        "results/sweeps/{model}/sp{sp}_nu{nu}_n{n}_h{h}.nc",
         model=model,
         sp=grid["sperm_number"],
         nu=grid["wavenumber_over_2pi"],
         n=grid["n_links"],
+        h=grid["hydrodynamics"],
     )
 
 
@@ -118,7 +165,9 @@ def sweep_base(model):
     """A model's section without the values a sweep replaces (so that changing them in
     the section does not rerun the sweep)."""
     base = {
-        k: v for k, v in section(model).items() if k not in ("sperm_number", "n_links")
+        k: v
+        for k, v in section(model).items()
+        if k not in ("sperm_number", "n_links", "hydrodynamics")
     }
     base["waveform"] = {
         k: v for k, v in base["waveform"].items() if k != "wavenumber_over_2pi"

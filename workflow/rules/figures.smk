@@ -94,6 +94,30 @@ rule plot_fig13:
         "../scripts/plot_fig13.py"
 
 
+rule plot_fig14:
+    input:
+        sinusoidal="results/hydrodynamics/sinusoidal.nc",
+        sperm="results/hydrodynamics/human_sperm/model.nc",
+    output:
+        pdf="figures/fig14_hydrodynamics.pdf",
+        png=report(
+            "figures/fig14_hydrodynamics.png",
+            caption="../report/fig14_hydrodynamics.rst",
+            category="Figures",
+        ),
+    log:
+        "logs/figures/fig14_hydrodynamics.log",
+    conda:
+        "../envs/oddehd.yaml"
+    params:
+        code=code("plot_fig14"),
+        dpi=config["plotting"]["dpi"],
+    message:
+        "Fig. 14: the modulus under four hydrodynamic models"
+    script:
+        "../scripts/plot_fig14.py"
+
+
 rule plot_noise:
     input:
         multiplicative="results/noise/multiplicative.nc",
@@ -179,7 +203,10 @@ rule plot_sweep:
     params:
         code=code("plot_sweep"),
         dpi=config["plotting"]["dpi"],
-        title="sinusoidal model, modulus peaks (n_links = first of sweeps.sinusoidal.n_links)",
+        title=(
+            "sinusoidal model, modulus peaks (first of sweeps.sinusoidal.n_links "
+            "and .hydrodynamics)"
+        ),
     message:
         "sweep summary: sinusoidal"
     script:
@@ -239,6 +266,11 @@ rule fig12:
 rule fig13:
     input:
         FIGURE_FILES["fig13"],
+
+
+rule fig14:
+    input:
+        FIGURE_FILES["fig14"],
 
 
 rule sweeps:

@@ -1,13 +1,14 @@
 rule sweep_point:
     output:
-        point="results/sweeps/{model}/sp{sp}_nu{nu}_n{n}.nc",
+        point="results/sweeps/{model}/sp{sp}_nu{nu}_n{n}_h{h}.nc",
     log:
-        "logs/sweeps/{model}/sp{sp}_nu{nu}_n{n}.log",
+        "logs/sweeps/{model}/sp{sp}_nu{nu}_n{n}_h{h}.log",
     wildcard_constraints:
         model="|".join(TRAVELLING_WAVE_MODELS),
         sp=r"[0-9.]+",
         nu=r"[0-9.]+",
         n=r"[0-9]+",
+        h="|".join(HYDRO),
     conda:
         "../envs/oddehd.yaml"
     resources:
@@ -19,8 +20,9 @@ rule sweep_point:
         sperm_number=lambda w: float(w.sp),
         wavenumber_over_2pi=lambda w: float(w.nu),
         n_links=lambda w: int(w.n),
+        hydrodynamics=lambda w: [w.h, HYDRO[w.h]],
     message:
-        "sweep {wildcards.model}: Sp={wildcards.sp}, nu/2pi={wildcards.nu}, n={wildcards.n}"
+        "sweep {wildcards.model}: Sp={wildcards.sp}, nu/2pi={wildcards.nu}, n={wildcards.n}, {wildcards.h}"
     script:
         "../scripts/sweep_point.py"
 

@@ -7,7 +7,7 @@ rule elastic_matrix:
         "../envs/oddehd.yaml"
     params:
         code=code("elastic_matrix"),
-        model=config["sinusoidal"],
+        model=section("sinusoidal"),
         settings=config["verification"]["elastic_matrix"],
     message:
         "Fig. 3 data: the sinusoidal model's K at a small n_links"

@@ -10,8 +10,14 @@ $defs:
     type: object
     additionalProperties: false
     default: {}
-    description: Grid of one sweep (the product of the three lists).
+    description: Grid of one sweep (the product of the lists).
     properties:
+      hydrodynamics:
+        type: array
+        items: {type: string}
+        minItems: 1
+        default: [rft]
+        description: Hydrodynamic models (names in the hydrodynamics section).
       sperm_number:
         type: array
         items: {type: number, exclusiveMinimum: 0}
@@ -30,6 +36,42 @@ $defs:
         minItems: 1
         default: [40]
         description: Discretisations.
+  hydrodynamic_model:
+    type: object
+    additionalProperties: false
+    required: [model]
+    description: One hydrodynamic model of the filament (oddehd.hydrodynamics.Filament).
+    properties:
+      model:
+        enum: [rft, stokeslets]
+        description: >-
+          Local resistive force theory, or regularized Stokeslets (Cortez, Fauci &
+          Medovikov 2005; nonlocal, head-flagellum interaction included).
+      head_radius:
+        type: number
+        minimum: 0
+        default: 0.0
+        description: >-
+          Radius of a rigid spherical head behind the base (flagellum lengths; 0 -
+          none; human sperm about 0.05).  With a clamped base it is a fixed cell body.
+      filament_radius:
+        type: number
+        exclusiveMinimum: 0
+        default: 0.01
+        description: >-
+          Flagellum radius (flagellum lengths; human sperm about 0.01); it sets the
+          viscosity from the sperm number (oddehd.hydrodynamics.viscosity) and the
+          Stokeslets' blob.
+      points_per_link:
+        type: integer
+        minimum: 1
+        default: 5
+        description: Stokeslets along each link.
+      head_points:
+        type: integer
+        minimum: 8
+        default: 200
+        description: Surface Stokeslets of the head.
   limit_cycle_elasticity:
     type: object
     additionalProperties: false
@@ -166,6 +208,10 @@ $defs:
         type: boolean
         default: false
         description: Clamp the base (position and angle of the first link fixed) instead of free swimming.
+      hydrodynamics:
+        type: string
+        default: rft
+        description: Hydrodynamic model (a name in the hydrodynamics section); the paper's is rft.
       scale_to_data_orbit:
         type: boolean
         default: false
@@ -405,6 +451,36 @@ properties:
           n_r: {type: integer, minimum: 5, default: 60, description: Radial bins.}
           q_max: {type: number, exclusiveMinimum: 0, default: 2.5, description: Half-width of the (q1, q2) grid.}
           n_q: {type: integer, minimum: 5, default: 40, description: Bins per axis.}
+  hydrodynamics:
+    type: object
+    default: {rft: {model: rft}}
+    description: >-
+      Named hydrodynamic models, referred to by each model section's hydrodynamics
+      key, by fig14.models and by the sweeps (beyond the paper).
+    additionalProperties: {$ref: "#/$defs/hydrodynamic_model"}
+  fig14:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: >-
+      Fig. 14 (beyond the paper): the modulus of the sinusoid and of the human sperm
+      model waveform on its limit cycle under several hydrodynamic models.
+    properties:
+      models:
+        type: array
+        items: {type: string}
+        minItems: 1
+        default: [rft]
+        description: Hydrodynamic models compared (names in the hydrodynamics section).
+      sinusoidal_radii:
+        type: array
+        items: {type: number, minimum: 0}
+        minItems: 1
+        default: [0.0, 1.0]
+        description: Circles of the sinusoid drawn, in units of the limit-cycle radius.
+      n_phase: {type: integer, minimum: 1, default: 32, description: Phase samples per circle.}
+      nu_hat_max_over_2pi: {type: number, exclusiveMinimum: 0, default: 4.0, description: Largest nu_hat / 2 pi.}
+      n_nu_hat: {type: integer, minimum: 3, default: 161, description: Samples of nu_hat.}
   sweeps:
     type: object
     additionalProperties: false

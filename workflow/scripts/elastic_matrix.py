@@ -1,7 +1,7 @@
 """Fig. 3 data: intrinsic elastic matrix of the sinusoidal model at a small n_links."""
 
 from oddehd.io import write_netcdf
-from oddehd.models import travelling_wave_basis
+from oddehd.models import filament_of, travelling_wave_basis
 from oddehd.verification import elastic_matrix_dataset
 from oddehd.script import run
 
@@ -11,7 +11,7 @@ def main(input, output, params, stamp):
     n = settings["n_links"]
     ds = elastic_matrix_dataset(
         travelling_wave_basis(model, n),
-        {"n_links": n, "sperm_number": model["sperm_number"], "drag_ratio": model["drag_ratio"]},
+        filament_of(model) | {"n_links": n},
         model["clamped"], model["elasticity"], settings["n_phase"],
         model["modulus"]["nu_hat_max_over_2pi"], model["modulus"]["n_nu_hat"],
     )
