@@ -138,7 +138,8 @@ def test_changing_sperm_number_reruns_only_the_sinusoid(built_workflow, tmp_path
     assert planned_jobs(workdir) == {"modulus": 1, "swimming": 1, "plot_model_figure": 1,
                                      "elastic_matrix": 1, "convergence": 1,
                                      "swimming_formula": 1, "plot_verification": 1,
-                                     "reproduce_all": 1}
+                                     "hydrodynamics_modulus": 4, "hydrodynamics_combine": 1,
+                                     "plot_fig14": 1, "reproduce_all": 1}
     edit_config(workdir, lambda c: c["sinusoidal"].update(sperm_number=3.0))
     edit_config(workdir, lambda c: c["chlamydomonas"].update(sperm_number=1.2))
     assert planned_jobs(workdir) == {"modulus": 1, "swimming": 1, "plot_model_figure": 1,
@@ -151,7 +152,8 @@ def test_changing_sperm_number_reruns_only_the_sinusoid(built_workflow, tmp_path
 
 #: Every plotting job of the default workflow (and the target rule).
 PLOTS = {"plot_fig2": 1, "plot_fig5": 1, "plot_model_figure": 4, "plot_noise": 1,
-         "plot_verification": 1, "plot_sweep": 1, "plot_fig13": 1, "reproduce_all": 1}
+         "plot_verification": 1, "plot_sweep": 1, "plot_fig13": 1, "plot_fig14": 1,
+         "reproduce_all": 1}
 
 
 def edit_module(workdir, module, text):
@@ -168,7 +170,7 @@ def test_a_library_change_reruns_exactly_the_jobs_that_run_it(built_workflow, tm
     assert "Nothing to be done" in snakemake(workdir, "--dry-run").stdout
     # Comments and docstrings do not count.
     path = workdir / "src" / "oddehd" / "hydrodynamics.py"
-    path.write_text(path.read_text().replace('"""Resistive', '"""Resistive (edited)', 1)
+    path.write_text(path.read_text().replace('"""Hydrodynamics', '"""Hydrodynamics (edited)', 1)
                     .replace("    def shape_mobility(", "    # a comment\n    def shape_mobility("))
     assert "(edited)" in path.read_text()
     assert "Nothing to be done" in snakemake(workdir, "--dry-run").stdout

@@ -12,6 +12,8 @@ Modules, one per concept:
 - :mod:`oddehd.verification` - data of the verification figures (Figs 3, 11, 12)
 - :mod:`oddehd.noise`, :mod:`oddehd.sde` - the noisy limit cycle: closed forms, simulation
 - :mod:`oddehd.noise_statistics` - both side by side (Figs 9, 10)
+- :mod:`oddehd.inference` - the stochastic normal form fitted to data (SFI; Fig. 13)
+- :mod:`oddehd.stokeslets` - regularized Stokeslets (the filament's other hydrodynamics)
 - :mod:`oddehd.loaders`, :mod:`oddehd.centreline` - users' waveform data
 - :mod:`oddehd.plotting` - figures (Dataset in, Figure out)
 """

@@ -190,10 +190,10 @@ def noise_from_file(path, *, noise=("additive", "multiplicative"),
     Returns
     -------
     xarray.Dataset
-        :func:`oddehd.noise_statistics.noise_fit_dataset`.
+        :func:`oddehd.inference.noise_fit_dataset`.
     """
     from .loaders import MissingVariableError, is_trajectory_file, load_trajectory
-    from .noise_statistics import noise_fit_dataset
+    from .inference import noise_fit_dataset
 
     if is_trajectory_file(path):
         q = load_trajectory(path)

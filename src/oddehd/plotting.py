@@ -269,7 +269,7 @@ def plot_fig13(fit, note=""):
     simulations; (c) the elastic constants with standard errors, by noise model and
     estimator; (d) the noise strengths and the entropy production, SFI's estimate and
     the normal form's closed form.  ``fit`` is
-    :func:`oddehd.noise_statistics.noise_fit_dataset`.
+    :func:`oddehd.inference.noise_fit_dataset`.
     """
     fig, axes = plt.subplots(1, 4, figsize=(15.0, 3.6), layout="constrained")
     best = fit.attrs["figure_estimator"]

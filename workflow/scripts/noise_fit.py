@@ -1,7 +1,7 @@
 """The noisy limit cycle inferred from the data's q(t) (StochasticForceInference)."""
 
 from oddehd.io import read_netcdf, write_netcdf
-from oddehd.noise_statistics import noise_fit_dataset
+from oddehd.inference import noise_fit_dataset
 from oddehd.script import run
 
 
