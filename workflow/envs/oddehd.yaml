@@ -10,8 +10,10 @@ dependencies:
       - scipy==1.17.1
       - xarray==2026.9.0
       - netCDF4==1.7.5.1.post1
+      - cftime==1.6.6.1
       - matplotlib==3.11.2
       - numba==0.68.1
+      - llvmlite==0.50.0
       - pandas==3.1.2
       - StochasticForceInference==2.0.4
       - jax==0.10.2
