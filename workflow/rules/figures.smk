@@ -10,6 +10,8 @@ rule plot_fig5:
         ),
     log:
         "logs/figures/fig5_limit_cycle.log",
+    benchmark:
+        "logs/benchmarks/figures/fig5_limit_cycle.tsv"
     conda:
         "../envs/oddehd.yaml"
     params:
@@ -34,6 +36,8 @@ rule plot_model_figure:
         ),
     log:
         "logs/figures/{figure}.log",
+    benchmark:
+        "logs/benchmarks/figures/{figure}.tsv"
     conda:
         "../envs/oddehd.yaml"
     params:
@@ -58,6 +62,8 @@ rule plot_fig2:
         ),
     log:
         "logs/figures/fig2_human_sperm_pca.log",
+    benchmark:
+        "logs/benchmarks/figures/fig2_human_sperm_pca.tsv"
     conda:
         "../envs/oddehd.yaml"
     params:
@@ -82,6 +88,8 @@ rule plot_fig13:
         ),
     log:
         "logs/figures/fig13_noise_from_data.log",
+    benchmark:
+        "logs/benchmarks/figures/fig13_noise_from_data.tsv"
     conda:
         "../envs/oddehd.yaml"
     params:
@@ -107,6 +115,8 @@ rule plot_fig14:
         ),
     log:
         "logs/figures/fig14_hydrodynamics.log",
+    benchmark:
+        "logs/benchmarks/figures/fig14_hydrodynamics.tsv"
     conda:
         "../envs/oddehd.yaml"
     params:
@@ -137,6 +147,8 @@ rule plot_noise:
         ),
     log:
         "logs/figures/noise.log",
+    benchmark:
+        "logs/benchmarks/figures/noise.tsv"
     conda:
         "../envs/oddehd.yaml"
     params:
@@ -175,6 +187,8 @@ rule plot_verification:
         ),
     log:
         "logs/figures/verification.log",
+    benchmark:
+        "logs/benchmarks/figures/verification.tsv"
     conda:
         "../envs/oddehd.yaml"
     params:
@@ -198,6 +212,8 @@ rule plot_sweep:
         ),
     log:
         "logs/figures/sweep_sinusoidal.log",
+    benchmark:
+        "logs/benchmarks/figures/sweep_sinusoidal.tsv"
     conda:
         "../envs/oddehd.yaml"
     params:

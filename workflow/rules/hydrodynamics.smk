@@ -8,6 +8,8 @@ rule hydrodynamics_modulus:
         modulus="results/hydrodynamics/{model}/{hydro}.nc",
     log:
         "logs/hydrodynamics/{model}/{hydro}.log",
+    benchmark:
+        "logs/benchmarks/hydrodynamics/{model}/{hydro}.tsv"
     wildcard_constraints:
         model="|".join(re.escape(m) for m in FIG14_WAVEFORMS),
         hydro="|".join(HYDRO),
@@ -36,6 +38,8 @@ rule hydrodynamics_combine:
         combined="results/hydrodynamics/{model}.nc",
     log:
         "logs/hydrodynamics/{model}.log",
+    benchmark:
+        "logs/benchmarks/hydrodynamics/{model}.tsv"
     wildcard_constraints:
         model="|".join(re.escape(m) for m in FIG14_WAVEFORMS),
     conda:

@@ -3,6 +3,8 @@ rule travelling_wave:
         waveform="results/{model}/waveform.nc",
     log:
         "logs/{model}/waveform.log",
+    benchmark:
+        "logs/benchmarks/{model}/waveform.tsv"
     wildcard_constraints:
         model="|".join(TRAVELLING_WAVE_MODELS),
     conda:
@@ -24,6 +26,8 @@ rule human_sperm_data_waveform:
         waveform="results/human_sperm/data/waveform.nc",
     log:
         "logs/human_sperm/data/waveform.log",
+    benchmark:
+        "logs/benchmarks/human_sperm/data/waveform.tsv"
     conda:
         "../envs/oddehd.yaml"
     params:
@@ -41,6 +45,8 @@ rule human_sperm_model_waveform:
         waveform="results/human_sperm/model/waveform.nc",
     log:
         "logs/human_sperm/model/waveform.log",
+    benchmark:
+        "logs/benchmarks/human_sperm/model/waveform.tsv"
     conda:
         "../envs/oddehd.yaml"
     params:
@@ -60,6 +66,8 @@ rule shape_basis:
         basis="results/{model}/shape_basis.nc",
     log:
         "logs/{model}/shape_basis.log",
+    benchmark:
+        "logs/benchmarks/{model}/shape_basis.tsv"
     conda:
         "../envs/oddehd.yaml"
     params:
@@ -78,6 +86,8 @@ rule modulus:
         modulus="results/{model}/modulus.nc",
     log:
         "logs/{model}/modulus.log",
+    benchmark:
+        "logs/benchmarks/{model}/modulus.tsv"
     conda:
         "../envs/oddehd.yaml"
     params:
@@ -99,6 +109,8 @@ rule swimming:
         swimming="results/{model}/swimming.nc",
     log:
         "logs/{model}/swimming.log",
+    benchmark:
+        "logs/benchmarks/{model}/swimming.tsv"
     conda:
         "../envs/oddehd.yaml"
     params:

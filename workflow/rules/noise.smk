@@ -3,6 +3,8 @@ rule noise_statistics:
         noise="results/noise/{kind}.nc",
     log:
         "logs/noise/{kind}.log",
+    benchmark:
+        "logs/benchmarks/noise/{kind}.tsv"
     wildcard_constraints:
         kind="multiplicative|additive",
     conda:
@@ -30,6 +32,8 @@ rule noise_fit:
         fit="results/human_sperm/data/noise_fit.nc",
     log:
         "logs/human_sperm/data/noise_fit.log",
+    benchmark:
+        "logs/benchmarks/human_sperm/data/noise_fit.tsv"
     conda:
         "../envs/oddehd.yaml"
     threads: 2

@@ -3,6 +3,8 @@ rule limit_cycle_trajectory:
         trajectory="results/normal_form/trajectory.nc",
     log:
         "logs/normal_form/trajectory.log",
+    benchmark:
+        "logs/benchmarks/normal_form/trajectory.tsv"
     conda:
         "../envs/oddehd.yaml"
     params:

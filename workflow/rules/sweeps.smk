@@ -3,6 +3,8 @@ rule sweep_point:
         point="results/sweeps/{model}/sp{sp}_nu{nu}_n{n}_h{h}.nc",
     log:
         "logs/sweeps/{model}/sp{sp}_nu{nu}_n{n}_h{h}.log",
+    benchmark:
+        "logs/benchmarks/sweeps/{model}/sp{sp}_nu{nu}_n{n}_h{h}.tsv"
     wildcard_constraints:
         model="|".join(TRAVELLING_WAVE_MODELS),
         sp=r"[0-9.]+",
@@ -34,6 +36,8 @@ rule sweep_combine:
         sweep="results/sweeps/{model}.nc",
     log:
         "logs/sweeps/{model}.log",
+    benchmark:
+        "logs/benchmarks/sweeps/{model}.tsv"
     wildcard_constraints:
         model="|".join(TRAVELLING_WAVE_MODELS),
     conda:

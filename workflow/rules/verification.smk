@@ -3,6 +3,8 @@ rule elastic_matrix:
         matrix="results/verification/elastic_matrix.nc",
     log:
         "logs/verification/elastic_matrix.log",
+    benchmark:
+        "logs/benchmarks/verification/elastic_matrix.tsv"
     conda:
         "../envs/oddehd.yaml"
     params:
@@ -22,6 +24,8 @@ rule swimming_formula:
         formula="results/verification/swimming_formula.nc",
     log:
         "logs/verification/swimming_formula.log",
+    benchmark:
+        "logs/benchmarks/verification/swimming_formula.tsv"
     conda:
         "../envs/oddehd.yaml"
     params:
@@ -41,6 +45,8 @@ rule convergence:
         convergence="results/verification/convergence_{model}.nc",
     log:
         "logs/verification/convergence_{model}.log",
+    benchmark:
+        "logs/benchmarks/verification/convergence_{model}.tsv"
     wildcard_constraints:
         model="|".join(TRAVELLING_WAVE_MODELS),
     conda:
