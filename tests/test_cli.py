@@ -1,18 +1,46 @@
-"""The ``oddehd`` command, driven in a subprocess."""
+"""The ``oddehd`` command: in-process through its entry point ``main`` (its exit status
+and what it prints), and once as the installed command in a subprocess."""
 
+import contextlib
+import io
 import os
 import stat
 import subprocess
 import sys
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
 import xarray as xr
 
+from oddehd.cli import main
 
-def oddehd_cli(*args):
-    return subprocess.run([sys.executable, "-m", "oddehd.cli", *map(str, args)],
-                          capture_output=True, text=True, timeout=300)
+
+def oddehd_cli(*args, umask=None):
+    """Run ``oddehd ARGS`` in this process: its exit status, standard output and error."""
+    out, err = io.StringIO(), io.StringIO()
+    previous = os.umask(umask) if umask is not None else None
+    try:
+        with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+            try:
+                status = main([str(a) for a in args])
+            except SystemExit as exit_:  # --help, --version, argument errors
+                status = exit_.code
+    finally:
+        if previous is not None:
+            os.umask(previous)
+    return SimpleNamespace(returncode=status, stdout=out.getvalue(), stderr=err.getvalue())
+
+
+def test_the_installed_command_runs():
+    """The console script (pyproject's entry point) in a subprocess: status and output."""
+    proc = subprocess.run([sys.executable, "-m", "oddehd.cli", "--version"],
+                          capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0 and proc.stdout.startswith("oddehd ")
+    bad = subprocess.run([sys.executable, "-m", "oddehd.cli", "modulus", "missing.nc", "-o",
+                          "x.nc"], capture_output=True, text=True, timeout=120)
+    assert bad.returncode == 2 and bad.stderr.strip() == (
+        "oddehd: error: missing.nc: no such file")
 
 
 def beat(path, n_frames=60, cycles=3.0, nan=False, dims=("time", "s")):
@@ -113,10 +141,8 @@ def test_output_that_is_the_input_is_refused(tmp_path, option, link):
 @pytest.mark.parametrize("umask, mode", [(0o022, 0o644), (0o027, 0o640), (0o002, 0o664)])
 def test_outputs_get_the_mode_of_the_umask(tmp_path, umask, mode):
     out, png = tmp_path / "m.nc", tmp_path / "m.png"
-    proc = subprocess.run(
-        [sys.executable, "-m", "oddehd.cli", "modulus", str(beat(tmp_path / "w.nc")), "-o",
-         str(out), "--plot", str(png), "--n-links", "20", "--n-phase", "4", "--n-nu-hat", "21"],
-        capture_output=True, text=True, timeout=300, preexec_fn=lambda: os.umask(umask))
+    proc = oddehd_cli("modulus", beat(tmp_path / "w.nc"), "-o", out, "--plot", png,
+                      "--n-links", 20, "--n-phase", 4, "--n-nu-hat", 21, umask=umask)
     assert proc.returncode == 0, proc.stderr
     for path in (out, png):
         assert stat.S_IMODE(path.stat().st_mode) == mode, path

@@ -10,7 +10,7 @@ import time
 import pytest
 import xarray as xr
 
-from conftest import copy_workflow, edit_config, snakemake
+from conftest import SMALL, copy_workflow, edit_config, snakemake
 from workflow_helpers import clone_built
 
 pytestmark = pytest.mark.workflow
@@ -23,10 +23,11 @@ def leftovers(workdir):
 
 @pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGKILL])
 def test_killed_run_completes_on_rerun(tmp_path, sig):
-    """kill (SIGTERM) lets Snakemake clean up; after kill -9 it needs --unlock first."""
+    """kill (SIGTERM) lets Snakemake clean up; after kill -9 it needs --unlock first
+    (config/test/config.yaml: the interruption, not the figures, is under test)."""
     workdir = copy_workflow(tmp_path)
     proc = subprocess.Popen(
-        [sys.executable, "-m", "snakemake", "--cores", "1", "fig6", "fig7"],
+        [sys.executable, "-m", "snakemake", "--cores", "1", "fig6", "fig7", *SMALL],
         cwd=workdir, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
         start_new_session=True,
     )
@@ -41,12 +42,12 @@ def test_killed_run_completes_on_rerun(tmp_path, sig):
         snakemake(workdir, "--unlock")
     # profiles/default sets rerun-incomplete: a job killed after its output was renamed
     # into place but before Snakemake recorded it is simply run again.
-    rerun = snakemake(workdir, "fig6", "fig7")
+    rerun = snakemake(workdir, "fig6", "fig7", *SMALL)
     assert "Using workflow specific profile profiles/default" in rerun.stdout + rerun.stderr
     assert not leftovers(workdir), (leftovers(workdir), rerun.stdout[-3000:])
     for path in (workdir / "results").rglob("*.nc"):
         xr.load_dataset(path)  # every file is complete NetCDF
-    dry = snakemake(workdir, "fig6", "fig7", "--dry-run")
+    dry = snakemake(workdir, "fig6", "fig7", "--dry-run", *SMALL)
     assert "Nothing to be done" in dry.stdout + dry.stderr, dry.stdout + dry.stderr
 
 

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from conftest import HUMAN_SPERM_DATA, ROOT, copy_workflow, edit_config, snakemake
+from conftest import HUMAN_SPERM_DATA, ROOT, SMALL, copy_workflow, edit_config, snakemake
 from workflow_helpers import clone_built
 
 pytestmark = pytest.mark.workflow
@@ -138,8 +138,8 @@ def test_changing_sperm_number_reruns_only_the_sinusoid(built_workflow, tmp_path
     assert planned_jobs(workdir) == {"modulus": 1, "swimming": 1, "plot_model_figure": 1,
                                      "elastic_matrix": 1, "convergence": 1,
                                      "swimming_formula": 1, "plot_verification": 1,
-                                     "hydrodynamics_modulus": 4, "hydrodynamics_combine": 1,
-                                     "plot_fig14": 1, "reproduce_all": 1}
+                                     "hydrodynamics_moduli": 1, "plot_fig14": 1,
+                                     "reproduce_all": 1}
     edit_config(workdir, lambda c: c["sinusoidal"].update(sperm_number=3.0))
     edit_config(workdir, lambda c: c["chlamydomonas"].update(sperm_number=1.2))
     assert planned_jobs(workdir) == {"modulus": 1, "swimming": 1, "plot_model_figure": 1,
@@ -237,16 +237,19 @@ def test_scripts_run_alone_with_explicit_params(built_workflow, tmp_path):
     assert bad.returncode != 0 and "--params is not valid JSON" in bad.stderr
 
 
-def test_rerun_gives_identical_data(built_workflow, tmp_path):
-    """Every NetCDF file, data and attributes, is identical after a forced rerun."""
-    workdir = clone_built(built_workflow, tmp_path)
-    snakemake(workdir, "--forceall")
-    files = sorted((built_workflow / "results").rglob("*.nc"))
-    assert len(files) >= 20
+def test_rerun_gives_identical_data(small_workflow, tmp_path):
+    """Every NetCDF file, data and attributes, is identical after a forced rerun of every
+    rule (the smallest config, config/test/config.yaml)."""
+    workdir = clone_built(small_workflow, tmp_path)
+    (tmp_path / "full_config").mkdir()  # not "default": Snakemake would take it for the profile
+    every_rule = set(planned_jobs(copy_workflow(tmp_path / "full_config"), "--forceall"))
+    assert set(planned_jobs(workdir, *SMALL, "--forceall")) == every_rule
+    snakemake(workdir, *SMALL, "--forceall")
+    files = sorted((small_workflow / "results").rglob("*.nc"))
+    assert len(files) >= 30
     for path in files:
-        rel = path.relative_to(built_workflow)
-        xr.testing.assert_identical(open_result(workdir, str(rel.relative_to("results"))),
-                                    open_result(built_workflow, str(rel.relative_to("results"))))
+        rel = str(path.relative_to(small_workflow / "results"))
+        xr.testing.assert_identical(open_result(workdir, rel), open_result(small_workflow, rel))
 
 
 def test_lint_and_format_clean():
@@ -411,19 +414,18 @@ def test_report_has_a_clean_caption_for_every_figure(built_workflow):
         assert sum(title in c for c in captions.values()) == 1, title
 
 
-def test_sweep_through_the_generic_cluster_executor(built_workflow, tmp_path):
+def test_sweep_through_the_generic_cluster_executor(small_workflow, tmp_path):
     """The sweep via profiles/local-cluster (one local process per job) equals a local run."""
     workdir = copy_workflow(tmp_path)
-    edit_config(workdir, lambda c: c["plotting"].update(dpi=72))
     proc = subprocess.run(
-        [sys.executable, "-m", "snakemake", "--profile", "profiles/local-cluster", "sweeps"],
-        cwd=workdir, capture_output=True, text=True, timeout=600,
+        [sys.executable, "-m", "snakemake", "--profile", "profiles/local-cluster", "sweeps",
+         *SMALL], cwd=workdir, capture_output=True, text=True, timeout=600,
     )
     assert proc.returncode == 0, proc.stdout + proc.stderr
     assert list((workdir / ".snakemake" / "local-cluster").glob("*.status"))
     for model in ("sinusoidal", "chlamydomonas"):
         a = open_result(workdir, f"sweeps/{model}.nc")
-        b = open_result(built_workflow, f"sweeps/{model}.nc")
+        b = open_result(small_workflow, f"sweeps/{model}.nc")
         xr.testing.assert_identical(a.drop_attrs(), b.drop_attrs())
 
 

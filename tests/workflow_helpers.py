@@ -56,13 +56,19 @@ def edit_config(workdir, change):
 
 #: Resolution of the PNGs the tests build and compare (small baselines).
 TEST_DPI = 72
+#: Snakemake arguments selecting the smallest config that runs every rule.
+SMALL = ("--configfile", "config/test/config.yaml")
 
 
-def build_copy(dest):
-    """Copy the workflow to ``dest``, set TEST_DPI, run it (every figure, data included)."""
+def build_copy(dest, small=False):
+    """Copy the workflow to ``dest`` and run it: every figure, data included, at TEST_DPI,
+    or (``small``) with config/test/config.yaml."""
     workdir = copy_workflow(dest)
-    edit_config(workdir, lambda config: config["plotting"].update(dpi=TEST_DPI))
-    snakemake(workdir)
+    if small:
+        snakemake(workdir, *SMALL)
+    else:
+        edit_config(workdir, lambda config: config["plotting"].update(dpi=TEST_DPI))
+        snakemake(workdir)
     return workdir
 
 

@@ -37,7 +37,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.linalg import lapack
 
 #: Number of rigid-body coordinates (x1, y1, theta1) of a planar filament.
 N_RIGID = 3
@@ -83,6 +82,8 @@ def spd_inverse(a):
 
     About twice as fast as a general inverse, and exactly symmetric.
     """
+    from scipy.linalg import lapack  # here: scipy.linalg costs a job 0.3 s to import
+
     chol, info = lapack.dpotrf(a)
     if info == 0:
         inv, info = lapack.dpotri(chol)

@@ -17,7 +17,6 @@ from dataclasses import dataclass
 
 import numpy as np
 import xarray as xr
-from scipy.integrate import solve_ivp
 
 #: Two-dimensional Levi-Civita symbol, epsilon_12 = +1.
 EPSILON = np.array([[0.0, 1.0], [-1.0, 0.0]])
@@ -142,6 +141,8 @@ def integrate_normal_form(normal_form, q0, t, rtol=1e-10, atol=1e-12):
     xarray.DataArray
         ``q`` on dims (``time``, ``mode``).
     """
+    from scipy.integrate import solve_ivp  # here: only this needs scipy.integrate
+
     t = np.asarray(t, dtype=float)
     q0 = np.asarray(q0, dtype=float)
     sol = solve_ivp(

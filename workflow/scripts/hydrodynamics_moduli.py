@@ -1,0 +1,27 @@
+"""Fig. 14 data: one waveform's modulus under each hydrodynamic model, side by side."""
+
+import xarray as xr
+
+from oddehd.io import read_netcdf, write_netcdf
+from oddehd.models import modulus_dataset, modulus_peaks
+from oddehd.script import run
+
+
+def main(input, output, params, stamp):
+    basis = read_netcdf(input["basis"])
+    names = list(params["filaments"])
+    moduli = [modulus_dataset(basis, params["filaments"][name], params["clamped"],
+                              params["elasticity"], params["modulus"]) for name in names]
+    ds = xr.concat([m.drop_vars("K") for m in moduli], dim="hydrodynamics",
+                   combine_attrs="override")
+    ds = ds.assign_coords(hydrodynamics=("hydrodynamics", names,
+                                         {"long_name": "hydrodynamic model"}))
+    ds = ds.merge(xr.concat([modulus_peaks(m) for m in moduli], dim="hydrodynamics")
+                  .assign_coords(hydrodynamics=ds.hydrodynamics))
+    ds.attrs["source_parameters"] = basis.attrs.get("parameters", "")
+    write_netcdf(stamp(ds, "odd-bending modulus under each hydrodynamic model"),
+                 output["combined"])
+
+
+if __name__ == "__main__":
+    run(main, globals().get("snakemake"), __doc__)
