@@ -8,7 +8,8 @@
 4. a fit of the stochastic normal form to 10^5 samples (bench_inference);
 5. the Stokeslet shape mobility against one Cholesky solve of its mobility (bench_stokeslets);
 6. wall time of `snakemake reproduce_all --cores 2` in a fresh clone of this
-   repository (goal < 60 s) and of the no-op rerun (goal < 3 s).
+   repository (goal < 30 s) and of the no-op rerun (goal < 1.5 s), with the time of
+   each job from Snakemake's `benchmark:` files (logs/benchmarks/), largest first.
 """
 
 import argparse
@@ -46,6 +47,16 @@ def modulus_per_phase_sample(n_links=80):
                              repeat=5)) / 20
 
 
+def job_times(workdir):
+    """{benchmark file: seconds} of a built workflow, from its benchmark: files."""
+    out = {}
+    for path in sorted((Path(workdir) / "logs" / "benchmarks").rglob("*.tsv")):
+        with open(path) as f:
+            row = dict(zip(*(line.rstrip("\n").split("\t") for line in f)))
+        out[str(path.relative_to(Path(workdir) / "logs" / "benchmarks"))] = float(row["s"])
+    return out
+
+
 def workflow_times():
     with tempfile.TemporaryDirectory() as tmp:
         subprocess.run(["git", "clone", "-q", str(ROOT), tmp], check=True)
@@ -55,7 +66,7 @@ def workflow_times():
         full = time.perf_counter() - start
         start = time.perf_counter()
         subprocess.run(cmd, cwd=tmp, check=True, capture_output=True)
-        return full, time.perf_counter() - start
+        return full, time.perf_counter() - start, job_times(tmp)
 
 
 def main():
@@ -73,9 +84,12 @@ def main():
     print("\n== regularized Stokeslets ==")
     bench_stokeslets.main()
     if not args.skip_workflow:
-        full, noop = workflow_times()
+        full, noop, jobs = workflow_times()
         print(f"\n== workflow: reproduce_all --cores 2 from a fresh clone {full:.1f} s "
-              f"(goal < 60 s); no-op rerun {noop:.1f} s (goal < 3 s) ==")
+              f"(goal < 30 s); no-op rerun {noop:.1f} s (goal < 1.5 s) ==")
+        print(f"{len(jobs)} jobs, {sum(jobs.values()):.1f} s in all; the largest:")
+        for name, seconds in sorted(jobs.items(), key=lambda kv: -kv[1])[:12]:
+            print(f"  {seconds:6.2f} s  {name.removesuffix('.tsv')}")
 
 
 if __name__ == "__main__":
