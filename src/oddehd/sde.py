@@ -131,6 +131,7 @@ def _run(model, ke, ko, kn, kno, d_r, d_t, q0, n_traj, n_burn, n_steps, dt, seed
             state = _seed_state(seed, i)
             u, th, r2 = np.log(q0), 0.0, q0 * q0  # polar state (multiplicative model)
             q1, q2 = q0, 0.0  # Cartesian state (other models)
+            area = work = 0.0  # in registers: adding to inc[] every step costs a third
             for k in range(n_burn + n_steps):
                 state, z1, z2 = _normal_pair(state)
                 w1, w2 = z1 * sq, z2 * sq
@@ -146,14 +147,14 @@ def _run(model, ke, ko, kn, kno, d_r, d_t, q0, n_traj, n_burn, n_steps, dt, seed
                     # Stratonovich increments (midpoint rule) of the area and the work.
                     if model == 0:
                         rm, rm2, dth = 0.5 * (ra + rb), 0.5 * (r2 + r2n), thn - th
-                        inc[chunk, 0] += 0.5 * rm2 * dth
-                        inc[chunk, 1] += (-(ke + kn * rm * rm) * rm * (rb - ra)
-                                          + (ko + kno * rm * rm) * rm * rm * dth)
+                        area += 0.5 * rm2 * dth
+                        work += (-(ke + kn * rm * rm) * rm * (rb - ra)
+                                 + (ko + kno * rm * rm) * rm * rm * dth)
                     else:
                         m1, m2 = 0.5 * (q1 + n1), 0.5 * (q2 + n2)
                         fm1, fm2 = _drift(m1, m2, ke, ko, kn, kno)
-                        inc[chunk, 0] += 0.5 * (q1 * n2 - q2 * n1)
-                        inc[chunk, 1] += fm1 * (n1 - q1) + fm2 * (n2 - q2)
+                        area += 0.5 * (q1 * n2 - q2 * n1)
+                        work += fm1 * (n1 - q1) + fm2 * (n2 - q2)
                     if (k - n_burn) % sample_every == 0:
                         if model == 0:
                             q1, q2 = ra * np.cos(th), ra * np.sin(th)
@@ -182,6 +183,8 @@ def _run(model, ke, ko, kn, kno, d_r, d_t, q0, n_traj, n_burn, n_steps, dt, seed
                     u, th, r2 = un, thn, r2n
                 else:
                     q1, q2 = n1, n2
+            inc[chunk, 0] += area
+            inc[chunk, 1] += work
     return inc, mom, n_samples, hist_r, hist_q, cur1, cur2
 
 
