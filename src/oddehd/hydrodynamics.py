@@ -226,9 +226,9 @@ class Filament:
         """Viscosity of the fluid in the paper's units (:func:`viscosity`)."""
         return viscosity(self.xi_perp, self.filament_radius)
 
-    def head_centre(self, sigma, origin=(0.0, 0.0), angle=0.0):
-        """Centre of the head, ``head_radius`` behind the base along the first link."""
-        del sigma  # the head moves with the first link only
+    def head_centre(self, origin=(0.0, 0.0), angle=0.0):
+        """Centre of the head, ``head_radius`` behind the base along the first link (at
+        ``origin``, at ``angle``): the head moves with the first link only."""
         t = np.array([np.cos(angle), np.sin(angle)])
         return np.asarray(origin, dtype=float) - self.head_radius * t
 
@@ -256,7 +256,7 @@ class Filament:
         if self.head_radius > 0:
             radius = self.head_radius + (self.filament_radius
                                          if self.hydrodynamics == "stokeslets" else 0.0)
-            centre = self.head_centre(sigma)
+            centre = self.head_centre()
             beyond = nodes[2:]  # the first link starts on the head's surface
             if np.any(np.hypot(*(beyond - centre).T) < radius):
                 return "the filament enters the head"
@@ -326,7 +326,7 @@ class Filament:
         tw[:, 1, 2] = p[:, 0]
         r = np.swapaxes(tw, 1, 2) @ r @ tw
         if self.head_radius > 0:  # Stokes drag of the head, moving with link 0
-            r[0] += _sphere_twist_resistance(self.head_centre(sigma, origin, angle),
+            r[0] += _sphere_twist_resistance(self.head_centre(origin, angle),
                                              self.head_radius, self.viscosity)
         # tail[m]: resistance of the links m, m+1, ... (those distal to joint m).
         tail = np.cumsum(r[::-1], axis=0)[::-1]
@@ -355,7 +355,7 @@ class Filament:
         planar = np.ones(len(pts), dtype=bool)
         if self.head_radius > 0:
             if head_centre is None:
-                head_centre = self.head_centre(sigma, origin, angle)
+                head_centre = self.head_centre(origin, angle)
             head, head_eps = sphere_surface(self.head_points, self.head_radius)
             c, s = np.cos(angle), np.sin(angle)  # the head turns with the first link
             head = head @ np.array([[c, s, 0.0], [-s, c, 0.0], [0.0, 0.0, 1.0]])
