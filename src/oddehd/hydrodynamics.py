@@ -72,11 +72,6 @@ def viscosity(xi_perp, filament_radius, length=1.0):
     return float(xi_perp * length / spheroid_drag(length, filament_radius)[1])
 
 
-class GeometryError(ValueError):
-    """A shape that the hydrodynamic model cannot describe (the filament crosses
-    itself or enters the head)."""
-
-
 def spd_inverse(a):
     """Inverse of a symmetric positive-definite matrix by Cholesky (LAPACK potri).
 
