@@ -20,7 +20,6 @@ import time
 from pathlib import Path
 
 import numpy as np
-import xarray as xr
 
 from oddehd.sde import trajectories
 

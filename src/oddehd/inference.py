@@ -385,11 +385,6 @@ def fit_normal_form(q, noise=NOISE_MODELS, estimator=ESTIMATORS, select_model=Tr
     return ds
 
 
-def _stable(p):
-    """Whether normal-form parameters have a steady limit cycle (ke < 0 < kn)."""
-    return bool(np.isfinite(p["ke"]) and np.isfinite(p["kn"]) and p["ke"] < 0 < p["kn"])
-
-
 def noise_fit_dataset(q, noise=("additive", "multiplicative"),
                       estimator=("linear", "parametric"), select_model=True,
                       simulation=None, histogram=None):
@@ -421,6 +416,7 @@ def noise_fit_dataset(q, noise=("additive", "multiplicative"),
         data's ``radial_density_data``.
     """
     from .noise import NoisyLimitCycle
+    from .normal_form import NormalForm
     from .sde import simulate
 
     simulation = {"n_traj": 256, "n_periods": 200, "steps_per_period": 200, "seed": 0} | (
@@ -447,7 +443,7 @@ def noise_fit_dataset(q, noise=("additive", "multiplicative"),
                     (float(ds.D_r.sel(estimator=best)), float(ds.D_theta.sel(estimator=best))))
         a, w = p["ke"] + p["kn"] * (g1**2 + g2**2), p["ko"] + p["kno"] * (g1**2 + g2**2)
         drift[:, i] = -a * g1 - w * g2, -a * g2 + w * g1
-        if not _stable(p) or not (d_r > 0 and d_t > 0):
+        if not NormalForm.from_mapping(p).has_limit_cycle or not (d_r > 0 and d_t > 0):
             continue
         radius[i] = np.sqrt(-p["ke"] / p["kn"])
         theory[i] = NoisyLimitCycle(kind=model, D_r=d_r, D_theta=d_t, **p).radial_density(r)
