@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 
 from oddehd.noise import NoisyLimitCycle
+from oddehd import sde
 from oddehd.sde import simulate
 
 P = dict(ke=-2.0, ko=1.0, kn=1.25, kno=0.8)  # kn != |ke|, so that paper typos would show
@@ -24,6 +25,44 @@ def multiplicative():
 @pytest.fixture(scope="module")
 def additive():
     return simulate("additive", **P, D_r=0.3, D_theta=0.3, **RUN)
+
+
+def test_ziggurat_layers_have_equal_area():
+    """Every layer of the ziggurat is a rectangle of area v under exp(-x^2/2); the base
+    strip holds the rectangle [0, r] x [0, f(r)] plus the tail beyond r."""
+    from scipy.special import erfc
+
+    f = lambda x: np.exp(-0.5 * x * x)  # noqa: E731
+    r = sde._ZIG_R
+    v = r * f(r) + np.sqrt(np.pi / 2) * erfc(r / np.sqrt(2))
+    x = sde._ZIG_W * 2.0**52
+    np.testing.assert_allclose(x[0] * f(r), v, rtol=1e-12)
+    np.testing.assert_allclose(x[1:] * (sde._ZIG_FHI[1:] - sde._ZIG_FLO[1:]), v, rtol=1e-9)
+    np.testing.assert_allclose(sde._ZIG_FLO[1:], f(x[1:]), rtol=1e-15)
+    assert sde._ZIG_FHI[-1] == 1.0 and x[1] == r and np.all(np.diff(x[1:]) < 0)
+
+
+def test_normal_generator_is_standard_normal():
+    """The simulations' normals: Kolmogorov-Smirnov, moments, both tails (the rare
+    tail branch beyond r = 3.65 and the wedges), no correlation within or between
+    trajectory streams."""
+    from scipy import stats
+
+    n = 2_000_000
+    z = sde.normal_draws(7, 3, n)
+    assert stats.kstest(z, "norm").pvalue > 1e-3
+    assert abs(z.mean()) < 5 / np.sqrt(n) and abs(z.var() - 1) < 5 * np.sqrt(2 / n)
+    assert abs(stats.kurtosis(z)) < 5 * np.sqrt(24 / n) and abs(stats.skew(z)) < 5 * np.sqrt(6 / n)
+    for x in (sde._ZIG_R, 4.5):  # two-sided tail counts: Poisson within 5 sigma
+        expected = 2 * n * stats.norm.sf(x)
+        assert abs(np.sum(np.abs(z) > x) - expected) < 5 * np.sqrt(expected), x
+    r = sde._ZIG_R
+    assert abs(np.sum(z > r) - np.sum(z < -r)) < 5 * np.sqrt(2 * n * stats.norm.sf(r))
+    tail = np.abs(z[np.abs(z) > r])  # the shape of the tail, given |z| > r
+    assert stats.kstest(tail, lambda x: 1 - stats.norm.sf(x) / stats.norm.sf(r)).pvalue > 1e-3
+    other = sde.normal_draws(7, 4, n)
+    for a, b in ((z[1:], z[:-1]), (z, other), (z, sde.normal_draws(8, 3, n))):
+        assert abs(np.corrcoef(a, b)[0, 1]) < 5 / np.sqrt(n)
 
 
 def test_multiplicative_moments_and_fluxes(multiplicative):
@@ -107,7 +146,9 @@ def test_deterministic_and_independent_of_threads():
 
 
 def test_stable_origin_collapses():
-    s = simulate("multiplicative", 0.5, 1.0, 1.0, 1.0, 0.2, 0.2, n_traj=64, t_burn=20.0,
+    # ln r drifts at -ke = -0.5 with variance 2 D_r t: after t = 40 even the largest of
+    # 64 trajectories (about 2.4 standard deviations up) has r^2 ~ 1e-10.
+    s = simulate("multiplicative", 0.5, 1.0, 1.0, 1.0, 0.2, 0.2, n_traj=64, t_burn=40.0,
                  t_run=5.0, dt=1e-2)
     assert float(s.r2) < 1e-6 and abs(float(s.J)) < 1e-6
 

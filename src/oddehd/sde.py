@@ -16,9 +16,11 @@ Three models of the (q1, q2) dynamics ``q_dot = -K_hat(q) q + noise``:
 
 The scheme is the stochastic Heun (predictor-corrector) method, which converges
 to the Stratonovich solution; its weak error is measured in the tests.  Each
-trajectory draws from its own splitmix64 stream seeded by ``(seed, index)``, and
-trajectories are reduced in fixed chunks, so results do not depend on the number
-of threads.  Estimators are accumulated per chunk after a burn-in; their
+trajectory draws from its own splitmix64 stream seeded by ``(seed, index)``
+(normals by the ziggurat), and trajectories are reduced in fixed chunks, so
+results do not depend on the number of threads.  Within a chunk, ``LANES``
+trajectories advance in lockstep, which about doubles the steps per second of a
+chain of exponentials that one trajectory alone would leave latency-bound.  Estimators are accumulated per chunk after a burn-in; their
 standard errors come from the spread of the chunk means (independent
 trajectories).
 """
@@ -31,6 +33,7 @@ import xarray as xr
 
 MODELS = {"multiplicative": 0, "literal": 1, "additive": 2}
 N_CHUNKS = 64
+LANES = 8
 
 _GOLDEN = np.uint64(0x9E3779B97F4A7C15)
 
@@ -44,18 +47,70 @@ def _splitmix(state):
     return state, z ^ (z >> np.uint64(31))
 
 
+def _ziggurat_tables(n=256, r=3.6541528853610088):
+    """Marsaglia & Tsang's ziggurat for the standard normal with ``n`` layers of equal
+    area ``v``: layer 0 is the base strip (with the tail beyond ``r``) drawn as a
+    rectangle of width ``v / f(r)``; layer ``i >= 1`` is ``[0, x_i] x [f(x_i),
+    f(x_{i+1})]`` with ``x_1 = r > x_2 > ... > x_n = 0``.
+
+    Returns ``(k, w, f_lo, f_hi)``: the accept-at-once thresholds ``x_{i+1} / x_i`` of
+    a 52-bit integer, the layer widths per unit of it, and each layer's bottom and top
+    density (for the wedge test).
+    """
+    from math import erfc, pi, sqrt
+
+    f = lambda x: np.exp(-0.5 * x * x)  # noqa: E731
+    v = r * f(r) + sqrt(pi / 2) * erfc(r / sqrt(2))
+    x = [v / f(r), r]
+    for _ in range(2, n):
+        x.append(np.sqrt(-2.0 * np.log(f(x[-1]) + v / x[-1])))
+    x = np.array(x + [0.0])
+    scale = 2.0**52
+    k = np.floor(x[1:] / x[:-1] * scale).astype(np.uint64)
+    return k, x[:-1] / scale, f(x[:-1]), f(x[1:])
+
+
+_ZIG_K, _ZIG_W, _ZIG_FLO, _ZIG_FHI = _ziggurat_tables()
+_ZIG_R = 3.6541528853610088
+
+
 @nb.njit(inline="always")
-def _normal_pair(state):
-    """Two independent standard normals (Marsaglia's polar method: no trigonometry)."""
+def _uniform(state):
+    """A uniform double in [0, 1) (53 bits)."""
+    state, a = _splitmix(state)
+    return state, (a >> np.uint64(11)) * (1.0 / 9007199254740992.0)
+
+
+@nb.njit(inline="always")
+def _normal(state):
+    """A standard normal by the ziggurat (one 64-bit draw: 8 bits pick the layer, one the
+    sign, 52 the abscissa); 98.5 % of draws return at the first comparison."""
     while True:
         state, a = _splitmix(state)
-        state, b = _splitmix(state)
-        v1 = (a >> np.uint64(11)) * (2.0 / 9007199254740992.0) - 1.0
-        v2 = (b >> np.uint64(11)) * (2.0 / 9007199254740992.0) - 1.0
-        s = v1 * v1 + v2 * v2
-        if 0.0 < s < 1.0:
-            f = np.sqrt(-2.0 * np.log(s) / s)
-            return state, v1 * f, v2 * f
+        i = a & np.uint64(0xFF)
+        negative = (a >> np.uint64(8)) & np.uint64(1)
+        m = a >> np.uint64(12)
+        x = m * _ZIG_W[i]
+        if m < _ZIG_K[i]:
+            return state, -x if negative else x
+        if i == 0:  # the tail beyond r (Marsaglia 1964)
+            while True:
+                state, u1 = _uniform(state)
+                state, u2 = _uniform(state)
+                t = -np.log1p(-u1) / _ZIG_R
+                if -2.0 * np.log1p(-u2) > t * t:
+                    return state, -(_ZIG_R + t) if negative else _ZIG_R + t
+        state, u = _uniform(state)
+        if _ZIG_FLO[i] + u * (_ZIG_FHI[i] - _ZIG_FLO[i]) < np.exp(-0.5 * x * x):
+            return state, -x if negative else x
+
+
+@nb.njit(inline="always")
+def _normal_pair(state):
+    """Two independent standard normals."""
+    state, z1 = _normal(state)
+    state, z2 = _normal(state)
+    return state, z1, z2
 
 
 @nb.njit(inline="always")
@@ -94,15 +149,17 @@ def _step_cartesian(model, q1, q2, ke, ko, kn, kno, s_r, s_t, w1, w2, dt):
 
 
 @nb.njit(inline="always")
-def _step_polar(u, th, r2, ke, ko, kn, kno, s_r, s_t, w1, w2, dt):
+def _step_polar(u, th, r, ke, ko, kn, kno, s_r, s_t, w1, w2, dt):
     """One stochastic Heun step of the multiplicative model in (u = ln r, theta), where
-    its noise is additive; returns (u, theta, r**2)."""
+    its noise is additive; returns (u, theta, r)."""
+    r2 = r * r
     fu, ft = -(ke + kn * r2), ko + kno * r2
     up = u + fu * dt + s_r * w1
-    r2p = np.exp(2.0 * up)
+    rp = np.exp(up)
+    r2p = rp * rp
     un = u + 0.5 * (fu - (ke + kn * r2p)) * dt + s_r * w1
     thn = th + 0.5 * (ft + ko + kno * r2p) * dt + s_t * w2
-    return un, thn, np.exp(2.0 * un)
+    return un, thn, np.exp(un)
 
 
 @nb.njit(inline="always")
@@ -111,6 +168,17 @@ def _seed_state(seed, i):
     state = np.uint64(seed) * _GOLDEN + np.uint64(i + 1) * np.uint64(0xD1B54A32D192ED03)
     state, _ = _splitmix(state)
     return state
+
+
+@nb.njit(cache=True)
+def normal_draws(seed, index, n):
+    """``n`` standard normals from trajectory ``index``'s stream of ``seed`` (the
+    generator the simulations use; for its tests)."""
+    state = _seed_state(seed, index)
+    out = np.empty(n)
+    for j in range(n):
+        state, out[j] = _normal(state)
+    return out
 
 
 @nb.njit(parallel=True, cache=True, fastmath=True)
@@ -127,64 +195,78 @@ def _run(model, ke, ko, kn, kno, d_r, d_t, q0, n_traj, n_burn, n_steps, dt, seed
     sq = np.sqrt(dt)
     dr_bin, dq_bin = r_max / n_r, 2.0 * q_max / n_q
     for chunk in nb.prange(n_chunks):
-        for i in range(chunk, n_traj, n_chunks):
-            state = _seed_state(seed, i)
-            u, th, r2 = np.log(q0), 0.0, q0 * q0  # polar state (multiplicative model)
-            q1, q2 = q0, 0.0  # Cartesian state (other models)
-            area = work = 0.0  # in registers: adding to inc[] every step costs a third
+        # LANES trajectories of the chunk advance in lockstep: their independent
+        # dependency chains (exp -> drift -> exp) overlap in the CPU's pipeline.
+        for first in range(chunk, n_traj, n_chunks * LANES):
+            n_l = min(LANES, (n_traj - 1 - first) // n_chunks + 1)
+            st = np.empty(n_l, dtype=np.uint64)
+            x1, x2, x3 = np.empty(n_l), np.empty(n_l), np.empty(n_l)
+            area, work = np.zeros(n_l), np.zeros(n_l)
+            for lane in range(n_l):
+                st[lane] = _seed_state(seed, first + lane * n_chunks)
+                # multiplicative: (u = ln r, theta, r); the others: (q1, q2, unused)
+                if model == 0:
+                    x1[lane], x2[lane], x3[lane] = np.log(q0), 0.0, q0
+                else:
+                    x1[lane], x2[lane], x3[lane] = q0, 0.0, 0.0
             for k in range(n_burn + n_steps):
-                state, z1, z2 = _normal_pair(state)
-                w1, w2 = z1 * sq, z2 * sq
-                if model == 0:
-                    un, thn, r2n = _step_polar(u, th, r2, ke, ko, kn, kno, s_r, s_t, w1, w2, dt)
-                    ra, rb = np.sqrt(r2), np.sqrt(r2n)
-                    n1 = n2 = 0.0
-                else:
-                    n1, n2 = _step_cartesian(model, q1, q2, ke, ko, kn, kno, s_r, s_t, w1, w2, dt)
-                    r2 = q1 * q1 + q2 * q2
-                    r2n = n1 * n1 + n2 * n2
-                if k >= n_burn:
-                    # Stratonovich increments (midpoint rule) of the area and the work.
+                counted = k >= n_burn
+                sampled = counted and (k - n_burn) % sample_every == 0
+                for lane in range(n_l):
+                    state, z1, z2 = _normal_pair(st[lane])
+                    st[lane] = state
+                    w1, w2 = z1 * sq, z2 * sq
                     if model == 0:
-                        rm, rm2, dth = 0.5 * (ra + rb), 0.5 * (r2 + r2n), thn - th
-                        area += 0.5 * rm2 * dth
-                        work += (-(ke + kn * rm * rm) * rm * (rb - ra)
-                                 + (ko + kno * rm * rm) * rm * rm * dth)
+                        u, th, ra = x1[lane], x2[lane], x3[lane]
+                        un, thn, rb = _step_polar(u, th, ra, ke, ko, kn, kno, s_r, s_t, w1, w2,
+                                                  dt)
+                        x1[lane], x2[lane], x3[lane] = un, thn, rb
+                        r2 = ra * ra
+                        if counted:
+                            # Stratonovich increments (midpoint rule) of area and work.
+                            rm, dth = 0.5 * (ra + rb), thn - th
+                            area[lane] += 0.25 * (r2 + rb * rb) * dth
+                            work[lane] += (-(ke + kn * rm * rm) * rm * (rb - ra)
+                                           + (ko + kno * rm * rm) * rm * rm * dth)
+                        if not sampled:
+                            continue
+                        q1, q2 = ra * np.cos(th), ra * np.sin(th)
+                        n1, n2 = rb * np.cos(thn), rb * np.sin(thn)
                     else:
-                        m1, m2 = 0.5 * (q1 + n1), 0.5 * (q2 + n2)
-                        fm1, fm2 = _drift(m1, m2, ke, ko, kn, kno)
-                        area += 0.5 * (q1 * n2 - q2 * n1)
-                        work += fm1 * (n1 - q1) + fm2 * (n2 - q2)
-                    if (k - n_burn) % sample_every == 0:
-                        if model == 0:
-                            q1, q2 = ra * np.cos(th), ra * np.sin(th)
-                            n1, n2 = rb * np.cos(thn), rb * np.sin(thn)
-                        ftheta = ko + kno * r2
-                        n_samples[chunk] += 1.0
-                        mom[chunk, 0] += r2
-                        mom[chunk, 1] += r2 * r2
-                        mom[chunk, 2] += 0.5 * (ko * r2 + kno * r2 * r2)
-                        mom[chunk, 3] += ftheta * ftheta
-                        mom[chunk, 4] += r2 * ftheta * ftheta
-                        rb_ = int(np.sqrt(r2) / dr_bin)
-                        if rb_ < n_r:
-                            hist_r[chunk, rb_] += 1.0
-                        a = int((q1 + q_max) / dq_bin)
-                        b = int((q2 + q_max) / dq_bin)
-                        if 0 <= a < n_q and 0 <= b < n_q:
-                            hist_q[chunk, a, b] += 1.0
-                        # Current: increments binned at the step midpoint.
-                        a = int((0.5 * (q1 + n1) + q_max) / dq_bin)
-                        b = int((0.5 * (q2 + n2) + q_max) / dq_bin)
-                        if 0 <= a < n_q and 0 <= b < n_q:
-                            cur1[chunk, a, b] += n1 - q1
-                            cur2[chunk, a, b] += n2 - q2
-                if model == 0:
-                    u, th, r2 = un, thn, r2n
-                else:
-                    q1, q2 = n1, n2
-            inc[chunk, 0] += area
-            inc[chunk, 1] += work
+                        q1, q2 = x1[lane], x2[lane]
+                        n1, n2 = _step_cartesian(model, q1, q2, ke, ko, kn, kno, s_r, s_t, w1,
+                                                 w2, dt)
+                        x1[lane], x2[lane] = n1, n2
+                        if counted:
+                            fm1, fm2 = _drift(0.5 * (q1 + n1), 0.5 * (q2 + n2), ke, ko, kn, kno)
+                            area[lane] += 0.5 * (q1 * n2 - q2 * n1)
+                            work[lane] += fm1 * (n1 - q1) + fm2 * (n2 - q2)
+                        if not sampled:
+                            continue
+                        r2 = q1 * q1 + q2 * q2
+                    ftheta = ko + kno * r2
+                    n_samples[chunk] += 1.0
+                    mom[chunk, 0] += r2
+                    mom[chunk, 1] += r2 * r2
+                    mom[chunk, 2] += 0.5 * (ko * r2 + kno * r2 * r2)
+                    mom[chunk, 3] += ftheta * ftheta
+                    mom[chunk, 4] += r2 * ftheta * ftheta
+                    rb_ = int(np.sqrt(r2) / dr_bin)
+                    if rb_ < n_r:
+                        hist_r[chunk, rb_] += 1.0
+                    a = int((q1 + q_max) / dq_bin)
+                    b = int((q2 + q_max) / dq_bin)
+                    if 0 <= a < n_q and 0 <= b < n_q:
+                        hist_q[chunk, a, b] += 1.0
+                    # Current: increments binned at the step midpoint.
+                    a = int((0.5 * (q1 + n1) + q_max) / dq_bin)
+                    b = int((0.5 * (q2 + n2) + q_max) / dq_bin)
+                    if 0 <= a < n_q and 0 <= b < n_q:
+                        cur1[chunk, a, b] += n1 - q1
+                        cur2[chunk, a, b] += n2 - q2
+            for lane in range(n_l):
+                inc[chunk, 0] += area[lane]
+                inc[chunk, 1] += work[lane]
     return inc, mom, n_samples, hist_r, hist_q, cur1, cur2
 
 
@@ -196,20 +278,19 @@ def _trajectories(model, ke, ko, kn, kno, d_r, d_t, q0, n_traj, n_burn, n_sample
     sq = np.sqrt(dt)
     for i in nb.prange(n_traj):
         state = _seed_state(seed, i)
-        u, th, r2 = np.log(q0), 0.0, q0 * q0
+        u, th, r = np.log(q0), 0.0, q0
         q1, q2 = q0, 0.0
         for k in range(n_burn + n_samples * sample_every):
             j = k - n_burn
             if j >= 0 and j % sample_every == 0:
                 if model == 0:
-                    r = np.sqrt(r2)
                     q1, q2 = r * np.cos(th), r * np.sin(th)
                 out[i, j // sample_every, 0] = q1
                 out[i, j // sample_every, 1] = q2
             state, z1, z2 = _normal_pair(state)
             w1, w2 = z1 * sq, z2 * sq
             if model == 0:
-                u, th, r2 = _step_polar(u, th, r2, ke, ko, kn, kno, s_r, s_t, w1, w2, dt)
+                u, th, r = _step_polar(u, th, r, ke, ko, kn, kno, s_r, s_t, w1, w2, dt)
             else:
                 q1, q2 = _step_cartesian(model, q1, q2, ke, ko, kn, kno, s_r, s_t, w1, w2, dt)
     return out
