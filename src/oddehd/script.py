@@ -43,6 +43,14 @@ def _from_cli(argv, doc):
     return _pairs(args.input, "input"), _pairs(args.output, "output"), params, args.log
 
 
+def _use_threads(threads):
+    """Numba's parallel loops use the job's ``threads`` (Snakemake scales them down to
+    ``--cores``), not every core of the machine; results do not depend on it."""
+    numba = sys.modules.get("numba")
+    if numba is not None:
+        numba.set_num_threads(max(1, min(int(threads), numba.config.NUMBA_NUM_THREADS)))
+
+
 def run(main, snakemake=None, doc=None, argv=None):
     """Call ``main(input, output, params, stamp)`` with dicts, logging to the rule's log.
 
@@ -66,6 +74,7 @@ def run(main, snakemake=None, doc=None, argv=None):
         outputs = dict(snakemake.output.items())
         params = dict(snakemake.params.items())
         log = snakemake.log[0] if len(snakemake.log) else None
+        _use_threads(snakemake.threads)
     else:
         inputs, outputs, params, log = _from_cli(sys.argv[1:] if argv is None else argv, doc)
     handler = logging.FileHandler(log, mode="w") if log else logging.StreamHandler()

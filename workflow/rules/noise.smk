@@ -36,7 +36,7 @@ rule noise_fit:
         "logs/benchmarks/human_sperm/data/noise_fit.tsv"
     conda:
         "../envs/oddehd.yaml"
-    threads: 2
+    threads: 1
     params:
         code=code("noise_fit"),
         settings=config["human_sperm"]["noise_fit"],
