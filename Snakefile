@@ -19,6 +19,9 @@ include: "workflow/rules/hydrodynamics.smk"
 include: "workflow/rules/figures.smk"
 
 
+write_digest_memo(CODE_MEMO_FILE, CODE_MEMO)
+
+
 # On a cluster, plots and target rules run on the submitting node.
 localrules:
     reproduce_all,

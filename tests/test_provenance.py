@@ -35,3 +35,52 @@ def test_failed_write_leaves_nothing(tmp_path):
     except Exception:
         pass
     assert list(tmp_path.iterdir()) == []
+
+
+def _package(root):
+    """A two-module package and a script that imports one of them."""
+    pkg = root / "pkg"
+    pkg.mkdir()
+    (pkg / "__init__.py").write_text('"""Package."""\n')
+    (pkg / "a.py").write_text('"""A."""\nfrom . import b\n\nX = b.Y + 1\n')
+    (pkg / "b.py").write_text('"""B."""\nY = 1\n')
+    script = root / "script.py"
+    script.write_text("from pkg.a import X\n\nprint(X)\n")
+    return pkg, script
+
+
+def test_code_digests_follow_the_import_closure_and_ignore_docstrings(tmp_path):
+    from oddehd.provenance import code_digests
+
+    pkg, script = _package(tmp_path)
+    first = code_digests(script, pkg, "pkg")
+    assert set(first) == {"script", "pkg/__init__.py", "pkg/a.py", "pkg/b.py"}
+    (pkg / "b.py").write_text('"""B, documented differently."""\n# a comment\nY = 1\n')
+    assert code_digests(script, pkg, "pkg") == first
+    (pkg / "b.py").write_text('"""B."""\nY = 2\n')
+    changed = code_digests(script, pkg, "pkg")
+    assert [k for k in first if changed[k] != first[k]] == ["pkg/b.py"]
+
+
+def test_digest_memo_is_never_stale(tmp_path):
+    """The memo kept between runs gives the digests a fresh parse gives, and an edited
+    file is parsed again even when the memo holds its old entry."""
+    from oddehd.provenance import code_digests, read_digest_memo, write_digest_memo
+
+    pkg, script = _package(tmp_path)
+    memo_file = tmp_path / "memo" / "digests.json"
+    memo = read_digest_memo(memo_file)
+    assert memo == {}
+    first = code_digests(script, pkg, "pkg", memo=memo)
+    write_digest_memo(memo_file, memo)
+    stamp = memo_file.stat().st_mtime_ns
+    write_digest_memo(memo_file, read_digest_memo(memo_file))  # unchanged: not rewritten
+    assert memo_file.stat().st_mtime_ns == stamp
+    assert code_digests(script, pkg, "pkg", memo=read_digest_memo(memo_file)) == first
+    (pkg / "b.py").write_text('"""B."""\nY = 2\n')
+    stale = read_digest_memo(memo_file)
+    assert code_digests(script, pkg, "pkg", memo=stale) == code_digests(script, pkg, "pkg")
+    assert code_digests(script, pkg, "pkg", memo=stale)["pkg/b.py"] != first["pkg/b.py"]
+    memo_file.write_text("{not json")
+    assert read_digest_memo(memo_file) == {}
+    assert not list(memo_file.parent.glob("*.tmp"))

@@ -3,10 +3,11 @@
 from __future__ import annotations
 
 import ast
-import functools
 import hashlib
 import json
+import os
 import subprocess
+import tempfile
 from importlib import metadata
 from pathlib import Path
 
@@ -94,16 +95,21 @@ def _code_digest(tree):
     return hashlib.sha256(ast.dump(tree).encode()).hexdigest()[:16]
 
 
-@functools.lru_cache(maxsize=None)
-def _module_info(path, module, package):
-    """(digest, imported module names) of one file; cached, as a workflow asks for the
-    same modules once per rule."""
-    tree = ast.parse(Path(path).read_text(), filename=str(path))
-    names = tuple(_imported_modules(tree, module, package))
-    return _code_digest(tree), names
+def _module_info(path, module, package, memo):
+    """(digest, imported module names) of one file, memoised in ``memo`` with the
+    SHA-256 of the bytes it was computed from (an edited file is parsed again)."""
+    source = Path(path).read_bytes()
+    sha = hashlib.sha256(source).hexdigest()
+    key = f"{Path(path).resolve()} {module} {package}"
+    entry = memo.get(key)
+    if entry is None or entry[0] != sha:
+        tree = ast.parse(source, filename=str(path))
+        entry = memo[key] = [sha, _code_digest(tree),
+                             list(_imported_modules(tree, module, package))]
+    return entry[1], tuple(entry[2])
 
 
-def code_digests(script, package_dir=PACKAGE_DIR, package=PACKAGE):
+def code_digests(script, package_dir=PACKAGE_DIR, package=PACKAGE, memo=None):
     """Digest of a script and of every module of the package it runs.
 
     The import closure is static: every ``import`` of the script and, in turn, of
@@ -119,6 +125,10 @@ def code_digests(script, package_dir=PACKAGE_DIR, package=PACKAGE):
     package_dir : str or pathlib.Path
         Folder of the package as imported (default: this package).
     package : str
+    memo : dict, optional
+        Parsed files with the SHA-256 of their content, read and updated in place
+        (:func:`read_digest_memo` and :func:`write_digest_memo` keep it in a file
+        between runs).
 
     Returns
     -------
@@ -126,6 +136,7 @@ def code_digests(script, package_dir=PACKAGE_DIR, package=PACKAGE):
         ``{"script": digest, "<package>/<module>.py": digest, ...}``, sorted.
     """
     package_dir, script = Path(package_dir), Path(script)
+    memo = {} if memo is None else memo
     digests = {}
     pending = [(None, script), (package, package_dir / "__init__.py")]
     while pending:
@@ -134,10 +145,37 @@ def code_digests(script, package_dir=PACKAGE_DIR, package=PACKAGE):
             f"{package}/{path.relative_to(package_dir).as_posix()}"
         if key in digests:
             continue
-        digests[key], names = _module_info(path, module, package)
+        digests[key], names = _module_info(path, module, package, memo)
         pending += [(name, found) for name in names
                     if (found := _module_file(name, package_dir)) is not None]
     return dict(sorted(digests.items()))
+
+
+def read_digest_memo(path):
+    """The memo of :func:`code_digests` saved in ``path`` (empty if it is missing or
+    unreadable: it is only a cache)."""
+    try:
+        with open(path) as f:
+            memo = json.load(f)
+    except (OSError, ValueError):
+        return {}
+    return memo if isinstance(memo, dict) else {}
+
+
+def write_digest_memo(path, memo):
+    """Save ``memo`` to ``path`` atomically, unless the file already holds it."""
+    path = Path(path)
+    if read_digest_memo(path) == memo:
+        return
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w") as f:
+            json.dump(memo, f, indent=0, sort_keys=True)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
 
 
 def with_provenance(ds, params, title, commit="unknown", code=None):

@@ -5,12 +5,16 @@ from pathlib import Path
 from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
-from oddehd.provenance import code_digests
+from oddehd.provenance import code_digests, read_digest_memo, write_digest_memo
 
 # Refuse a bad config before any job runs; fills in the schema's defaults.
 validate(config, "../schemas/config.schema.yaml")
 
 SCRIPTS = Path(workflow.current_basedir).parent / "scripts"
+# Parsed code, kept between runs (checked against each file's SHA-256); saved at the
+# end of the Snakefile.
+CODE_MEMO_FILE = Path(".snakemake/oddehd/code_digests.json")
+CODE_MEMO = read_digest_memo(CODE_MEMO_FILE)
 
 
 def code(script):
@@ -18,7 +22,7 @@ def code(script):
     through other modules (oddehd.provenance.code_digests).  Passed as the parameter
     'code' of each rule, so that a change of that code (not of its comments or
     docstrings) reruns the jobs that run it."""
-    return code_digests(SCRIPTS / f"{script}.py")
+    return code_digests(SCRIPTS / f"{script}.py", memo=CODE_MEMO)
 
 
 def checked_data(section, name):
