@@ -6,8 +6,11 @@ taken from each, a subsampling, and a tolerance per variable:
 - ``EXACT``: deterministic computations (linear algebra, ODEs): relative 1e-6
   of each value plus 1e-9 of the variable's largest magnitude, far above
   rounding differences between BLAS builds, far below a 1 % change;
-- ``STAT``: simulated (SDE) histograms and currents: 5 % of the variable's
-  largest magnitude, several times their sampling noise;
+- ``STAT``: simulated (SDE) histograms: 5 % of the variable's largest magnitude,
+  several times their sampling noise;
+- ``STAT_CURRENT``: the simulated probability current per bin, far noisier (two
+  realizations of Fig. 9 differ by 2.6 % of the largest value in r.m.s., by up to
+  14 % in one of the 1600 bins): 20 % of the largest magnitude;
 - ``("stderr", name)``: simulated scalars, 5 standard errors (``name`` holds it).
 """
 
@@ -19,6 +22,7 @@ import xarray as xr
 BASELINE = Path(__file__).parent / "baseline"
 EXACT = (1e-6, 1e-9)
 STAT = (0.0, 0.05)
+STAT_CURRENT = (0.0, 0.2)
 
 _MODULUS = {"modulus_real": EXACT, "modulus_imag": EXACT}
 _SNAPSHOTS = ({"x_node": EXACT, "y_node": EXACT}, {"node": slice(None, None, 4)})
@@ -35,7 +39,7 @@ def _noise(kind):
     return (f"noise/{kind}.nc", scalars | theory | {
         "radial_density_sim": STAT, "radial_density_theory": EXACT,
         "areal_density_sim": STAT, "J_theory_sweep": EXACT,
-        **({"areal_density_theory": EXACT, "j1_sim": STAT, "j2_sim": STAT}
+        **({"areal_density_theory": EXACT, "j1_sim": STAT_CURRENT, "j2_sim": STAT_CURRENT}
            if kind == "multiplicative" else {}),
     }, {})
 
