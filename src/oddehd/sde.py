@@ -124,11 +124,9 @@ def _drift(q1, q2, ke, ko, kn, kno):
 def _literal_noise(q1, q2, s_r, s_t, z1, z2):
     """G(q) z with G = s_r r e_r e_r + s_t r e_theta e_theta (s = sqrt(2 D))."""
     r = np.sqrt(q1 * q1 + q2 * q2)
-    if r == 0.0:
-        return 0.0, 0.0
-    c, s = q1 / r, q2 / r
-    zr, zt = c * z1 + s * z2, -s * z1 + c * z2
-    return r * (s_r * zr * c - s_t * zt * s), r * (s_r * zr * s + s_t * zt * c)
+    inv = 1.0 / r if r > 0.0 else 0.0  # G(0) = 0
+    zr, zt = (q1 * z1 + q2 * z2) * inv, (q1 * z2 - q2 * z1) * inv
+    return s_r * zr * q1 - s_t * zt * q2, s_r * zr * q2 + s_t * zt * q1
 
 
 @nb.njit(inline="always")
@@ -195,55 +193,70 @@ def _run(model, ke, ko, kn, kno, d_r, d_t, q0, n_traj, n_burn, n_steps, dt, seed
     sq = np.sqrt(dt)
     dr_bin, dq_bin = r_max / n_r, 2.0 * q_max / n_q
     for chunk in nb.prange(n_chunks):
-        # LANES trajectories of the chunk advance in lockstep: their independent
-        # dependency chains (exp -> drift -> exp) overlap in the CPU's pipeline.
+        # LANES trajectories of the chunk advance in lockstep, one phase at a time
+        # (normals; the step; the increments; the samples): the step and the
+        # increments have no branches, so they run as vector instructions.
         for first in range(chunk, n_traj, n_chunks * LANES):
             n_l = min(LANES, (n_traj - 1 - first) // n_chunks + 1)
             st = np.empty(n_l, dtype=np.uint64)
-            x1, x2, x3 = np.empty(n_l), np.empty(n_l), np.empty(n_l)
+            # state: multiplicative (u = ln r, theta, r); the others (q1, q2, -)
+            x1, x2, x3 = np.empty(n_l), np.empty(n_l), np.zeros(n_l)
+            y1, y2, y3 = np.empty(n_l), np.empty(n_l), np.empty(n_l)  # the state before
+            w1, w2 = np.empty(n_l), np.empty(n_l)
             area, work = np.zeros(n_l), np.zeros(n_l)
             for lane in range(n_l):
                 st[lane] = _seed_state(seed, first + lane * n_chunks)
-                # multiplicative: (u = ln r, theta, r); the others: (q1, q2, unused)
                 if model == 0:
                     x1[lane], x2[lane], x3[lane] = np.log(q0), 0.0, q0
                 else:
-                    x1[lane], x2[lane], x3[lane] = q0, 0.0, 0.0
+                    x1[lane], x2[lane] = q0, 0.0
             for k in range(n_burn + n_steps):
-                counted = k >= n_burn
-                sampled = counted and (k - n_burn) % sample_every == 0
                 for lane in range(n_l):
                     state, z1, z2 = _normal_pair(st[lane])
                     st[lane] = state
-                    w1, w2 = z1 * sq, z2 * sq
+                    w1[lane], w2[lane] = z1 * sq, z2 * sq
+                y1[:], y2[:], y3[:] = x1, x2, x3
+                if model == 0:
+                    for lane in range(n_l):
+                        x1[lane], x2[lane], x3[lane] = _step_polar(
+                            y1[lane], y2[lane], y3[lane], ke, ko, kn, kno, s_r, s_t, w1[lane],
+                            w2[lane], dt)
+                elif model == 1:
+                    for lane in range(n_l):
+                        x1[lane], x2[lane] = _step_cartesian(
+                            1, y1[lane], y2[lane], ke, ko, kn, kno, s_r, s_t, w1[lane], w2[lane],
+                            dt)
+                else:
+                    for lane in range(n_l):
+                        x1[lane], x2[lane] = _step_cartesian(
+                            2, y1[lane], y2[lane], ke, ko, kn, kno, s_r, s_t, w1[lane], w2[lane],
+                            dt)
+                if k < n_burn:
+                    continue
+                # Stratonovich increments (midpoint rule) of the area and the work.
+                if model == 0:
+                    for lane in range(n_l):
+                        ra, rb, dth = y3[lane], x3[lane], x2[lane] - y2[lane]
+                        rm = 0.5 * (ra + rb)
+                        area[lane] += 0.25 * (ra * ra + rb * rb) * dth
+                        work[lane] += (-(ke + kn * rm * rm) * rm * (rb - ra)
+                                       + (ko + kno * rm * rm) * rm * rm * dth)
+                else:
+                    for lane in range(n_l):
+                        q1, q2, n1, n2 = y1[lane], y2[lane], x1[lane], x2[lane]
+                        fm1, fm2 = _drift(0.5 * (q1 + n1), 0.5 * (q2 + n2), ke, ko, kn, kno)
+                        area[lane] += 0.5 * (q1 * n2 - q2 * n1)
+                        work[lane] += fm1 * (n1 - q1) + fm2 * (n2 - q2)
+                if (k - n_burn) % sample_every:
+                    continue
+                for lane in range(n_l):
                     if model == 0:
-                        u, th, ra = x1[lane], x2[lane], x3[lane]
-                        un, thn, rb = _step_polar(u, th, ra, ke, ko, kn, kno, s_r, s_t, w1, w2,
-                                                  dt)
-                        x1[lane], x2[lane], x3[lane] = un, thn, rb
-                        r2 = ra * ra
-                        if counted:
-                            # Stratonovich increments (midpoint rule) of area and work.
-                            rm, dth = 0.5 * (ra + rb), thn - th
-                            area[lane] += 0.25 * (r2 + rb * rb) * dth
-                            work[lane] += (-(ke + kn * rm * rm) * rm * (rb - ra)
-                                           + (ko + kno * rm * rm) * rm * rm * dth)
-                        if not sampled:
-                            continue
+                        ra, th, rb, thn = y3[lane], y2[lane], x3[lane], x2[lane]
                         q1, q2 = ra * np.cos(th), ra * np.sin(th)
                         n1, n2 = rb * np.cos(thn), rb * np.sin(thn)
                     else:
-                        q1, q2 = x1[lane], x2[lane]
-                        n1, n2 = _step_cartesian(model, q1, q2, ke, ko, kn, kno, s_r, s_t, w1,
-                                                 w2, dt)
-                        x1[lane], x2[lane] = n1, n2
-                        if counted:
-                            fm1, fm2 = _drift(0.5 * (q1 + n1), 0.5 * (q2 + n2), ke, ko, kn, kno)
-                            area[lane] += 0.5 * (q1 * n2 - q2 * n1)
-                            work[lane] += fm1 * (n1 - q1) + fm2 * (n2 - q2)
-                        if not sampled:
-                            continue
-                        r2 = q1 * q1 + q2 * q2
+                        q1, q2, n1, n2 = y1[lane], y2[lane], x1[lane], x2[lane]
+                    r2 = q1 * q1 + q2 * q2
                     ftheta = ko + kno * r2
                     n_samples[chunk] += 1.0
                     mom[chunk, 0] += r2
