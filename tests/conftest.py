@@ -20,3 +20,20 @@ def built_workflow(tmp_path_factory):
 def small_workflow(tmp_path_factory):
     """A copy of the workflow built with config/test/config.yaml: every rule, small."""
     return build_copy(tmp_path_factory.mktemp("small"), small=True)
+
+
+#: Session-built workflows: the tests reading one share an xdist group (one worker).
+SESSION_BUILDS = ("built_workflow", "small_workflow")
+
+
+def pytest_collection_modifyitems(items):
+    """Keep the tests of one expensive fixture on one worker: a session build's tests
+    in its group, a module-scoped fixture's tests in their module's group."""
+    for item in items:
+        builds = [name for name in SESSION_BUILDS if name in item.fixturenames]
+        assert len(builds) <= 1, f"{item.nodeid} reads two session builds"
+        defs = item._fixtureinfo.name2fixturedefs.values()
+        if builds:
+            item.add_marker(pytest.mark.xdist_group(builds[0]))
+        elif any(d[-1].scope == "module" for d in defs):
+            item.add_marker(pytest.mark.xdist_group(item.module.__name__))
