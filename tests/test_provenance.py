@@ -1,5 +1,7 @@
 """Provenance attributes, parameter hashes and atomic writes."""
 
+import os
+
 import numpy as np
 import xarray as xr
 
@@ -74,6 +76,9 @@ def test_digest_memo_is_never_stale(tmp_path):
     first = code_digests(script, pkg, "pkg", memo=memo)
     write_digest_memo(memo_file, memo)
     stamp = memo_file.stat().st_mtime_ns
+    umask = os.umask(0)
+    os.umask(umask)
+    assert memo_file.stat().st_mode & 0o777 == 0o666 & ~umask  # not mkstemp's 0600
     write_digest_memo(memo_file, read_digest_memo(memo_file))  # unchanged: not rewritten
     assert memo_file.stat().st_mtime_ns == stamp
     assert code_digests(script, pkg, "pkg", memo=read_digest_memo(memo_file)) == first

@@ -16,6 +16,7 @@ Modules, one per concept:
 - :mod:`oddehd.stokeslets` - regularized Stokeslets (the filament's other hydrodynamics)
 - :mod:`oddehd.loaders`, :mod:`oddehd.centreline` - users' waveform data
 - :mod:`oddehd.plotting` - figures (Dataset in, Figure out)
+- :mod:`oddehd.io`, :mod:`oddehd.atomic`, :mod:`oddehd.provenance` - files and their provenance
 """
 
 __version__ = "0.1.0"

@@ -3,30 +3,11 @@
 from __future__ import annotations
 
 import os
-import tempfile
 from pathlib import Path
 
 import xarray as xr
 
-
-def _umask():
-    mask = os.umask(0)
-    os.umask(mask)
-    return mask
-
-
-def _temporary(path, suffix):
-    """A fresh temporary file beside ``path``, after removing those a killed run left.
-
-    It has the mode a new file gets under the umask (0644 under umask 022), not
-    mkstemp's private 0600, since it becomes the output by renaming.
-    """
-    for stale in path.parent.glob(f".{path.name}.*{suffix}"):
-        stale.unlink(missing_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=suffix, dir=path.parent)
-    os.fchmod(fd, 0o666 & ~_umask())
-    os.close(fd)
-    return tmp
+from .atomic import temporary_beside
 
 
 def write_netcdf(ds, path):
@@ -37,7 +18,7 @@ def write_netcdf(ds, path):
     """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = _temporary(path, ".tmp")
+    tmp = temporary_beside(path, ".tmp")
     encoding = {name: {"zlib": True, "complevel": 4} for name in ds.data_vars
                 if ds[name].dtype.kind in "fiu" and ds[name].ndim}
     try:
@@ -69,7 +50,7 @@ def save_figure(fig, paths, dpi=200):
     for path in map(Path, paths):
         path.parent.mkdir(parents=True, exist_ok=True)
         fmt = path.suffix.lstrip(".")
-        tmp = _temporary(path, f".tmp.{fmt}")
+        tmp = temporary_beside(path, f".tmp.{fmt}")
         try:
             # No dates or software stamps, so that reruns give identical files.
             meta = {"CreationDate": None} if fmt == "pdf" else {"Software": None}

@@ -7,9 +7,10 @@ import hashlib
 import json
 import os
 import subprocess
-import tempfile
 from importlib import metadata
 from pathlib import Path
+
+from .atomic import temporary_beside
 
 #: This package's name and folder (the copy that is imported, editable or installed).
 PACKAGE = __package__ or "oddehd"
@@ -168,9 +169,9 @@ def write_digest_memo(path, memo):
     if read_digest_memo(path) == memo:
         return
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    tmp = temporary_beside(path, ".tmp")
     try:
-        with os.fdopen(fd, "w") as f:
+        with open(tmp, "w") as f:
             json.dump(memo, f, indent=0, sort_keys=True)
         os.replace(tmp, path)
     except BaseException:
