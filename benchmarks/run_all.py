@@ -1,6 +1,6 @@
 """All benchmarks in one command (numbers for the README's table).
 
-    python benchmarks/run_all.py [--skip-workflow]
+    python benchmarks/run_all.py [--skip-workflow] [--skip-tests]
 
 1. shape mobility at n_links = 80 and 320 against one numpy.linalg.inv (bench_mobility);
 2. the modulus: time per phase sample at n_links = 80;
@@ -8,11 +8,15 @@
 4. a fit of the stochastic normal form to 10^5 samples (bench_inference);
 5. the Stokeslet shape mobility against one Cholesky solve of its mobility (bench_stokeslets);
 6. wall time of `snakemake reproduce_all --cores 2` in a fresh clone of this
-   repository (goal < 30 s) and of the no-op rerun (goal < 1.5 s), with the time of
-   each job from Snakemake's `benchmark:` files (logs/benchmarks/), largest first.
+   repository (goal < 30 s) and the median of five no-op reruns (goal < 1.5 s), with
+   the time of each job from Snakemake's `benchmark:` files (logs/benchmarks/),
+   largest first;
+7. wall time of the test suite, `python -m pytest` (goal < 120 s), and of its fast
+   tier, `python -m pytest -m "not workflow"` (goal < 30 s).
 """
 
 import argparse
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -64,14 +68,30 @@ def workflow_times():
         start = time.perf_counter()
         subprocess.run(cmd, cwd=tmp, check=True, capture_output=True)
         full = time.perf_counter() - start
+        noop = []
+        for _ in range(5):
+            start = time.perf_counter()
+            subprocess.run(cmd, cwd=tmp, check=True, capture_output=True)
+            noop.append(time.perf_counter() - start)
+        return full, statistics.median(noop), job_times(tmp)
+
+
+def suite_times():
+    """Wall seconds of the whole test suite and of its fast tier (in this checkout)."""
+    out = {}
+    for name, extra in (("python -m pytest", []),
+                        ('python -m pytest -m "not workflow"', ["-m", "not workflow"])):
         start = time.perf_counter()
-        subprocess.run(cmd, cwd=tmp, check=True, capture_output=True)
-        return full, time.perf_counter() - start, job_times(tmp)
+        subprocess.run([sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider", *extra],
+                       cwd=ROOT, check=True, capture_output=True)
+        out[name] = time.perf_counter() - start
+    return out
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--skip-workflow", action="store_true", help="skip the workflow timing")
+    parser.add_argument("--skip-tests", action="store_true", help="skip the test-suite timing")
     args = parser.parse_args()
     print("== shape mobility ==")
     bench_mobility.main()
@@ -90,6 +110,10 @@ def main():
         print(f"{len(jobs)} jobs, {sum(jobs.values()):.1f} s in all; the largest:")
         for name, seconds in sorted(jobs.items(), key=lambda kv: -kv[1])[:12]:
             print(f"  {seconds:6.2f} s  {name.removesuffix('.tsv')}")
+    if not args.skip_tests:
+        print("\n== tests ==")
+        for (name, seconds), goal in zip(suite_times().items(), (120, 30)):
+            print(f"  {name}: {seconds:.0f} s (goal < {goal} s)")
 
 
 if __name__ == "__main__":
