@@ -28,6 +28,8 @@ rule human_sperm_data_waveform:
         "logs/human_sperm/data/waveform.log",
     benchmark:
         "logs/benchmarks/human_sperm/data/waveform.tsv"
+    # the workflow's longest chain (data, basis, noise fit, Fig. 13) starts first
+    priority: 10
     conda:
         "../envs/oddehd.yaml"
     params:
@@ -68,6 +70,8 @@ rule shape_basis:
         "logs/{model}/shape_basis.log",
     benchmark:
         "logs/benchmarks/{model}/shape_basis.tsv"
+    # the workflow's longest chain (data, basis, noise fit, Fig. 13) starts first
+    priority: 10
     conda:
         "../envs/oddehd.yaml"
     params:

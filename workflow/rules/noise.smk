@@ -34,6 +34,8 @@ rule noise_fit:
         "logs/human_sperm/data/noise_fit.log",
     benchmark:
         "logs/benchmarks/human_sperm/data/noise_fit.tsv"
+    # the workflow's longest chain (data, basis, noise fit, Fig. 13) starts first
+    priority: 10
     conda:
         "../envs/oddehd.yaml"
     threads: 1
