@@ -100,3 +100,21 @@ def test_scaling_to_the_data_orbit():
     np.testing.assert_allclose(np.hypot(q.sel(mode=1), q.sel(mode=2)).mean(), 1.0)
     assert scaled.attrs["mean_orbit_radius"] == pytest.approx(plain.attrs["mean_orbit_radius"])
     np.testing.assert_allclose(project(wave.sigma, scaled).sel(mode=3), 0, atol=1e-12)
+
+
+def test_two_mode_variance_is_the_pca_share():
+    """The plane search's score is pca_basis's explained variance of two modes, also
+    with fewer frames than links (where the basis is completed)."""
+    from oddehd.centreline import two_mode_variance
+    from oddehd.shape_basis import pca_basis
+
+    rng = np.random.default_rng(4)
+    for n_links, n_frames in ((20, 64), (40, 12)):
+        sigma = travelling_wave(n_links, 3 * np.pi, 1.0, n_frames=n_frames)
+        sigma = sigma + 0.05 * rng.standard_normal(sigma.shape)
+        basis = pca_basis(sigma)
+        assert basis.W.shape == (n_links - 1, n_links - 1)
+        np.testing.assert_allclose(basis.W.values.T @ basis.W.values, np.eye(n_links - 1),
+                                   atol=1e-12)
+        assert two_mode_variance(sigma) == pytest.approx(
+            float(basis.explained_variance[:2].sum()), rel=1e-12)

@@ -133,10 +133,13 @@ def dresdner_katz(a=0.1087, b=0.0543, k=2 * np.pi, n_frames=64, n_points=2001):
 
 
 def two_mode_variance(sigma):
-    """Fraction of the waveform variance in its two leading PCA modes."""
-    from .shape_basis import pca_basis
-
-    return float(pca_basis(sigma).explained_variance[:2].sum())
+    """Fraction of the waveform variance in its two leading PCA modes (the
+    ``explained_variance`` of :func:`oddehd.shape_basis.pca_basis`, from the
+    singular values alone)."""
+    data = sigma.transpose("time", "s").values
+    variance = np.linalg.svd(data - data.mean(axis=0), compute_uv=False) ** 2
+    total = variance.sum()
+    return float(variance[:2].sum() / total) if total > 0 else 0.0
 
 
 def best_projection_angle(x, y, z, n_links, time, degree=None, n_angles=180):

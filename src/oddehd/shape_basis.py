@@ -45,7 +45,9 @@ def pca_basis(sigma):
     if not np.all(np.isfinite(data)):
         raise ValueError("sigma contains NaN or infinite values")
     sigma0 = data.mean(axis=0)
-    _, sv, vt = np.linalg.svd(data - sigma0, full_matrices=True)
+    # Every mode, also when there are fewer frames than links (then the completed
+    # basis); U is not needed beyond its leading columns.
+    _, sv, vt = np.linalg.svd(data - sigma0, full_matrices=data.shape[0] < data.shape[1])
     w = vt.T.copy()
     signs = np.where(w[np.argmax(np.abs(w), axis=0), np.arange(w.shape[1])] < 0, -1.0, 1.0)
     w *= signs
