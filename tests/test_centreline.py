@@ -53,7 +53,7 @@ def test_projection_recovers_a_planar_beat_rotated_into_3d():
     angle = np.radians(70.0)
     y, z = np.cos(angle) * h, np.sin(angle) * h
     z = z + 0.002 * np.cos(3 * t)[:, None] * s  # a little out-of-plane wobble
-    found, variance = best_projection_angle(x, y, z, 30, t)
+    found, variance = best_projection_angle(x, y, z, 30)
     assert np.degrees(found) == pytest.approx(70.0, abs=2.0)
     assert variance > 0.99
     xp, yp = project_to_plane(x, y, z, found)

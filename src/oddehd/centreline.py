@@ -136,13 +136,16 @@ def two_mode_variance(sigma):
     """Fraction of the waveform variance in its two leading PCA modes (the
     ``explained_variance`` of :func:`oddehd.shape_basis.pca_basis`, from the
     singular values alone)."""
-    data = sigma.transpose("time", "s").values
+    return _two_mode_share(sigma.transpose("time", "s").values)
+
+
+def _two_mode_share(data):
     variance = np.linalg.svd(data - data.mean(axis=0), compute_uv=False) ** 2
     total = variance.sum()
     return float(variance[:2].sum() / total) if total > 0 else 0.0
 
 
-def best_projection_angle(x, y, z, n_links, time, degree=None, n_angles=180):
+def best_projection_angle(x, y, z, n_links, degree=None, n_angles=180):
     """Projection plane (through the x axis) in which the beat is most two-dimensional.
 
     The angle in [0, pi) (the plane at ``angle + pi`` is the mirror image)
@@ -155,8 +158,11 @@ def best_projection_angle(x, y, z, n_links, time, degree=None, n_angles=180):
         The angle (rad) and the variance fraction there.
     """
     angles = np.pi * np.arange(n_angles) / n_angles
+    # The relative angles of each plane as bare arrays (relative_angles without the
+    # labels: this loop runs 180 times).
     scores = [
-        two_mode_variance(relative_angles(*project_to_plane(x, y, z, a), n_links, time, degree))
+        _two_mode_share(np.diff(link_angles_from_tangent(
+            *tangent_angle(*project_to_plane(x, y, z, a)), n_links, degree), axis=1))
         for a in angles
     ]
     best = int(np.argmax(scores))

@@ -93,7 +93,7 @@ def data_waveform(data, n_links, smoothing_degree=None, plane_angle=None):
         if "z" in data:
             z = data.z.transpose("time", "point").values
             if plane_angle is None:
-                angle, _ = best_projection_angle(x, y, z, n_links, time, smoothing_degree)
+                angle, _ = best_projection_angle(x, y, z, n_links, smoothing_degree)
             else:
                 angle = np.radians(plane_angle)
             x, y = project_to_plane(x, y, z, angle)
