@@ -19,10 +19,10 @@ to the Stratonovich solution; its weak error is measured in the tests.  Each
 trajectory draws from its own splitmix64 stream seeded by ``(seed, index)``
 (normals by the ziggurat), and trajectories are reduced in fixed chunks, so
 results do not depend on the number of threads.  Within a chunk, ``LANES``
-trajectories advance in lockstep, which about doubles the steps per second of a
-chain of exponentials that one trajectory alone would leave latency-bound.  Estimators are accumulated per chunk after a burn-in; their
-standard errors come from the spread of the chunk means (independent
-trajectories).
+trajectories advance in lockstep (1.5-2x the steps per second of one at a time,
+whose chain of exponentials is latency-bound).  Estimators are accumulated per
+chunk after a burn-in; their standard errors come from the spread of the chunk
+means (independent trajectories).
 """
 
 from __future__ import annotations
@@ -47,7 +47,10 @@ def _splitmix(state):
     return state, z ^ (z >> np.uint64(31))
 
 
-def _ziggurat_tables(n=256, r=3.6541528853610088):
+_ZIG_R = 3.6541528853610088  # the base layer's edge for 256 layers (Marsaglia & Tsang)
+
+
+def _ziggurat_tables(n=256, r=_ZIG_R):
     """Marsaglia & Tsang's ziggurat for the standard normal with ``n`` layers of equal
     area ``v``: layer 0 is the base strip (with the tail beyond ``r``) drawn as a
     rectangle of width ``v / f(r)``; layer ``i >= 1`` is ``[0, x_i] x [f(x_i),
@@ -71,7 +74,6 @@ def _ziggurat_tables(n=256, r=3.6541528853610088):
 
 
 _ZIG_K, _ZIG_W, _ZIG_FLO, _ZIG_FHI = _ziggurat_tables()
-_ZIG_R = 3.6541528853610088
 
 
 @nb.njit(inline="always")
@@ -221,16 +223,11 @@ def _run(model, ke, ko, kn, kno, d_r, d_t, q0, n_traj, n_burn, n_steps, dt, seed
                         x1[lane], x2[lane], x3[lane] = _step_polar(
                             y1[lane], y2[lane], y3[lane], ke, ko, kn, kno, s_r, s_t, w1[lane],
                             w2[lane], dt)
-                elif model == 1:
-                    for lane in range(n_l):
-                        x1[lane], x2[lane] = _step_cartesian(
-                            1, y1[lane], y2[lane], ke, ko, kn, kno, s_r, s_t, w1[lane], w2[lane],
-                            dt)
                 else:
                     for lane in range(n_l):
                         x1[lane], x2[lane] = _step_cartesian(
-                            2, y1[lane], y2[lane], ke, ko, kn, kno, s_r, s_t, w1[lane], w2[lane],
-                            dt)
+                            model, y1[lane], y2[lane], ke, ko, kn, kno, s_r, s_t, w1[lane],
+                            w2[lane], dt)
                 if k < n_burn:
                     continue
                 # Stratonovich increments (midpoint rule) of the area and the work.
