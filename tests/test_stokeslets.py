@@ -115,6 +115,15 @@ def test_stokeslet_resistance_symmetric_positive_definite():
         assert np.linalg.eigvalsh(m).min() > 0
 
 
+def test_a_shape_with_nan_is_refused_not_factorized():
+    """LAPACK's Cholesky factorizes a NaN matrix without complaint: the points are checked."""
+    sigma = STRAIGHT.copy()
+    sigma[7] = np.nan
+    for kw in ({}, {"head_radius": 0.05}):
+        with pytest.raises(ValueError, match="NaN or infinite"):
+            stokeslet_filament(**kw).resistance(sigma)
+
+
 def test_placement_invariance():
     """The shape mobility does not depend on where the filament is or how it is turned."""
     sigma = np.random.default_rng(2).normal(0, 0.1, 39)
@@ -194,6 +203,31 @@ def test_geometry_guard():
     u_turn[19] = np.pi * 0.999
     assert stokeslet_filament().geometry_problem(u_turn) == "two parts of the filament overlap"
     assert Filament(40, 3.0).geometry_problem(u_turn) is None
+
+
+def test_the_circle_of_radius_zero_is_the_mean_shape():
+    """r = 0 is one shape at every phase (computed once): its K is the intrinsic
+    elasticity at q = 0, computed directly, and its excluded samples count every phase."""
+    from oddehd.elasticity import GeometryWarning, intrinsic_elasticity, modulus_on_circles
+    from oddehd.normal_form import NormalForm
+    from oddehd.shape_basis import pca_basis
+    from oddehd.waveforms import travelling_wave
+
+    basis = pca_basis(travelling_wave(40, 3 * np.pi, 1.0))
+    nf, f = NormalForm(), stokeslet_filament()
+    calls = []
+    ds = modulus_on_circles(f, basis, nf, radii=[0.0, 0.5], n_phase=6,
+                            nu_hat=np.linspace(-20, 20, 11),
+                            progress=lambda done, total: calls.append((done, total)))
+    direct = intrinsic_elasticity(f, basis, nf, np.zeros(39))
+    np.testing.assert_array_equal(ds.K.sel(r=0.0), direct)
+    assert calls[-1] == (12, 12) and [d for d, _ in calls] == sorted(d for d, _ in calls)
+    # A mean shape the model cannot describe: all six phase samples are left out.
+    looped = basis.assign(sigma0=basis.sigma0 + 2 * np.pi / 39 * 1.1)
+    with pytest.warns(GeometryWarning, match="crosses itself"):
+        bad = modulus_on_circles(Filament(40, 3.0), looped, nf, radii=[0.0], n_phase=6,
+                                 nu_hat=np.linspace(-20, 20, 11))
+    assert bad.n_excluded_phase_samples.values.tolist() == [6] and np.isnan(bad.K).all()
 
 
 def test_excluded_phase_samples_are_counted_not_averaged():

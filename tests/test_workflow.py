@@ -10,6 +10,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import xarray as xr
+import yaml
 
 from conftest import HUMAN_SPERM_DATA, ROOT, SMALL, copy_workflow, edit_config, snakemake
 from workflow_helpers import clone_built
@@ -446,15 +447,10 @@ def test_sweep_data(built_workflow):
         n_links=0, sperm_number=0)) == pytest.approx(1.5, abs=0.3)
 
 
-def test_noise_fit_of_the_human_sperm_data(built_workflow, tmp_path):
-    """results/human_sperm/data/noise_fit.nc: the contract, a limit cycle at the measured
-    beat frequency, and the same fit from `oddehd noise shape_basis.nc -o fit.nc`."""
-    import contextlib
-    import io
-
+def test_noise_fit_of_the_human_sperm_data(built_workflow):
+    """results/human_sperm/data/noise_fit.nc: the contract and a limit cycle at the
+    measured beat frequency."""
     import scipy.io as sio
-
-    from oddehd.cli import main
 
     ds = open_result(built_workflow, "human_sperm/data/noise_fit.nc")
     assert set(ds.noise.values) == {"additive", "multiplicative"}
@@ -472,15 +468,31 @@ def test_noise_fit_of_the_human_sperm_data(built_workflow, tmp_path):
     omega = float(fit.ko + fit.kno * fit.limit_cycle_radius ** 2)
     assert omega / (2 * np.pi) == pytest.approx(measured, rel=0.1)
     assert float(fit.entropy_production_normal_form) > 0 and float(ds.J) > 0
-    # The command on the workflow's shape basis gives the same fit.
+
+
+def test_the_noise_command_repeats_the_workflows_fit(small_workflow, tmp_path):
+    """`oddehd noise shape_basis.nc -o fit.nc`, with the options of the workflow's
+    settings, gives the workflow's fit (the test config's: one noise model, one
+    estimator, no PASTIS; the full settings' fit is checked above)."""
+    import contextlib
+    import io
+
+    from oddehd.cli import main
+
+    settings = yaml.safe_load((small_workflow / SMALL[1]).read_text())
+    settings = settings["human_sperm"]["noise_fit"]
+    assert settings == {**settings, "noise": ["multiplicative"], "estimators": ["linear"],
+                        "select_model": False}
+    ds = open_result(small_workflow, "human_sperm/data/noise_fit.nc")
     out = tmp_path / "fit.nc"
     with contextlib.redirect_stderr(io.StringIO()):
-        status = main(["noise", str(built_workflow / "results/human_sperm/data/shape_basis.nc"),
-                       "-o", str(out)])
+        status = main(["noise", str(small_workflow / "results/human_sperm/data/shape_basis.nc"),
+                       "-o", str(out), "--noise", "multiplicative", "--estimator", "linear",
+                       "--no-model-selection"])
     assert status == 0
     cli = xr.load_dataset(out)
-    for name in ("ke", "ko", "kn", "kno", "D", "D_r", "D_theta", "pastis_kept",
-                 "entropy_production_normal_form", "entropy_production_sfi", "J"):
+    for name in ("ke", "ko", "kn", "kno", "D_r", "D_theta", "entropy_production_normal_form",
+                 "entropy_production_sfi", "J"):
         np.testing.assert_allclose(cli[name], ds[name], rtol=1e-9, err_msg=name)
 
 

@@ -113,19 +113,21 @@ def modulus_on_circles(filament, basis, normal_form, radii, n_phase, nu_hat, cla
     total = len(radii) * n_phase
     for i, r in enumerate(radii):
         q[:, 0], q[:, 1] = r * np.cos(phi), r * np.sin(phi)
-        k_sum = np.zeros((s.size, s.size))
-        for j, qj in enumerate(q):
+        # Radius 0 is the mean shape at every phase: one sample stands for all.
+        samples = 1 if r == 0 else n_phase
+        k_sum, kept = np.zeros((s.size, s.size)), 0
+        for j in range(samples):
             # Shapes the hydrodynamics cannot describe are left out, and counted.
-            problem = filament.geometry_problem(basis.sigma0.values + basis.W.values @ qj)
+            problem = filament.geometry_problem(basis.sigma0.values + basis.W.values @ q[j])
             if problem is None:
-                k_sum += intrinsic_elasticity(filament, basis, normal_form, qj, clamped)
+                k_sum += intrinsic_elasticity(filament, basis, normal_form, q[j], clamped)
+                kept += 1
             else:
-                excluded[i] += 1
                 warnings.warn(f"r = {r:g}, phase {phi[j]:.3f}: {problem}; phase sample "
                               "left out of the average", GeometryWarning, stacklevel=2)
             if progress is not None:
-                progress(i * n_phase + j + 1, total)
-        kept = n_phase - excluded[i]
+                progress(i * n_phase + (j + 1) * n_phase // samples, total)
+        excluded[i] = (samples - kept) * n_phase // samples
         k_mean[i] = k_sum / kept if kept else np.nan
     nu_hat = np.asarray(nu_hat, dtype=float)
     kappa = np.stack(

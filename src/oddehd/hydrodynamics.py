@@ -373,7 +373,12 @@ class Filament:
         s = regularized_stokeslet(points, eps, self.viscosity, planar=planar)
         # scipy's BLAS throughout: numpy and scipy each bundle an OpenBLAS thread pool,
         # and alternating between them costs more than the products themselves.
-        m = blas.dgemm(1.0, t, cho_solve(cho_factor(s), t), trans_a=True)
+        # S and T are finite where the points and twists are (LAPACK would not
+        # notice a NaN): check those, not the largest matrices; S is ours to overwrite.
+        if not (np.isfinite(points).all() and np.isfinite(xi).all()):
+            raise ValueError("the filament's shape has NaN or infinite coordinates")
+        factor = cho_factor(s, overwrite_a=True, check_finite=False)
+        m = blas.dgemm(1.0, t, cho_solve(factor, t, check_finite=False), trans_a=True)
         return 0.5 * (m + m.T)
 
     def shape_resistance(self, sigma, clamped=False):
