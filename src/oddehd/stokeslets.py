@@ -34,12 +34,12 @@ SURFACE_BLOB_PER_SPACING = 0.35
 
 @nb.njit(cache=True)
 def _assemble(x, e2, offset, n_comp, scale):
-    """Fill the (reduced) mobility matrix row by row: O(n^2), no temporaries."""
+    """Fill the (reduced) mobility matrix, pairs i <= j mirrored: O(n^2), no temporaries."""
     n = x.shape[0]
     m = offset[-1] + n_comp[-1]
     s = np.empty((m, m))
     for i in range(n):
-        for j in range(n):
+        for j in range(i, n):
             d0, d1, d2 = x[i, 0] - x[j, 0], x[i, 1] - x[j, 1], x[i, 2] - x[j, 2]
             r2 = d0 * d0 + d1 * d1 + d2 * d2
             b2 = 0.5 * (e2[i] + e2[j])
@@ -48,8 +48,9 @@ def _assemble(x, e2, offset, n_comp, scale):
             d = (d0, d1, d2)
             for a in range(n_comp[i]):
                 for b in range(n_comp[j]):
-                    s[offset[i] + a, offset[j] + b] = d[a] * d[b] * inv + (
-                        diagonal if a == b else 0.0)
+                    value = d[a] * d[b] * inv + (diagonal if a == b else 0.0)
+                    s[offset[i] + a, offset[j] + b] = value
+                    s[offset[j] + b, offset[i] + a] = value
     return s
 
 
