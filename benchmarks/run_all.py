@@ -16,6 +16,7 @@
 """
 
 import argparse
+import os
 import statistics
 import subprocess
 import sys
@@ -62,16 +63,20 @@ def job_times(workdir):
 
 
 def workflow_times():
+    """The clone's own package runs (PYTHONPATH): its committed code, with cold numba
+    caches, as after a fresh install, not this checkout's editable install."""
     with tempfile.TemporaryDirectory() as tmp:
         subprocess.run(["git", "clone", "-q", str(ROOT), tmp], check=True)
+        env = dict(os.environ, PYTHONPATH=os.pathsep.join(
+            filter(None, [str(Path(tmp) / "src"), os.environ.get("PYTHONPATH")])))
         cmd = [sys.executable, "-m", "snakemake", "reproduce_all", "--cores", "2", "--quiet"]
         start = time.perf_counter()
-        subprocess.run(cmd, cwd=tmp, check=True, capture_output=True)
+        subprocess.run(cmd, cwd=tmp, check=True, capture_output=True, env=env)
         full = time.perf_counter() - start
         noop = []
         for _ in range(5):
             start = time.perf_counter()
-            subprocess.run(cmd, cwd=tmp, check=True, capture_output=True)
+            subprocess.run(cmd, cwd=tmp, check=True, capture_output=True, env=env)
             noop.append(time.perf_counter() - start)
         return full, statistics.median(noop), job_times(tmp)
 
