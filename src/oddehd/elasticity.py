@@ -85,7 +85,7 @@ def modulus_on_circles(filament, basis, normal_form, radii, n_phase, nu_hat, cla
     basis : xarray.Dataset
     normal_form : oddehd.normal_form.NormalForm
     radii : sequence of float
-        Radii ``r`` of the circles (``r = 0`` is the mean shape).
+        Radii ``r`` of the circles (``r = 0`` is the mean shape: computed once).
     n_phase : int
         Phase samples ``phi_j = 2 pi j / n_phase`` on each circle.
     nu_hat : array_like
