@@ -115,6 +115,7 @@ def modulus_on_circles(filament, basis, normal_form, radii, n_phase, nu_hat, cla
         q[:, 0], q[:, 1] = r * np.cos(phi), r * np.sin(phi)
         # Radius 0 is the mean shape at every phase: one sample stands for all.
         samples = 1 if r == 0 else n_phase
+        weight = n_phase // samples  # phase samples each computed shape stands for
         k_sum, kept = np.zeros((s.size, s.size)), 0
         for j in range(samples):
             # Shapes the hydrodynamics cannot describe are left out, and counted.
@@ -126,8 +127,8 @@ def modulus_on_circles(filament, basis, normal_form, radii, n_phase, nu_hat, cla
                 warnings.warn(f"r = {r:g}, phase {phi[j]:.3f}: {problem}; phase sample "
                               "left out of the average", GeometryWarning, stacklevel=2)
             if progress is not None:
-                progress(i * n_phase + (j + 1) * n_phase // samples, total)
-        excluded[i] = (samples - kept) * n_phase // samples
+                progress(i * n_phase + (j + 1) * weight, total)
+        excluded[i] = (samples - kept) * weight
         k_mean[i] = k_sum / kept if kept else np.nan
     nu_hat = np.asarray(nu_hat, dtype=float)
     kappa = np.stack(

@@ -362,6 +362,10 @@ class Filament:
         # Point velocities: coordinate b moves the points of links >= first[b] with
         # the twist xi[b] (about the origin): u = v0 + omega e_z x p.
         xi, first = _coordinate_twists(centreline(sigma, origin, angle)[:-1])
+        # S and T are finite where the points and twists are (LAPACK would not
+        # notice a NaN): check those before assembling, not the largest matrices.
+        if not (np.isfinite(points).all() and np.isfinite(xi).all()):
+            raise ValueError("the filament's shape has NaN or infinite coordinates")
         moved = link[:, None] >= first[None, :]
         u_x = (xi[:, 0][None, :] - xi[:, 2][None, :] * points[:, 1:2]) * moved
         u_y = (xi[:, 1][None, :] + xi[:, 2][None, :] * points[:, 0:1]) * moved
@@ -373,11 +377,7 @@ class Filament:
         s = regularized_stokeslet(points, eps, self.viscosity, planar=planar)
         # scipy's BLAS throughout: numpy and scipy each bundle an OpenBLAS thread pool,
         # and alternating between them costs more than the products themselves.
-        # S and T are finite where the points and twists are (LAPACK would not
-        # notice a NaN): check those, not the largest matrices; S is ours to overwrite.
-        if not (np.isfinite(points).all() and np.isfinite(xi).all()):
-            raise ValueError("the filament's shape has NaN or infinite coordinates")
-        factor = cho_factor(s, overwrite_a=True, check_finite=False)
+        factor = cho_factor(s, overwrite_a=True, check_finite=False)  # S is ours
         m = blas.dgemm(1.0, t, cho_solve(factor, t, check_finite=False), trans_a=True)
         return 0.5 * (m + m.T)
 
