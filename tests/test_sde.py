@@ -6,7 +6,7 @@ import pytest
 
 from oddehd.noise import NoisyLimitCycle
 from oddehd import sde
-from oddehd.sde import simulate
+from oddehd.sde import simulate, trajectories
 
 P = dict(ke=-2.0, ko=1.0, kn=1.25, kno=0.8)  # kn != |ke|, so that paper typos would show
 RUN = dict(n_traj=2048, t_burn=5.0, t_run=50.0, dt=1e-3, seed=11)
@@ -134,13 +134,16 @@ def test_weak_convergence_in_the_time_step():
 def test_deterministic_and_independent_of_threads():
     kw = dict(n_traj=256, t_burn=1.0, t_run=5.0, dt=1e-2, seed=5)
     a = simulate("multiplicative", **P, D_r=0.3, D_theta=0.5, **kw)
+    traj = dict(n_samples=40, sample_interval=0.1, n_traj=5, t_burn=1.0, seed=5)
+    qa = trajectories("multiplicative", **P, D_r=0.3, D_theta=0.5, **traj)
     threads = numba.get_num_threads()
     numba.set_num_threads(1)
     try:
         b = simulate("multiplicative", **P, D_r=0.3, D_theta=0.5, **kw)
+        qb = trajectories("multiplicative", **P, D_r=0.3, D_theta=0.5, **traj)
     finally:
         numba.set_num_threads(threads)
-    assert a.equals(b)
+    assert a.equals(b) and qa.equals(qb)
     c = simulate("multiplicative", **P, D_r=0.3, D_theta=0.5, **(kw | {"seed": 6}))
     assert not a.equals(c)
 

@@ -27,6 +27,8 @@ means (independent trajectories).
 
 from __future__ import annotations
 
+from concurrent.futures import ThreadPoolExecutor
+
 import numba as nb
 import numpy as np
 import xarray as xr
@@ -181,129 +183,141 @@ def normal_draws(seed, index, n):
     return out
 
 
-@nb.njit(parallel=True, cache=True, fastmath=True)
-def _run(model, ke, ko, kn, kno, d_r, d_t, q0, n_traj, n_burn, n_steps, dt, seed,
-         sample_every, r_max, n_r, q_max, n_q, n_chunks):
-    inc = np.zeros((n_chunks, 2))  # area and work increments, every step
-    mom = np.zeros((n_chunks, 5))  # r2, r4, J_from_r, f_theta2, r2_f_theta2, sampled
-    n_samples = np.zeros(n_chunks)
-    hist_r = np.zeros((n_chunks, n_r))
-    hist_q = np.zeros((n_chunks, n_q, n_q))
-    cur1 = np.zeros((n_chunks, n_q, n_q))
-    cur2 = np.zeros((n_chunks, n_q, n_q))
+@nb.njit(cache=True, fastmath=True, nogil=True)
+def _run_chunk(chunk, model, ke, ko, kn, kno, d_r, d_t, q0, n_traj, n_burn, n_steps, dt, seed,
+               sample_every, r_max, q_max, inc, mom, n_samples, hist_r, hist_q, cur1, cur2):
+    """Chunk ``chunk``'s trajectories, accumulated into row ``chunk`` of the outputs."""
+    n_chunks, n_r, n_q = inc.shape[0], hist_r.shape[1], hist_q.shape[1]
     s_r, s_t = np.sqrt(2.0 * d_r), np.sqrt(2.0 * d_t)
     sq = np.sqrt(dt)
     dr_bin, dq_bin = r_max / n_r, 2.0 * q_max / n_q
-    for chunk in nb.prange(n_chunks):
-        # LANES trajectories of the chunk advance in lockstep, one phase at a time
-        # (normals; the step; the increments; the samples): the step and the
-        # increments have no branches, so they run as vector instructions.
-        for first in range(chunk, n_traj, n_chunks * LANES):
-            n_l = min(LANES, (n_traj - 1 - first) // n_chunks + 1)
-            st = np.empty(n_l, dtype=np.uint64)
-            # state: multiplicative (u = ln r, theta, r); the others (q1, q2, -)
-            x1, x2, x3 = np.empty(n_l), np.empty(n_l), np.zeros(n_l)
-            y1, y2, y3 = np.empty(n_l), np.empty(n_l), np.empty(n_l)  # the state before
-            w1, w2 = np.empty(n_l), np.empty(n_l)
-            area, work = np.zeros(n_l), np.zeros(n_l)
+    # LANES trajectories of the chunk advance in lockstep, one phase at a time
+    # (normals; the step; the increments; the samples): the step and the
+    # increments have no branches, so they run as vector instructions.
+    for first in range(chunk, n_traj, n_chunks * LANES):
+        n_l = min(LANES, (n_traj - 1 - first) // n_chunks + 1)
+        st = np.empty(n_l, dtype=np.uint64)
+        # state: multiplicative (u = ln r, theta, r); the others (q1, q2, -)
+        x1, x2, x3 = np.empty(n_l), np.empty(n_l), np.zeros(n_l)
+        y1, y2, y3 = np.empty(n_l), np.empty(n_l), np.empty(n_l)  # the state before
+        w1, w2 = np.empty(n_l), np.empty(n_l)
+        area, work = np.zeros(n_l), np.zeros(n_l)
+        for lane in range(n_l):
+            st[lane] = _seed_state(seed, first + lane * n_chunks)
+            if model == 0:
+                x1[lane], x2[lane], x3[lane] = np.log(q0), 0.0, q0
+            else:
+                x1[lane], x2[lane] = q0, 0.0
+        for k in range(n_burn + n_steps):
             for lane in range(n_l):
-                st[lane] = _seed_state(seed, first + lane * n_chunks)
-                if model == 0:
-                    x1[lane], x2[lane], x3[lane] = np.log(q0), 0.0, q0
-                else:
-                    x1[lane], x2[lane] = q0, 0.0
-            for k in range(n_burn + n_steps):
+                state, z1, z2 = _normal_pair(st[lane])
+                st[lane] = state
+                w1[lane], w2[lane] = z1 * sq, z2 * sq
+            y1[:], y2[:], y3[:] = x1, x2, x3
+            if model == 0:
                 for lane in range(n_l):
-                    state, z1, z2 = _normal_pair(st[lane])
-                    st[lane] = state
-                    w1[lane], w2[lane] = z1 * sq, z2 * sq
-                y1[:], y2[:], y3[:] = x1, x2, x3
-                if model == 0:
-                    for lane in range(n_l):
-                        x1[lane], x2[lane], x3[lane] = _step_polar(
-                            y1[lane], y2[lane], y3[lane], ke, ko, kn, kno, s_r, s_t, w1[lane],
-                            w2[lane], dt)
-                else:
-                    for lane in range(n_l):
-                        x1[lane], x2[lane] = _step_cartesian(
-                            model, y1[lane], y2[lane], ke, ko, kn, kno, s_r, s_t, w1[lane],
-                            w2[lane], dt)
-                if k < n_burn:
-                    continue
-                # Stratonovich increments (midpoint rule) of the area and the work.
-                if model == 0:
-                    for lane in range(n_l):
-                        ra, rb, dth = y3[lane], x3[lane], x2[lane] - y2[lane]
-                        rm = 0.5 * (ra + rb)
-                        area[lane] += 0.25 * (ra * ra + rb * rb) * dth
-                        work[lane] += (-(ke + kn * rm * rm) * rm * (rb - ra)
-                                       + (ko + kno * rm * rm) * rm * rm * dth)
-                else:
-                    for lane in range(n_l):
-                        q1, q2, n1, n2 = y1[lane], y2[lane], x1[lane], x2[lane]
-                        fm1, fm2 = _drift(0.5 * (q1 + n1), 0.5 * (q2 + n2), ke, ko, kn, kno)
-                        area[lane] += 0.5 * (q1 * n2 - q2 * n1)
-                        work[lane] += fm1 * (n1 - q1) + fm2 * (n2 - q2)
-                if (k - n_burn) % sample_every:
-                    continue
+                    x1[lane], x2[lane], x3[lane] = _step_polar(
+                        y1[lane], y2[lane], y3[lane], ke, ko, kn, kno, s_r, s_t, w1[lane],
+                        w2[lane], dt)
+            else:
                 for lane in range(n_l):
-                    if model == 0:
-                        ra, th, rb, thn = y3[lane], y2[lane], x3[lane], x2[lane]
-                        q1, q2 = ra * np.cos(th), ra * np.sin(th)
-                        n1, n2 = rb * np.cos(thn), rb * np.sin(thn)
-                    else:
-                        q1, q2, n1, n2 = y1[lane], y2[lane], x1[lane], x2[lane]
-                    r2 = q1 * q1 + q2 * q2
-                    ftheta = ko + kno * r2
-                    n_samples[chunk] += 1.0
-                    mom[chunk, 0] += r2
-                    mom[chunk, 1] += r2 * r2
-                    mom[chunk, 2] += 0.5 * (ko * r2 + kno * r2 * r2)
-                    mom[chunk, 3] += ftheta * ftheta
-                    mom[chunk, 4] += r2 * ftheta * ftheta
-                    rb_ = int(np.sqrt(r2) / dr_bin)
-                    if rb_ < n_r:
-                        hist_r[chunk, rb_] += 1.0
-                    a = int((q1 + q_max) / dq_bin)
-                    b = int((q2 + q_max) / dq_bin)
-                    if 0 <= a < n_q and 0 <= b < n_q:
-                        hist_q[chunk, a, b] += 1.0
-                    # Current: increments binned at the step midpoint.
-                    a = int((0.5 * (q1 + n1) + q_max) / dq_bin)
-                    b = int((0.5 * (q2 + n2) + q_max) / dq_bin)
-                    if 0 <= a < n_q and 0 <= b < n_q:
-                        cur1[chunk, a, b] += n1 - q1
-                        cur2[chunk, a, b] += n2 - q2
+                    x1[lane], x2[lane] = _step_cartesian(
+                        model, y1[lane], y2[lane], ke, ko, kn, kno, s_r, s_t, w1[lane],
+                        w2[lane], dt)
+            if k < n_burn:
+                continue
+            # Stratonovich increments (midpoint rule) of the area and the work.
+            if model == 0:
+                for lane in range(n_l):
+                    ra, rb, dth = y3[lane], x3[lane], x2[lane] - y2[lane]
+                    rm = 0.5 * (ra + rb)
+                    area[lane] += 0.25 * (ra * ra + rb * rb) * dth
+                    work[lane] += (-(ke + kn * rm * rm) * rm * (rb - ra)
+                                   + (ko + kno * rm * rm) * rm * rm * dth)
+            else:
+                for lane in range(n_l):
+                    q1, q2, n1, n2 = y1[lane], y2[lane], x1[lane], x2[lane]
+                    fm1, fm2 = _drift(0.5 * (q1 + n1), 0.5 * (q2 + n2), ke, ko, kn, kno)
+                    area[lane] += 0.5 * (q1 * n2 - q2 * n1)
+                    work[lane] += fm1 * (n1 - q1) + fm2 * (n2 - q2)
+            if (k - n_burn) % sample_every:
+                continue
             for lane in range(n_l):
-                inc[chunk, 0] += area[lane]
-                inc[chunk, 1] += work[lane]
-    return inc, mom, n_samples, hist_r, hist_q, cur1, cur2
+                if model == 0:
+                    ra, th, rb, thn = y3[lane], y2[lane], x3[lane], x2[lane]
+                    q1, q2 = ra * np.cos(th), ra * np.sin(th)
+                    n1, n2 = rb * np.cos(thn), rb * np.sin(thn)
+                else:
+                    q1, q2, n1, n2 = y1[lane], y2[lane], x1[lane], x2[lane]
+                r2 = q1 * q1 + q2 * q2
+                ftheta = ko + kno * r2
+                n_samples[chunk] += 1.0
+                mom[chunk, 0] += r2
+                mom[chunk, 1] += r2 * r2
+                mom[chunk, 2] += 0.5 * (ko * r2 + kno * r2 * r2)
+                mom[chunk, 3] += ftheta * ftheta
+                mom[chunk, 4] += r2 * ftheta * ftheta
+                rb_ = int(np.sqrt(r2) / dr_bin)
+                if rb_ < n_r:
+                    hist_r[chunk, rb_] += 1.0
+                a = int((q1 + q_max) / dq_bin)
+                b = int((q2 + q_max) / dq_bin)
+                if 0 <= a < n_q and 0 <= b < n_q:
+                    hist_q[chunk, a, b] += 1.0
+                # Current: increments binned at the step midpoint.
+                a = int((0.5 * (q1 + n1) + q_max) / dq_bin)
+                b = int((0.5 * (q2 + n2) + q_max) / dq_bin)
+                if 0 <= a < n_q and 0 <= b < n_q:
+                    cur1[chunk, a, b] += n1 - q1
+                    cur2[chunk, a, b] += n2 - q2
+        for lane in range(n_l):
+            inc[chunk, 0] += area[lane]
+            inc[chunk, 1] += work[lane]
 
 
-@nb.njit(parallel=True, cache=True, fastmath=True)
-def _trajectories(model, ke, ko, kn, kno, d_r, d_t, q0, n_traj, n_burn, n_samples, dt, seed,
-                  sample_every):
-    out = np.empty((n_traj, n_samples, 2))
+@nb.njit(cache=True, fastmath=True, nogil=True)
+def _trajectory(i, model, ke, ko, kn, kno, d_r, d_t, q0, n_burn, dt, seed, sample_every, out):
+    """Trajectory ``i``, sampled into ``out[i]``."""
+    n_samples = out.shape[1]
     s_r, s_t = np.sqrt(2.0 * d_r), np.sqrt(2.0 * d_t)
     sq = np.sqrt(dt)
-    for i in nb.prange(n_traj):
-        state = _seed_state(seed, i)
-        u, th, r = np.log(q0), 0.0, q0
-        q1, q2 = q0, 0.0
-        for k in range(n_burn + n_samples * sample_every):
-            j = k - n_burn
-            if j >= 0 and j % sample_every == 0:
-                if model == 0:
-                    q1, q2 = r * np.cos(th), r * np.sin(th)
-                out[i, j // sample_every, 0] = q1
-                out[i, j // sample_every, 1] = q2
-            state, z1, z2 = _normal_pair(state)
-            w1, w2 = z1 * sq, z2 * sq
+    state = _seed_state(seed, i)
+    u, th, r = np.log(q0), 0.0, q0
+    q1, q2 = q0, 0.0
+    for k in range(n_burn + n_samples * sample_every):
+        j = k - n_burn
+        if j >= 0 and j % sample_every == 0:
             if model == 0:
-                u, th, r = _step_polar(u, th, r, ke, ko, kn, kno, s_r, s_t, w1, w2, dt)
-            else:
-                q1, q2 = _step_cartesian(model, q1, q2, ke, ko, kn, kno, s_r, s_t, w1, w2, dt)
-    return out
+                q1, q2 = r * np.cos(th), r * np.sin(th)
+            out[i, j // sample_every, 0] = q1
+            out[i, j // sample_every, 1] = q2
+        state, z1, z2 = _normal_pair(state)
+        w1, w2 = z1 * sq, z2 * sq
+        if model == 0:
+            u, th, r = _step_polar(u, th, r, ke, ko, kn, kno, s_r, s_t, w1, w2, dt)
+        else:
+            q1, q2 = _step_cartesian(model, q1, q2, ke, ko, kn, kno, s_r, s_t, w1, w2, dt)
+
+
+def _in_threads(kernel, n_tasks, *args):
+    """``kernel(task, *args)`` for every task, on numba's number of threads.
+
+    The kernels release the GIL; plain threads instead of ``parallel=True`` compile
+    in half the time (a cold cache's first simulation), with the same results: every
+    task writes only its own rows.  Each thread takes a contiguous block of tasks, as
+    ``prange`` does (interleaved tasks would write neighbouring rows at once).
+    """
+    blocks = np.array_split(np.arange(n_tasks), min(nb.get_num_threads(), n_tasks))
+
+    def run(block):
+        for task in block:
+            kernel(int(task), *args)
+
+    if len(blocks) == 1:
+        run(blocks[0])
+        return
+    with ThreadPoolExecutor(len(blocks)) as pool:
+        list(pool.map(run, blocks))  # list(): re-raises a kernel's exception here
 
 
 def _check(model, D_r, D_theta, dt, n_traj, min_traj):
@@ -343,10 +357,10 @@ def trajectories(model, ke, ko, kn, kno, D_r, D_theta, *, n_samples, sample_inte
     if q0 is None:
         q0 = np.sqrt(-ke / kn) if ke < 0 else 0.5
     dt = sample_interval / int(steps_per_sample)
-    out = _trajectories(MODELS[model], float(ke), float(ko), float(kn), float(kno),
-                        float(D_r), float(D_theta), float(q0), int(n_traj),
-                        int(round(t_burn / dt)), int(n_samples), float(dt), int(seed),
-                        int(steps_per_sample))
+    out = np.empty((int(n_traj), int(n_samples), 2))
+    _in_threads(_trajectory, int(n_traj), MODELS[model], float(ke), float(ko), float(kn),
+                float(kno), float(D_r), float(D_theta), float(q0), int(round(t_burn / dt)),
+                float(dt), int(seed), int(steps_per_sample), out)
     return xr.DataArray(
         out, dims=("trajectory", "time", "mode"), name="q",
         coords={"time": ("time", np.arange(int(n_samples)) * float(sample_interval)),
@@ -396,11 +410,15 @@ def simulate(model, ke, ko, kn, kno, D_r, D_theta, *, n_traj=2048, t_burn=20.0, 
     if q0 is None:
         q0 = np.sqrt(-ke / kn) if ke < 0 else 0.5
     n_burn, n_steps = int(round(t_burn / dt)), int(round(t_run / dt))
-    inc, mom, n_samples, hist_r, hist_q, cur1, cur2 = _run(
-        MODELS[model], float(ke), float(ko), float(kn), float(kno), float(D_r), float(D_theta),
-        float(q0), int(n_traj), n_burn, n_steps, float(dt), int(seed), int(sample_every),
-        float(r_max), int(n_r), float(q_max), int(n_q), N_CHUNKS,
-    )
+    inc = np.zeros((N_CHUNKS, 2))  # area and work increments, every step
+    mom = np.zeros((N_CHUNKS, 5))  # r2, r4, J_from_r, f_theta2, r2_f_theta2, sampled
+    n_samples = np.zeros(N_CHUNKS)
+    hist_r = np.zeros((N_CHUNKS, int(n_r)))
+    hist_q, cur1, cur2 = (np.zeros((N_CHUNKS, int(n_q), int(n_q))) for _ in range(3))
+    _in_threads(_run_chunk, N_CHUNKS, MODELS[model], float(ke), float(ko), float(kn), float(kno),
+                float(D_r), float(D_theta), float(q0), int(n_traj), n_burn, n_steps, float(dt),
+                int(seed), int(sample_every), float(r_max), float(q_max),
+                inc, mom, n_samples, hist_r, hist_q, cur1, cur2)
     n_traj_chunk = np.bincount(np.arange(n_traj) % N_CHUNKS, minlength=N_CHUNKS)
     chunk_values = np.column_stack([
         mom / n_samples[:, None],
