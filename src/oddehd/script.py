@@ -11,6 +11,7 @@ from __future__ import annotations
 import argparse
 import json
 import logging
+import os
 import sys
 from pathlib import Path
 
@@ -59,6 +60,10 @@ def run(main, snakemake=None, doc=None, argv=None):
     digests of the code that ran.  The ``code`` parameter that the workflow passes (so
     that code changes rerun the rule) is taken out of ``params`` and recorded there.
 
+    A script's entry point, not a library call: when ``main`` returns, the process
+    exits at once with status 0 (``os._exit``, after the logs and the standard
+    streams are flushed); when it raises, the exception propagates as usual.
+
     Parameters
     ----------
     main : callable
@@ -95,6 +100,13 @@ def run(main, snakemake=None, doc=None, argv=None):
         logger.exception("failed")
         raise
     logger.info("done")
+    # The outputs are written and closed; what is left is the interpreter's teardown
+    # (freeing the module state of pandas, xarray, matplotlib), about 0.15 s of every
+    # job, a fifth of a small one.  The job's process ends here.
+    logging.shutdown()
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os._exit(0)
 
 
 def derive(source, target, compute, params, title, stamp):
