@@ -10,6 +10,8 @@ import xarray as xr
 
 SCRIPT = textwrap.dedent('''
     """A workflow-style script."""
+    import sys
+
     import numpy as np
     import xarray as xr
 
@@ -26,7 +28,6 @@ SCRIPT = textwrap.dedent('''
         write_netcdf(stamp(ds, "test"), output["out"])
 
 
-    import sys
     run(main, None, __doc__)
     raise SystemExit("run returned instead of ending the process")
 ''')
