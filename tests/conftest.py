@@ -18,7 +18,8 @@ def built_workflow(tmp_path_factory):
 
 @pytest.fixture(scope="session")
 def small_workflow(tmp_path_factory):
-    """A copy of the workflow built with config/test/config.yaml: every rule, small."""
+    """A copy of the workflow built with config/test/config.yaml: every rule that writes
+    results (the plots are left out: the tests reading it compare NetCDF files)."""
     return build_copy(tmp_path_factory.mktemp("small"), small=True)
 
 

@@ -13,7 +13,7 @@ import xarray as xr
 import yaml
 
 from conftest import HUMAN_SPERM_DATA, ROOT, SMALL, copy_workflow, edit_config, snakemake
-from workflow_helpers import clone_built
+from workflow_helpers import NO_PLOTS, PLOT_RULES, clone_built
 
 pytestmark = pytest.mark.workflow
 
@@ -238,14 +238,30 @@ def test_scripts_run_alone_with_explicit_params(built_workflow, tmp_path):
     assert bad.returncode != 0 and "--params is not valid JSON" in bad.stderr
 
 
+def rule_outputs(rules_file, rule):
+    """The quoted file names in a rule's output section (a snakefmt-formatted file)."""
+    text = (ROOT / "workflow" / "rules" / rules_file).read_text()
+    block = re.search(rf"^rule {rule}:\n(.*?)(?=^rule |\Z)", text, re.M | re.S).group(1)
+    output = re.search(r"^    output:\n(.*?)(?=^    \w+:)", block, re.M | re.S).group(1)
+    return re.findall(r'"([^"]+)"', output)
+
+
 def test_rerun_gives_identical_data(small_workflow, tmp_path):
     """Every NetCDF file, data and attributes, is identical after a forced rerun of every
-    rule (the smallest config, config/test/config.yaml)."""
+    rule that writes one (the smallest config, config/test/config.yaml; the plot
+    rules write none)."""
+    assert len(PLOT_RULES) >= 8
+    for rule in PLOT_RULES:
+        outputs = rule_outputs("figures.smk", rule)
+        assert any(name.startswith("figures/") for name in outputs), (rule, outputs)
+        assert not any(name.endswith(".nc") for name in outputs), (rule, outputs)
     workdir = clone_built(small_workflow, tmp_path)
     (tmp_path / "full_config").mkdir()  # not "default": Snakemake would take it for the profile
     every_rule = set(planned_jobs(copy_workflow(tmp_path / "full_config"), "--forceall"))
     assert set(planned_jobs(workdir, *SMALL, "--forceall")) == every_rule
-    snakemake(workdir, *SMALL, "--forceall")
+    without_plots = set(planned_jobs(workdir, *SMALL, "--forceall", *NO_PLOTS))
+    assert without_plots == every_rule - set(PLOT_RULES) - {"reproduce_all"}
+    snakemake(workdir, *SMALL, "--forceall", *NO_PLOTS)
     files = sorted((small_workflow / "results").rglob("*.nc"))
     assert len(files) >= 30
     for path in files:
@@ -416,10 +432,12 @@ def test_report_has_a_clean_caption_for_every_figure(built_workflow):
 
 
 def test_sweep_through_the_generic_cluster_executor(small_workflow, tmp_path):
-    """The sweep via profiles/local-cluster (one local process per job) equals a local run."""
+    """The sweep via profiles/local-cluster (one local process per job) equals a local run
+    (its results: the sweep's figure is a local rule)."""
     workdir = copy_workflow(tmp_path)
+    sweeps = [f"results/sweeps/{model}.nc" for model in ("sinusoidal", "chlamydomonas")]
     proc = subprocess.run(
-        [sys.executable, "-m", "snakemake", "--profile", "profiles/local-cluster", "sweeps",
+        [sys.executable, "-m", "snakemake", "--profile", "profiles/local-cluster", *sweeps,
          *SMALL], cwd=workdir, capture_output=True, text=True, timeout=600,
     )
     assert proc.returncode == 0, proc.stdout + proc.stderr

@@ -1,6 +1,7 @@
 """Running the workflow in a temporary copy (used by the tests and refresh_baselines.py)."""
 
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -58,14 +59,21 @@ def edit_config(workdir, change):
 TEST_DPI = 72
 #: Snakemake arguments selecting the smallest config that runs every rule.
 SMALL = ("--configfile", "config/test/config.yaml")
+#: The rules that draw figures (every rule of figures.smk with a script); they write
+#: no NetCDF.
+PLOT_RULES = tuple(re.findall(r"^rule (plot_\w+):", (
+    ROOT / "workflow" / "rules" / "figures.smk").read_text(), re.M))
+#: Snakemake arguments leaving out the figures (and the targets that need them).
+NO_PLOTS = ("--omit-from", *PLOT_RULES)
 
 
 def build_copy(dest, small=False):
     """Copy the workflow to ``dest`` and run it: every figure, data included, at TEST_DPI,
-    or (``small``) with config/test/config.yaml."""
+    or (``small``) every result but no figure, with config/test/config.yaml (its
+    readers compare NetCDF files; the plots run in the full build)."""
     workdir = copy_workflow(dest)
     if small:
-        snakemake(workdir, *SMALL)
+        snakemake(workdir, *SMALL, *NO_PLOTS)
     else:
         edit_config(workdir, lambda config: config["plotting"].update(dpi=TEST_DPI))
         snakemake(workdir)
@@ -73,11 +81,12 @@ def build_copy(dest, small=False):
 
 
 def clone_built(built, dest, package=False):
-    """Copy a built workflow copy with its config, results, figures and Snakemake state
-    (and, with ``package``, src/oddehd: see :func:`copy_workflow`)."""
-    dest = Path(dest)
-    for item in ("Snakefile", *WORKFLOW_ITEMS, "results", "figures", ".snakemake"):
-        subprocess.run(["cp", "-a", str(Path(built) / item), str(dest / item)], check=True)
+    """Copy a built workflow copy with its config, results, figures (if it has any) and
+    Snakemake state (and, with ``package``, src/oddehd: see :func:`copy_workflow`)."""
+    dest, built = Path(dest), Path(built)
+    figures = ("figures",) if (built / "figures").is_dir() else ()
+    for item in ("Snakefile", *WORKFLOW_ITEMS, "results", *figures, ".snakemake"):
+        subprocess.run(["cp", "-a", str(built / item), str(dest / item)], check=True)
     if package:
         shutil.copytree(ROOT / "src", dest / "src",
                         ignore=shutil.ignore_patterns("__pycache__", "*.egg-info"))
