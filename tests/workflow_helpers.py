@@ -1,10 +1,12 @@
 """Running the workflow in a temporary copy (used by the tests and refresh_baselines.py)."""
 
+import multiprocessing
 import os
 import re
 import shutil
 import subprocess
 import sys
+import tempfile
 from pathlib import Path
 
 import yaml
@@ -28,7 +30,31 @@ def copy_workflow(dest, package=False):
     return dest
 
 
-def snakemake(workdir, *args, check=True):
+#: Snakemake runs are forked from a server that has imported Snakemake (see
+#: snakemake_preload.py): the run is ``python -m snakemake`` with its arguments, working
+#: directory and environment, without the start-up.
+_FORKS = multiprocessing.get_context("forkserver")
+_FORKS.set_forkserver_preload(["snakemake_preload"])
+
+
+def _snakemake_main(workdir, args, env, stdout, stderr):
+    """In a forked child: ``python -m snakemake *args`` in ``workdir`` with ``env``,
+    its output written to the files ``stdout`` and ``stderr``."""
+    os.chdir(workdir)
+    os.environ.clear()
+    os.environ.update(env)
+    sys.path[:0] = [p for p in env.get("PYTHONPATH", "").split(os.pathsep) if p]
+    for fd, path in ((1, stdout), (2, stderr)):
+        file = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o644)
+        os.dup2(file, fd)
+        os.close(file)
+    sys.argv = ["snakemake", *args]
+    from snakemake.cli import main
+
+    main(list(args))  # exits: the status is the child's
+
+
+def snakemake(workdir, *args, check=True, timeout=600):
     """Run Snakemake in ``workdir``; returns the completed process (output as text).
 
     Where ``workdir`` has its own src/ (``copy_workflow(..., package=True)``), the
@@ -38,10 +64,19 @@ def snakemake(workdir, *args, check=True):
     if (Path(workdir) / "src" / "oddehd").is_dir():
         env["PYTHONPATH"] = os.pathsep.join(
             filter(None, [str(Path(workdir) / "src"), env.get("PYTHONPATH")]))
-    proc = subprocess.run(
-        [sys.executable, "-m", "snakemake", "--cores", "2", *args],
-        cwd=workdir, capture_output=True, text=True, timeout=600, env=env,
-    )
+    args = ("--cores", "2", *args)
+    with tempfile.TemporaryDirectory() as tmp:
+        out, err = Path(tmp) / "stdout", Path(tmp) / "stderr"
+        child = _FORKS.Process(target=_snakemake_main,
+                               args=(str(workdir), args, env, str(out), str(err)))
+        child.start()
+        child.join(timeout)
+        if child.is_alive():
+            child.kill()
+            child.join()
+            raise subprocess.TimeoutExpired(["snakemake", *args], timeout)
+        proc = subprocess.CompletedProcess(["snakemake", *args], child.exitcode,
+                                           out.read_text(), err.read_text())
     if check and proc.returncode != 0:
         raise AssertionError(f"snakemake {args} failed:\n{proc.stdout}\n{proc.stderr}")
     return proc
