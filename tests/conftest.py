@@ -29,19 +29,12 @@ SESSION_BUILDS = ("built_workflow", "small_workflow")
 
 def pytest_collection_modifyitems(items):
     """Keep the tests of one expensive fixture on one worker: a session build's tests
-    in its group; the tests of one module-scoped fixture (of one parameter) in theirs,
-    so that it is computed once while the module's other tests spread over the
-    workers."""
+    in its group, a module-scoped fixture's tests in their module's group."""
     for item in items:
         builds = [name for name in SESSION_BUILDS if name in item.fixturenames]
         assert len(builds) <= 1, f"{item.nodeid} reads two session builds"
+        defs = item._fixtureinfo.name2fixturedefs.values()
         if builds:
             item.add_marker(pytest.mark.xdist_group(builds[0]))
-            continue
-        params = item.callspec.params if hasattr(item, "callspec") else {}
-        shared = sorted(
-            f"{name}[{params[name]}]" if name in params else name
-            for name, defs in item._fixtureinfo.name2fixturedefs.items()
-            if defs[-1].scope == "module")
-        if shared:
-            item.add_marker(pytest.mark.xdist_group(f"{item.module.__name__}:{','.join(shared)}"))
+        elif any(d[-1].scope == "module" for d in defs):
+            item.add_marker(pytest.mark.xdist_group(item.module.__name__))
