@@ -54,7 +54,7 @@ def _snakemake_main(workdir, args, env, stdout, stderr):
     main(list(args))  # exits: the status is the child's
 
 
-def snakemake(workdir, *args, check=True, timeout=600):
+def snakemake(workdir, *args, check=True):
     """Run Snakemake in ``workdir``; returns the completed process (output as text).
 
     Where ``workdir`` has its own src/ (``copy_workflow(..., package=True)``), the
@@ -70,11 +70,11 @@ def snakemake(workdir, *args, check=True, timeout=600):
         child = _FORKS.Process(target=_snakemake_main,
                                args=(str(workdir), args, env, str(out), str(err)))
         child.start()
-        child.join(timeout)
+        child.join(600)
         if child.is_alive():
             child.kill()
             child.join()
-            raise subprocess.TimeoutExpired(["snakemake", *args], timeout)
+            raise subprocess.TimeoutExpired(["snakemake", *args], 600)
         proc = subprocess.CompletedProcess(["snakemake", *args], child.exitcode,
                                            out.read_text(), err.read_text())
     if check and proc.returncode != 0:
@@ -94,8 +94,8 @@ def edit_config(workdir, change):
 TEST_DPI = 72
 #: Snakemake arguments selecting the smallest config that runs every rule.
 SMALL = ("--configfile", "config/test/config.yaml")
-#: The rules that draw figures (every rule of figures.smk with a script); they write
-#: no NetCDF.
+#: The rules that draw figures (the plot_* rules of figures.smk); they write no NetCDF
+#: (checked by test_rerun_gives_identical_data).
 PLOT_RULES = tuple(re.findall(r"^rule (plot_\w+):", (
     ROOT / "workflow" / "rules" / "figures.smk").read_text(), re.M))
 #: Snakemake arguments leaving out the figures (and the targets that need them).
