@@ -37,9 +37,9 @@ _FORKS = multiprocessing.get_context("forkserver")
 _FORKS.set_forkserver_preload(["snakemake_preload"])
 
 
-def _snakemake_main(workdir, args, env, stdout, stderr):
-    """In a forked child: ``python -m snakemake *args`` in ``workdir`` with ``env``,
-    its output written to the files ``stdout`` and ``stderr``."""
+def _snakemake_main(workdir, command, env, stdout, stderr):
+    """In a forked child: ``python -m`` ``command`` (``["snakemake", ...]``) in ``workdir``
+    with ``env``, its output written to the files ``stdout`` and ``stderr``."""
     os.chdir(workdir)
     os.environ.clear()
     os.environ.update(env)
@@ -48,10 +48,10 @@ def _snakemake_main(workdir, args, env, stdout, stderr):
         file = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o644)
         os.dup2(file, fd)
         os.close(file)
-    sys.argv = ["snakemake", *args]
+    sys.argv = list(command)
     from snakemake.cli import main
 
-    main(list(args))  # exits: the status is the child's
+    main()  # parses sys.argv; exits: the status is the child's
 
 
 def snakemake(workdir, *args, check=True):
@@ -64,18 +64,18 @@ def snakemake(workdir, *args, check=True):
     if (Path(workdir) / "src" / "oddehd").is_dir():
         env["PYTHONPATH"] = os.pathsep.join(
             filter(None, [str(Path(workdir) / "src"), env.get("PYTHONPATH")]))
-    args = ("--cores", "2", *args)
+    command, timeout = ["snakemake", "--cores", "2", *args], 600
     with tempfile.TemporaryDirectory() as tmp:
         out, err = Path(tmp) / "stdout", Path(tmp) / "stderr"
         child = _FORKS.Process(target=_snakemake_main,
-                               args=(str(workdir), args, env, str(out), str(err)))
+                               args=(str(workdir), command, env, str(out), str(err)))
         child.start()
-        child.join(600)
+        child.join(timeout)
         if child.is_alive():
             child.kill()
             child.join()
-            raise subprocess.TimeoutExpired(["snakemake", *args], 600)
-        proc = subprocess.CompletedProcess(["snakemake", *args], child.exitcode,
+            raise subprocess.TimeoutExpired(command, timeout)
+        proc = subprocess.CompletedProcess(command, child.exitcode,
                                            out.read_text(), err.read_text())
     if check and proc.returncode != 0:
         raise AssertionError(f"snakemake {args} failed:\n{proc.stdout}\n{proc.stderr}")
