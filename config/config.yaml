@@ -1,4 +1,4 @@
-# Parameters of every figure.  Validated against workflow/schemas/config.schema.yaml
+# Parameters of every figure.  Validated against workflow/schemas/config.schema.json
 # (descriptions and defaults are there).  Units: flagellum length 1, time 1/|ko|,
 # force from |ke| (paper Sec. V.B).
 

@@ -8,10 +8,8 @@
 import json
 from pathlib import Path
 
-import yaml
-
 ROOT = Path(__file__).resolve().parents[1]
-SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
+SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.json"
 
 
 def _resolve(node, defs):
@@ -62,7 +60,7 @@ def render(schema):
     defs = schema.get("$defs", {})
     out = ["# Configuration", "",
            "`config/config.yaml` sets every parameter of every figure.  It is validated "
-           "against `workflow/schemas/config.schema.yaml` before any job runs (a wrong "
+           "against `workflow/schemas/config.schema.json` before any job runs (a wrong "
            "type, an out-of-range value or an unknown key stops the run, naming the "
            "key), and missing keys take the defaults below.  This page is generated "
            "from the schema (`python tests/config_readme.py > config/README.md`).", "",
@@ -79,4 +77,4 @@ def render(schema):
 
 
 if __name__ == "__main__":
-    print(render(yaml.safe_load(SCHEMA.read_text())), end="")
+    print(render(json.loads(SCHEMA.read_text())), end="")

@@ -1,6 +1,7 @@
 """The public human sperm data shipped in data/human_sperm/: complete, pinned, readable."""
 
 import hashlib
+import json
 
 import yaml
 
@@ -26,7 +27,7 @@ def test_checksums_licence_and_readme():
 
 def test_default_config_and_schema_pin_the_shipped_file():
     config = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())["human_sperm"]
-    schema = yaml.safe_load((ROOT / "workflow" / "schemas" / "config.schema.yaml").read_text())
+    schema = json.loads((ROOT / "workflow" / "schemas" / "config.schema.json").read_text())
     defaults = schema["properties"]["human_sperm"]["properties"]
     assert (ROOT / config["data_path"]).resolve() == HUMAN_SPERM_DATA.resolve()
     assert defaults["data_path"]["default"] == config["data_path"]

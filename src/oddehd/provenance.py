@@ -55,11 +55,10 @@ def git_commit(path="."):
 
 def _module_file(module, package_dir):
     """File of ``package.sub.module`` inside ``package_dir``, or None if it is not one."""
-    parts = module.split(".")[1:]
-    base = Path(package_dir).joinpath(*parts)
-    for path in (base.with_suffix(".py"), base / "__init__.py"):
-        if path.is_file():
-            return path
+    base = os.path.join(package_dir, *module.split(".")[1:])
+    for path in (base + ".py", os.path.join(base, "__init__.py")):
+        if os.path.isfile(path):
+            return Path(path)
     return None
 
 
@@ -138,7 +137,7 @@ def code_digests(script, package_dir=PACKAGE_DIR, package=PACKAGE, memo=None):
     """
     package_dir, script = Path(package_dir), Path(script)
     memo = {} if memo is None else memo
-    digests = {}
+    digests, seen = {}, {package}
     pending = [(None, script), (package, package_dir / "__init__.py")]
     while pending:
         module, path = pending.pop()
@@ -147,7 +146,9 @@ def code_digests(script, package_dir=PACKAGE_DIR, package=PACKAGE, memo=None):
         if key in digests:
             continue
         digests[key], names = _module_info(path, module, package, memo)
-        pending += [(name, found) for name in names
+        new = [name for name in names if name not in seen]
+        seen.update(new)  # each name is looked up once (most are not modules)
+        pending += [(name, found) for name in new
                     if (found := _module_file(name, package_dir)) is not None]
     return dict(sorted(digests.items()))
 

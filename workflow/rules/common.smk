@@ -8,7 +8,7 @@ from snakemake.utils import validate
 from oddehd.provenance import code_digests, read_digest_memo, write_digest_memo
 
 # Refuse a bad config before any job runs; fills in the schema's defaults.
-validate(config, "../schemas/config.schema.yaml")
+validate(config, "../schemas/config.schema.json")
 
 SCRIPTS = Path(workflow.current_basedir).parent / "scripts"
 # Parsed code, kept between runs (checked against each file's SHA-256); saved at the
