@@ -213,7 +213,8 @@ def _run_chunk(chunk, model, ke, ko, kn, kno, d_r, d_t, q0, n_traj, n_burn, n_st
                 state, z1, z2 = _normal_pair(st[lane])
                 st[lane] = state
                 w1[lane], w2[lane] = z1 * sq, z2 * sq
-            y1[:], y2[:], y3[:] = x1, x2, x3
+            for lane in range(n_l):  # not y1[:] = x1: its shape check adds 2 s of compiling
+                y1[lane], y2[lane], y3[lane] = x1[lane], x2[lane], x3[lane]
             if model == 0:
                 for lane in range(n_l):
                     x1[lane], x2[lane], x3[lane] = _step_polar(
