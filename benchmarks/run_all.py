@@ -111,7 +111,7 @@ def main():
     if not args.skip_workflow:
         full, noop, jobs = workflow_times()
         print(f"\n== workflow: reproduce_all --cores 2 from a fresh clone {full:.1f} s "
-              f"(goal < 30 s); no-op rerun {noop:.1f} s (goal < 1.5 s) ==")
+              f"(goal < 30 s); no-op rerun {noop:.2f} s (goal < 1.5 s) ==")
         print(f"{len(jobs)} jobs, {sum(jobs.values()):.1f} s in all; the largest:")
         for name, seconds in sorted(jobs.items(), key=lambda kv: -kv[1])[:12]:
             print(f"  {seconds:6.2f} s  {name.removesuffix('.tsv')}")
