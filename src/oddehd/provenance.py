@@ -143,8 +143,6 @@ def code_digests(script, package_dir=PACKAGE_DIR, package=PACKAGE, memo=None):
         module, path = pending.pop()
         key = "script" if path == script else \
             f"{package}/{path.relative_to(package_dir).as_posix()}"
-        if key in digests:
-            continue
         digests[key], names = _module_info(path, module, package, memo)
         new = [name for name in names if name not in seen]
         seen.update(new)  # each name is looked up once (most are not modules)
