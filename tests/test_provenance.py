@@ -39,6 +39,39 @@ def test_failed_write_leaves_nothing(tmp_path):
     assert list(tmp_path.iterdir()) == []
 
 
+
+def test_every_format_of_a_figure_has_its_constrained_layout(tmp_path):
+    """save_figure computes the layout once (the PNG's) and reuses it for the PDF: the
+    axes sit where a constrained draw puts them, not at the default subplot positions,
+    and the figure keeps its layout engine."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from oddehd.io import save_figure
+
+    def figure():
+        fig, ax = plt.subplots(figsize=(3, 2), layout="constrained")
+        ax.set_ylabel("a long label\nover two lines", fontsize=14)
+        ax.set_title(r"$\tilde\kappa(\hat\nu)$")
+        return fig, ax
+
+    reference, ax_ref = figure()
+    reference.set_dpi(50)
+    reference.draw_without_rendering()
+    fig, ax = figure()
+    default = ax.get_position().bounds
+    engine = fig.get_layout_engine()
+    save_figure(fig, [tmp_path / "f.pdf", tmp_path / "f.png"], dpi=50)
+    assert fig.get_layout_engine() is engine
+    assert (tmp_path / "f.pdf").read_bytes().startswith(b"%PDF")
+    assert (tmp_path / "f.png").read_bytes().startswith(b"\x89PNG")
+    assert not np.allclose(ax.get_position().bounds, default, atol=1e-3)
+    np.testing.assert_allclose(ax.get_position().bounds, ax_ref.get_position().bounds,
+                               atol=1e-9)
+    plt.close("all")
+
 def _package(root):
     """A two-module package and a script that imports one of them."""
     pkg = root / "pkg"

@@ -46,16 +46,27 @@ def read_netcdf(path):
 
 
 def save_figure(fig, paths, dpi=200):
-    """Save a matplotlib figure to each path atomically, with reproducible metadata."""
-    for path in map(Path, paths):
-        path.parent.mkdir(parents=True, exist_ok=True)
-        fmt = path.suffix.lstrip(".")
-        tmp = temporary_beside(path, f".tmp.{fmt}")
-        try:
-            # No dates or software stamps, so that reruns give identical files.
-            meta = {"CreationDate": None} if fmt == "pdf" else {"Software": None}
-            fig.savefig(tmp, format=fmt, metadata=meta, dpi=dpi)
-            os.replace(tmp, path)
-        except BaseException:
-            Path(tmp).unlink(missing_ok=True)
-            raise
+    """Save a matplotlib figure to each path atomically, with reproducible metadata.
+
+    The layout (constrained layout, in figure coordinates) is computed once, by the
+    PNG's save, and reused by the other formats: every draw would compute it again
+    (about 40 % of a save).
+    """
+    engine = fig.get_layout_engine()
+    try:
+        for i, path in enumerate(sorted(map(Path, paths), key=lambda p: p.suffix != ".png")):
+            if i == 1:
+                fig.set_layout_engine("none")
+            path.parent.mkdir(parents=True, exist_ok=True)
+            fmt = path.suffix.lstrip(".")
+            tmp = temporary_beside(path, f".tmp.{fmt}")
+            try:
+                # No dates or software stamps, so that reruns give identical files.
+                meta = {"CreationDate": None} if fmt == "pdf" else {"Software": None}
+                fig.savefig(tmp, format=fmt, metadata=meta, dpi=dpi)
+                os.replace(tmp, path)
+            except BaseException:
+                Path(tmp).unlink(missing_ok=True)
+                raise
+    finally:
+        fig.set_layout_engine(engine)
