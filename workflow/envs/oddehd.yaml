@@ -21,6 +21,6 @@ dependencies:
       - equinox==0.13.8
       - jaxtyping==0.3.11
       - opt_einsum==3.4.0
-      - ml_dtypes==0.7.0
+      - ml_dtypes==0.6.0  # not 0.7.0: see environment.txt
       - wadler_lindig==0.1.8
       - -e ../..
