@@ -39,7 +39,6 @@ def test_failed_write_leaves_nothing(tmp_path):
     assert list(tmp_path.iterdir()) == []
 
 
-
 def test_every_format_of_a_figure_has_its_constrained_layout(tmp_path):
     """save_figure computes the layout once (the PNG's) and reuses it for the PDF: the
     axes sit where a constrained draw puts them, not at the default subplot positions,
