@@ -71,6 +71,7 @@ def test_every_format_of_a_figure_has_its_constrained_layout(tmp_path):
                                atol=1e-9)
     plt.close("all")
 
+
 def _package(root):
     """A two-module package and a script that imports one of them."""
     pkg = root / "pkg"
