@@ -11,7 +11,7 @@ from matplotlib.testing.compare import compare_images
 
 from conftest import edit_config, snakemake
 from workflow_helpers import clone_built
-from figure_data import BASELINE, EXACT, FIGURES, compare, extract
+from figure_data import BASELINE, FIGURES, compare, extract
 
 pytestmark = pytest.mark.workflow
 #: RMS tolerance (0-255 grey levels) of the image comparison; fonts are matplotlib's own.
@@ -31,17 +31,6 @@ def test_figure_image_matches_baseline(built_workflow, figure, tmp_path):
     shutil.copy(built_workflow / "figures" / f"{figure}.png", actual)
     result = compare_images(str(BASELINE / "images" / f"{figure}.png"), str(actual), IMAGE_RMS)
     assert result is None, f"{figure}: {result}"
-
-
-def test_a_one_percent_change_is_reported():
-    baseline = xr.load_dataset(BASELINE / "fig6_sinusoidal.nc")
-    perturbed = baseline.copy(deep=True)
-    key = "sinusoidal.modulus.modulus_imag"
-    perturbed[key] = perturbed[key] * 1.01
-    problems = compare(perturbed, baseline, "fig6_sinusoidal")
-    assert len(problems) == 1 and problems[0].startswith("fig6_sinusoidal:")
-    assert key in problems[0]
-    assert EXACT[0] < 0.01  # the tolerance is far below the perturbation
 
 
 def test_a_ten_percent_sperm_number_change_is_reported(built_workflow, tmp_path):

@@ -220,18 +220,32 @@ def plot_fig12(convergence):
         ax.set_title(title)
         ax.legend(fontsize="x-small")
         ax = axes[1, col]
-        ref = np.hypot(ds.modulus_real, ds.modulus_imag).max() / ds.n_links
-        scaled = np.concatenate([ds.modulus_real, ds.modulus_imag], axis=1) / ds.n_links.values[:, None]
-        change = np.abs(np.diff(scaled, axis=0)).max(axis=1) / float(ref.max())
-        ax.loglog(ds.n_links.values[1:], change, "o-", label="vs $n_{links}$ (successive)")
-        ph = np.concatenate([ds.modulus_real_phase, ds.modulus_imag_phase], axis=1)
-        err = np.abs(ph - ph[-1]).max(axis=1)[:-1] / np.abs(ph[-1]).max()
-        ax.loglog(ds.n_phase.values[:-1], np.maximum(err, 1e-16), "s-",
-                  label="vs phase samples (to the finest)")
+        floor = ds.change_n_links.attrs["rounding_floor"]
+        loglog_above_floor(ax, ds.change_n_links.n_links_changed, ds.change_n_links, "o-",
+                           "vs $n_{links}$ (successive)", floor)
+        loglog_above_floor(ax, ds.change_n_phase.n_phase_coarse, ds.change_n_phase, "s-",
+                           "vs phase samples (to the finest)", floor)
+        ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
         ax.set_xlabel("$n_{links}$ or phase samples")
         ax.set_ylabel("relative change")
         ax.legend(fontsize="x-small")
     return fig
+
+
+def loglog_above_floor(ax, x, y, fmt, label, floor):
+    """``ax.loglog(x, y, fmt)`` with the values below ``floor`` (rounding, not data)
+    drawn at the floor with an open downward triangle, and the floor as a dotted line;
+    the legend gets one entry "<= floor, rounding" per axes."""
+    x, y = np.asarray(x, float), np.asarray(y, float)
+    (line,) = ax.loglog(x, np.maximum(y, floor), fmt, label=label)
+    low = y < floor
+    if not low.any():
+        return
+    first = not any(other.get_gid() == "rounding_floor" for other in ax.get_lines())
+    ax.loglog(x[low], np.full(low.sum(), floor), "v", ms=7, mfc="white",
+              color=line.get_color(), label=f"$\\leq$ {floor:.0e}, rounding" if first else None)
+    if first:
+        ax.axhline(floor, color="0.6", lw=0.6, ls=":", gid="rounding_floor")
 
 
 def plot_sweep(sweep, title=""):

@@ -12,6 +12,7 @@ import argparse
 import json
 import logging
 import os
+import signal
 import sys
 from pathlib import Path
 
@@ -44,6 +45,49 @@ def _from_cli(argv, doc):
     return _pairs(args.input, "input"), _pairs(args.output, "output"), params, args.log
 
 
+class Stopped(BaseException):
+    """SIGINT or SIGTERM arrived: the run stops where it is, writing nothing more.
+
+    A ``BaseException``, like ``KeyboardInterrupt``, so that no ``except Exception``
+    swallows it; the atomic writers remove their temporary file on the way out.
+    """
+
+    def __init__(self, signum):
+        self.signum = int(signum)
+        super().__init__(signal.Signals(self.signum).name)
+
+
+def _raise_stopped(signum, frame):
+    raise Stopped(signum)
+
+
+def stop_on_signals():
+    """Turn SIGINT and SIGTERM into :class:`Stopped` in this process's main thread.
+
+    Python's default SIGTERM ends the process on the spot (a temporary file may be
+    left beside an output) and its SIGINT prints a traceback; with this, both unwind
+    the stack (the SDE kernels stop within milliseconds: :mod:`oddehd.sde`), so that
+    the caller can say in one line what stopped it.  A SIGINT that the process was
+    started with ignored (``nohup``, a background job) stays ignored.
+    """
+    if signal.getsignal(signal.SIGINT) is not signal.SIG_IGN:
+        signal.signal(signal.SIGINT, _raise_stopped)
+    signal.signal(signal.SIGTERM, _raise_stopped)
+
+
+#: Errors that are about the input, the parameters or the machine, not a bug: reported
+#: in one line (a bug keeps its traceback in the log).
+EXPECTED_ERRORS = (OSError, ValueError, MemoryError)
+
+
+def one_line(err):
+    """An exception as one line: its message with the white space folded."""
+    text = " ".join(str(err).split())
+    if isinstance(err, MemoryError):
+        return f"out of memory{': ' + text if text else ''}"
+    return text or type(err).__name__
+
+
 def _use_threads(threads):
     """Numba's parallel loops use the job's ``threads`` (Snakemake scales them down to
     ``--cores``), not every core of the machine; results do not depend on it."""
@@ -62,7 +106,11 @@ def run(main, snakemake=None, doc=None, argv=None):
 
     A script's entry point, not a library call: when ``main`` returns, the process
     exits at once with status 0 (``os._exit``, after the logs and the standard
-    streams are flushed); when it raises, the exception propagates as usual.
+    streams are flushed).  An error about the input, the parameters or the machine
+    (:data:`EXPECTED_ERRORS`) is one line in the log and on standard error, status 1;
+    SIGINT or SIGTERM stops the run within a second with one line, status 128 + the
+    signal's number (:func:`stop_on_signals`); any other exception is a bug and
+    propagates with its traceback.
 
     Parameters
     ----------
@@ -79,13 +127,16 @@ def run(main, snakemake=None, doc=None, argv=None):
         outputs = dict(snakemake.output.items())
         params = dict(snakemake.params.items())
         log = snakemake.log[0] if len(snakemake.log) else None
+        name = f"rule {snakemake.rule}"
         _use_threads(snakemake.threads)
     else:
         inputs, outputs, params, log = _from_cli(sys.argv[1:] if argv is None else argv, doc)
+        name = Path(sys.argv[0]).name
     handler = logging.FileHandler(log, mode="w") if log else logging.StreamHandler()
     logging.basicConfig(level=logging.INFO, handlers=[handler], force=True,
                         format="%(asctime)s %(levelname)s %(name)s: %(message)s")
     logging.captureWarnings(True)
+    stop_on_signals()
     logger = logging.getLogger(Path(sys.argv[0]).stem)
     code = params.pop("code", None)
     logger.info("inputs %s outputs %s params %s", inputs, outputs, params)
@@ -96,17 +147,33 @@ def run(main, snakemake=None, doc=None, argv=None):
 
     try:
         main(inputs, outputs, params, stamp)
+    except (Stopped, KeyboardInterrupt) as err:
+        signum = err.signum if isinstance(err, Stopped) else int(signal.SIGINT)
+        _end(f"{name}: stopped by {signal.Signals(signum).name}; no output written",
+             128 + signum, logger, echo=log is not None)
+    except EXPECTED_ERRORS as err:
+        _end(f"{name}: error: {one_line(err)}", 1, logger, echo=log is not None)
     except Exception:
         logger.exception("failed")
         raise
     logger.info("done")
-    # The outputs are written and closed; what is left is the interpreter's teardown
-    # (freeing the module state of pandas, xarray, matplotlib), about 0.15 s of every
-    # job, a fifth of a small one.  The job's process ends here.
+    _end(None, 0)
+
+
+def _end(message, status, logger=None, echo=False):
+    """End the process at once: the outputs are written and closed (or, after an error,
+    never renamed into place); what is left is the interpreter's teardown (freeing the
+    module state of pandas, xarray, matplotlib), about 0.15 s of every job, a fifth of
+    a small one.  ``message`` goes to the log and, with ``echo`` (the log is a file),
+    to standard error as well."""
+    if message:
+        logger.error(message)
+        if echo:
+            print(message, file=sys.stderr)
     logging.shutdown()
     sys.stdout.flush()
     sys.stderr.flush()
-    os._exit(0)
+    os._exit(status)
 
 
 def derive(source, target, compute, params, title, stamp):

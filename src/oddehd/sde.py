@@ -36,6 +36,8 @@ import xarray as xr
 MODELS = {"multiplicative": 0, "literal": 1, "additive": 2}
 N_CHUNKS = 64
 LANES = 8
+#: Steps between two checks of the stop flag (a few microseconds of work).
+STOP_CHECK = 1024
 
 _GOLDEN = np.uint64(0x9E3779B97F4A7C15)
 
@@ -185,8 +187,10 @@ def normal_draws(seed, index, n):
 
 @nb.njit(cache=True, fastmath=True, nogil=True)
 def _run_chunk(chunk, model, ke, ko, kn, kno, d_r, d_t, q0, n_traj, n_burn, n_steps, dt, seed,
-               sample_every, r_max, q_max, inc, mom, n_samples, hist_r, hist_q, cur1, cur2):
-    """Chunk ``chunk``'s trajectories, accumulated into row ``chunk`` of the outputs."""
+               sample_every, r_max, q_max, inc, mom, n_samples, hist_r, hist_q, cur1, cur2,
+               stop):
+    """Chunk ``chunk``'s trajectories, accumulated into row ``chunk`` of the outputs;
+    returns early once ``stop[0]`` is set (checked every ``STOP_CHECK`` steps)."""
     n_chunks, n_r, n_q = inc.shape[0], hist_r.shape[1], hist_q.shape[1]
     s_r, s_t = np.sqrt(2.0 * d_r), np.sqrt(2.0 * d_t)
     sq = np.sqrt(dt)
@@ -209,6 +213,8 @@ def _run_chunk(chunk, model, ke, ko, kn, kno, d_r, d_t, q0, n_traj, n_burn, n_st
             else:
                 x1[lane], x2[lane] = q0, 0.0
         for k in range(n_burn + n_steps):
+            if k % STOP_CHECK == 0 and stop[0]:
+                return
             for lane in range(n_l):
                 state, z1, z2 = _normal_pair(st[lane])
                 st[lane] = state
@@ -277,8 +283,9 @@ def _run_chunk(chunk, model, ke, ko, kn, kno, d_r, d_t, q0, n_traj, n_burn, n_st
 
 
 @nb.njit(cache=True, fastmath=True, nogil=True)
-def _trajectory(i, model, ke, ko, kn, kno, d_r, d_t, q0, n_burn, dt, seed, sample_every, out):
-    """Trajectory ``i``, sampled into ``out[i]``."""
+def _trajectory(i, model, ke, ko, kn, kno, d_r, d_t, q0, n_burn, dt, seed, sample_every, out,
+                stop):
+    """Trajectory ``i``, sampled into ``out[i]`` (early return once ``stop[0]`` is set)."""
     n_samples = out.shape[1]
     s_r, s_t = np.sqrt(2.0 * d_r), np.sqrt(2.0 * d_t)
     sq = np.sqrt(dt)
@@ -286,6 +293,8 @@ def _trajectory(i, model, ke, ko, kn, kno, d_r, d_t, q0, n_burn, dt, seed, sampl
     u, th, r = np.log(q0), 0.0, q0
     q1, q2 = q0, 0.0
     for k in range(n_burn + n_samples * sample_every):
+        if k % STOP_CHECK == 0 and stop[0]:
+            return
         j = k - n_burn
         if j >= 0 and j % sample_every == 0:
             if model == 0:
@@ -301,24 +310,35 @@ def _trajectory(i, model, ke, ko, kn, kno, d_r, d_t, q0, n_burn, dt, seed, sampl
 
 
 def _in_threads(kernel, n_tasks, *args):
-    """``kernel(task, *args)`` for every task, on numba's number of threads.
+    """``kernel(task, *args, stop)`` for every task, on numba's number of threads.
 
     The kernels release the GIL; plain threads instead of ``parallel=True`` compile
     in half the time (a cold cache's first simulation), with the same results: every
     task writes only its own rows.  Each thread takes a contiguous block of tasks, as
     ``prange`` does (interleaved tasks would write neighbouring rows at once).
+
+    The main thread only waits, so that a signal (Ctrl-C, SIGTERM turned into an
+    exception) interrupts it at once; it then sets ``stop[0]``, which the kernels
+    check every ``STOP_CHECK`` steps, waits the milliseconds they take to return and
+    re-raises: an interrupted simulation ends within a second, not when it is done.
     """
     blocks = np.array_split(np.arange(n_tasks), min(nb.get_num_threads(), n_tasks))
+    stop = np.zeros(1, dtype=np.int64)
 
     def run(block):
         for task in block:
-            kernel(int(task), *args)
+            if stop[0]:
+                return
+            kernel(int(task), *args, stop)
 
-    if len(blocks) == 1:
-        run(blocks[0])
-        return
     with ThreadPoolExecutor(len(blocks)) as pool:
-        list(pool.map(run, blocks))  # list(): re-raises a kernel's exception here
+        futures = [pool.submit(run, block) for block in blocks]
+        try:
+            for future in futures:
+                future.result()  # re-raises a kernel's exception here
+        except BaseException:
+            stop[0] = 1
+            raise
 
 
 def _check(model, D_r, D_theta, dt, n_traj, min_traj):

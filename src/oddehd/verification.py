@@ -15,6 +15,13 @@ from .normal_form import NormalForm
 from .swimming import CircleGait, swim
 from .waveforms import travelling_wave
 
+#: Relative changes of the modulus below this are rounding, not convergence: between
+#: CPUs and BLAS kernels the modulus differs by up to ~1e-14 of its scale (and a change
+#: with the phase samples on a circle where the modulus does not depend on the phase is
+#: ~1e-15), so 1e-12 leaves two orders of margin and is far below any real convergence
+#: step (1e-2 to 1e-6 here).  Values below it are drawn at it, marked as rounding.
+ROUNDING_FLOOR = 1e-12
+
 
 def swimming_formula_dataset(basis, filament, elasticity, radii, n_steps):
     """Swimming formula (Eqs. M05-M05d) against free swimming as the cycle shrinks.
@@ -65,7 +72,7 @@ def convergence_dataset(model, n_links_values, n_phase_values, nu_hat_max_over_2
     -------
     xarray.Dataset
         ``modulus_real``, ``modulus_imag`` on (``n_links``, ``nu_hat``) and on
-        (``n_phase``, ``nu_hat``).
+        (``n_phase``, ``nu_hat``), and their :func:`convergence_measures`.
     """
     e = model["elasticity"]
     r_lc = NormalForm.from_mapping(e).limit_cycle_radius
@@ -90,7 +97,7 @@ def convergence_dataset(model, n_links_values, n_phase_values, nu_hat_max_over_2
     by_n = [modulus(int(n), int(model["modulus"]["n_phase"])) for n in n_links_values]
     by_phase = [modulus(n_ref, int(p)) for p in n_phase_values]
     attrs = {"units": "1"}
-    return xr.Dataset(
+    ds = xr.Dataset(
         {
             "modulus_real": (("n_links", "nu_hat"), [d.modulus_real.values for d in by_n],
                              attrs | {"long_name": "Re of the modulus on the limit cycle"}),
@@ -108,6 +115,44 @@ def convergence_dataset(model, n_links_values, n_phase_values, nu_hat_max_over_2
             "nu_hat": ("nu_hat", nu_hat, {"long_name": "wavenumber across the diagonal",
                                           "units": "rad"}),
         },
+    )
+    return ds.merge(convergence_measures(ds))
+
+
+def convergence_measures(convergence):
+    """Relative changes of the modulus with ``n_links`` and with the phase samples.
+
+    Parameters
+    ----------
+    convergence : xarray.Dataset
+        As :func:`convergence_dataset`.
+
+    Returns
+    -------
+    xarray.Dataset
+        ``change_n_links`` on ``n_links_changed`` (from the second): the largest change of
+        ``modulus / n_links`` (both parts) from the previous ``n_links``, relative to
+        the largest ``|modulus| / n_links``; ``change_n_phase`` on ``n_phase_coarse`` (all
+        but the finest): the largest difference from the finest phase sampling, relative to
+        its largest part.  Values below :data:`ROUNDING_FLOOR` are rounding.
+    """
+    ds = convergence
+    n = ds.n_links.values[:, None]
+    scaled = np.concatenate([ds.modulus_real, ds.modulus_imag], axis=1) / n
+    ref = float((np.hypot(ds.modulus_real, ds.modulus_imag) / n).max())
+    change = np.abs(np.diff(scaled, axis=0)).max(axis=1) / ref
+    ph = np.concatenate([ds.modulus_real_phase, ds.modulus_imag_phase], axis=1)
+    err = np.abs(ph - ph[-1]).max(axis=1)[:-1] / np.abs(ph[-1]).max()
+    attrs = {"units": "1", "rounding_floor": ROUNDING_FLOOR}
+    return xr.Dataset(
+        {"change_n_links": ("n_links_changed", change, attrs | {
+            "long_name": "relative change of the modulus from the previous n_links"}),
+         "change_n_phase": ("n_phase_coarse", err, attrs | {
+             "long_name": "relative difference of the modulus from the finest phase sampling"})},
+        coords={"n_links_changed": ("n_links_changed", ds.n_links.values[1:],
+                                    {"long_name": "links (the finer of two successive)"}),
+                "n_phase_coarse": ("n_phase_coarse", ds.n_phase.values[:-1],
+                                   {"long_name": "phase samples (all but the finest)"})},
     )
 
 

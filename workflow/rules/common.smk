@@ -1,14 +1,27 @@
 import hashlib
 import re
+import warnings
 from pathlib import Path
 
 from snakemake.exceptions import WorkflowError
+from snakemake.logging import logger
 from snakemake.utils import validate
 
+from oddehd.config_checks import check_config
 from oddehd.provenance import code_digests, read_digest_memo, write_digest_memo
 
-# Refuse a bad config before any job runs; fills in the schema's defaults.
+# Refuse a bad config before any job runs; fills in the schema's defaults.  Then what
+# the schema cannot see: NaN or infinite numbers, jobs too large for the machine's
+# memory (refused), jobs that will take very long (a warning).
 validate(config, "../schemas/config.schema.json")
+with warnings.catch_warnings(record=True) as caught:
+    warnings.simplefilter("always")
+    try:
+        check_config(config)
+    except ValueError as err:
+        raise WorkflowError(f"config: {err}") from None
+for warning in caught:
+    logger.warning(f"config: warning: {warning.message}")
 
 SCRIPTS = Path(workflow.current_basedir).parent / "scripts"
 # Parsed code, kept between runs (checked against each file's SHA-256); saved at the
@@ -26,10 +39,18 @@ def code(script):
 
 
 def checked_data(section, name):
-    """``section['data_path']`` after checking its SHA-256 against ``data_sha256``
-    (null skips the check); a missing file is left to Snakemake, which names it."""
+    """``section['data_path']`` after checking that it is a file and its SHA-256 against
+    ``data_sha256`` (null skips the checksum).  Always, before any job: in a built
+    directory Snakemake would not look at the input of up-to-date jobs."""
     path, expected = section["data_path"], section["data_sha256"]
-    if path and expected and Path(path).is_file():
+    if path and not Path(path).is_file():
+        what = "a directory" if Path(path).is_dir() else "not a regular file"
+        problem = what if Path(path).exists() else "no such file"
+        raise WorkflowError(
+            f"{name}.data_path: {path}: {problem} (set {name}.data_path to the data file, "
+            "or to null to leave the data figures out)"
+        )
+    if path and expected:
         actual = hashlib.sha256(Path(path).read_bytes()).hexdigest()
         if actual != expected.lower():
             raise WorkflowError(

@@ -1,0 +1,119 @@
+"""The workflow's config beyond its JSON schema: finite numbers and the size of each job.
+
+The schema checks types and ranges, but ``.nan`` passes ``exclusiveMinimum`` and
+``.inf`` every bound, and no schema knows that ``n_links: 100000`` needs 1.3 TB.
+:func:`check_config` runs in the Snakefile, after the schema and before any job.
+No heavy imports (the Snakefile loads it on every run, a no-op included).
+"""
+
+from __future__ import annotations
+
+import math
+
+from .budget import Cost, check, filament_cost, simulation_cost
+
+__all__ = ["non_finite_keys", "config_costs", "check_config"]
+
+#: Model sections (each with a filament, a modulus and a swimming run).
+MODEL_SECTIONS = ("sinusoidal", "chlamydomonas", "human_sperm")
+
+
+def non_finite_keys(value, key=""):
+    """Dotted keys (``noise.D_r``, ``sweeps.sinusoidal.sperm_number[2]``) of every
+    NaN or infinite number in a nested mapping."""
+    if isinstance(value, dict):
+        return [k for name, v in value.items()
+                for k in non_finite_keys(v, f"{key}.{name}" if key else str(name))]
+    if isinstance(value, (list, tuple)):
+        return [k for i, v in enumerate(value) for k in non_finite_keys(v, f"{key}[{i}]")]
+    if isinstance(value, float) and not math.isfinite(value):
+        return [key]
+    return []
+
+
+def _modulus(what, section, hydro, settings, radii=None):
+    radii = settings["radii"] if radii is None else radii
+    return filament_cost(what, section["n_links"], settings["n_phase"] * len(radii), hydro,
+                         settings["n_nu_hat"])
+
+
+def config_costs(config):
+    """One :class:`oddehd.budget.Cost` per job of a validated config (defaults filled)."""
+    hydro = config["hydrodynamics"]
+    costs = []
+    for name in MODEL_SECTIONS:
+        sec = config[name]
+        h = hydro.get(sec["hydrodynamics"], {})
+        costs.append(_modulus(f"{name}.modulus (n_links = {sec['n_links']})", sec, h,
+                              sec["modulus"]))
+        swim = sec["swimming"]
+        costs.append(filament_cost(f"{name}.swimming (n_links = {sec['n_links']})",
+                                   sec["n_links"], 4 * swim["n_beats"] * swim["n_steps"], h))
+    dk = config["human_sperm"]["dresdner_katz"]
+    costs.append(_array("human_sperm.dresdner_katz", 10 * dk["n_points"] * dk["n_frames"]))
+    fig14 = config["fig14"]
+    for model in fig14["models"]:
+        for name, radii in (("sinusoidal", fig14["sinusoidal_radii"]), ("human_sperm", [1.0])):
+            costs.append(_modulus(f"fig14 ({name}, {model})", config[name],
+                                  hydro.get(model, {}), fig14, radii))
+    ver, sin = config["verification"], config["sinusoidal"]
+    sin_h = hydro.get(sin["hydrodynamics"], {})
+    em = ver["elastic_matrix"]
+    costs.append(filament_cost("verification.elastic_matrix", em["n_links"], em["n_phase"],
+                               sin_h))
+    sf = ver["swimming_formula"]
+    costs.append(filament_cost("verification.swimming_formula", sin["n_links"],
+                               4 * sf["n_steps"] * len(sf["radii"]), sin_h))
+    conv = ver["convergence"]
+    for name in ("sinusoidal", "chlamydomonas"):
+        sec = config[name]
+        h = hydro.get(sec["hydrodynamics"], {})
+        what = f"verification.convergence ({name}, n_links up to {max(conv['n_links'])})"
+        job = [filament_cost(what, n, sec["modulus"]["n_phase"], h, conv["n_nu_hat"])
+               for n in conv["n_links"]]
+        job += [filament_cost(what, sec["n_links"], p, h, conv["n_nu_hat"])
+                for p in conv["n_phase"]]
+        costs.append(sum(job[1:], job[0]))
+    for name, grid in config["sweeps"].items():
+        sec = config[name]
+        for n in grid["n_links"]:
+            for h in grid["hydrodynamics"]:
+                costs.append(_modulus(f"sweeps.{name} (n_links = {n}, {h})",
+                                      sec | {"n_links": n}, hydro.get(h, {}), sec["modulus"]))
+    noise = config["noise"]
+    sim, hist = noise["simulation"], noise["histogram"]
+    steps = sim["n_traj"] * (sim["t_burn"] + sim["t_run"]) / sim["dt"]
+    # The main run, then each noise strength of the sweep at an eighth of n_traj (twice:
+    # the multiplicative model and the literal tensor).
+    steps *= 1 + 2 * len(noise["sweep"]) / 8
+    costs.append(simulation_cost(f"noise.simulation (n_traj = {sim['n_traj']})", steps, 2,
+                                 hist["n_r"], hist["n_q"]))
+    fit = config["human_sperm"]["noise_fit"]
+    fsim, fhist = fit["simulation"], fit["histogram"]
+    steps = 1.1 * fsim["n_traj"] * fsim["n_periods"] * fsim["steps_per_period"] * len(fit["noise"])
+    costs.append(simulation_cost(f"human_sperm.noise_fit.simulation (n_traj = {fsim['n_traj']})",
+                                 steps, 1, fhist["n_r"], fhist["n_q"]))
+    lc = config["limit_cycle_trajectory"]
+    costs.append(_array("limit_cycle_trajectory.n_times", 2 * lc["n_times"]))
+    return costs
+
+
+def _array(what, n_doubles):
+    """Memory of arrays of ``n_doubles`` doubles in all, with no work to speak of."""
+    return Cost(what, 8.0 * n_doubles, 0.0)
+
+
+def check_config(config, memory=None):
+    """Refuse a config with a NaN or infinite number, or with a job that cannot fit in
+    memory; warn about a job that will take very long (:func:`oddehd.budget.check`).
+
+    Raises
+    ------
+    ValueError
+        Naming the keys.
+    """
+    bad = non_finite_keys(config)
+    if bad:
+        raise ValueError(f"not a finite number: {', '.join(bad)} (NaN and infinity are "
+                         "not valid parameter values)")
+    check(config_costs(config), memory)
