@@ -6,8 +6,10 @@ as :mod:`oddehd.io`.
 
 from __future__ import annotations
 
+import errno
 import os
 import tempfile
+from pathlib import Path
 
 
 def _umask():
@@ -28,3 +30,52 @@ def temporary_beside(path, suffix):
     os.fchmod(fd, 0o666 & ~_umask())
     os.close(fd)
     return tmp
+
+
+#: Free space below which a failed write is taken for a full disk (netCDF4 reports one
+#: as "NetCDF: HDF error", without the errno), and below which an output is refused
+#: before the computation.
+MIN_FREE_BYTES = 16 * 2**20
+
+
+def free_bytes(folder):
+    """Bytes that an unprivileged process can still write in ``folder``'s file system."""
+    stat = os.statvfs(folder)
+    return stat.f_bavail * stat.f_frsize
+
+
+def check_writable(path, what="output"):
+    """Raise :class:`OSError` naming ``what`` and ``path`` unless a file can be written
+    there: not a directory, in an existing folder that accepts a new file (a probe file
+    is created and removed), on a disk with :data:`MIN_FREE_BYTES` free.  For checking
+    before a long computation, not after it."""
+    path = Path(path)
+    if path.is_dir():
+        raise OSError(f"{what} {path}: is a directory; give a file name")
+    if not path.parent.is_dir():
+        raise OSError(f"{what} {path}: no folder {path.parent}")
+    try:
+        probe = temporary_beside(path, ".probe")
+    except OSError as err:
+        raise OSError(f"{what} {path}: cannot write in {path.parent} "
+                      f"({err.strerror or err})") from None
+    os.unlink(probe)
+    free = free_bytes(path.parent)
+    if free < MIN_FREE_BYTES:
+        raise OSError(errno.ENOSPC, f"{what} {path}: no space left on device ({free} bytes "
+                                    f"free in {path.parent})")
+
+
+def write_error(path, err):
+    """The one-line :class:`OSError` for a failed write of ``path``: a full disk named as
+    such (errno ENOSPC, also when the writer reports it as something else)."""
+    folder = Path(path).parent
+    try:
+        full = free_bytes(folder) < MIN_FREE_BYTES
+    except OSError:
+        full = False
+    if getattr(err, "errno", None) == errno.ENOSPC or full:
+        return OSError(errno.ENOSPC, f"{path}: no space left on device "
+                                     f"(writing in {folder})")
+    return OSError(getattr(err, "errno", None) or errno.EIO,
+                   f"{path}: could not be written ({' '.join(str(err).split())})")

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import signal
 import sys
 import warnings
 from pathlib import Path
@@ -23,7 +24,10 @@ from pathlib import Path
 import numpy as np
 
 from . import __version__
-from .loaders import WaveformError, WaveformWarning, load_waveform
+from .atomic import check_writable
+from .budget import WorkWarning, check, filament_cost
+from .inference import InferenceWarning
+from .loaders import WaveformError, WaveformWarning, check_uniform_time, load_waveform
 from .models import basis_dataset, data_waveform, modulus_dataset
 from .provenance import code_digests, git_commit, with_provenance
 
@@ -193,7 +197,7 @@ def noise_from_file(path, *, noise=("additive", "multiplicative"),
         :func:`oddehd.inference.noise_fit_dataset`.
     """
     from .loaders import MissingVariableError, is_trajectory_file, load_trajectory
-    from .inference import noise_fit_dataset
+    from .inference import InferenceError, noise_fit_dataset
 
     if is_trajectory_file(path):
         q = load_trajectory(path)
@@ -203,7 +207,22 @@ def noise_from_file(path, *, noise=("additive", "multiplicative"),
                                smoothing_degree=smoothing_degree, plane_angle=plane_angle).q
         except MissingVariableError as err:
             raise MissingVariableError(f"{err}; or a trajectory 'q' on (time, mode)") from None
-    return noise_fit_dataset(q, noise, estimator, select_model)
+        check_uniform_time(q.time.values, path, q.time.attrs.get("units", ""))
+    try:
+        return noise_fit_dataset(q, noise, estimator, select_model)
+    except InferenceError as err:
+        raise InferenceError(f"{path}: {err}") from err
+
+
+def _finite(text):
+    """argparse type: a finite number (NaN and infinity are refused, naming the option)."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
+    if not np.isfinite(value):
+        raise argparse.ArgumentTypeError(f"{text!r} is not a finite number")
+    return value
 
 
 def _waveform_options(parser):
@@ -215,11 +234,11 @@ def _waveform_options(parser):
                         help="also write a PNG/PDF figure (replaced likewise)")
     parser.add_argument("--n-links", type=int, default=80,
                         help="links of the filament (default 80)")
-    parser.add_argument("--frame-rate", type=float, help="frames per second (MATLAB input)")
+    parser.add_argument("--frame-rate", type=_finite, help="frames per second (MATLAB input)")
     parser.add_argument("--cell", type=int, help="MATLAB cell index (when several hold data)")
     parser.add_argument("--smoothing-degree", type=int, default=5,
                         help="Legendre degree of the tangent-angle fit, 0 for none (default 5)")
-    parser.add_argument("--plane-angle", type=float,
+    parser.add_argument("--plane-angle", type=_finite,
                         help="3-D data: projection plane direction in (y, z), degrees "
                              "(default: the most two-dimensional plane)")
     parser.add_argument("--quiet", action="store_true",
@@ -241,13 +260,13 @@ def _parser():
                        description=modulus_from_file.__doc__.split("\n\n")[0])
     m.add_argument("input", type=Path, help="waveform file (.mat, .nc or .csv)")
     _waveform_options(m)
-    m.add_argument("--sperm-number", type=float, default=3.0, help="Sp (default 3)")
-    m.add_argument("--drag-ratio", type=float, default=0.5,
+    m.add_argument("--sperm-number", type=_finite, default=3.0, help="Sp (default 3)")
+    m.add_argument("--drag-ratio", type=_finite, default=0.5,
                    help="xi_par / xi_perp (default 0.5)")
     m.add_argument("--clamped", action="store_true", help="clamped base instead of free")
-    m.add_argument("--kd", type=float, default=0.1, help="damping of other modes (default 0.1)")
+    m.add_argument("--kd", type=_finite, default=0.1, help="damping of other modes (default 0.1)")
     m.add_argument("--n-phase", type=int, default=64, help="phase samples (default 64)")
-    m.add_argument("--nu-hat-max", type=float, default=4.0,
+    m.add_argument("--nu-hat-max", type=_finite, default=4.0,
                    help="largest nu_hat / 2 pi (default 4)")
     m.add_argument("--n-nu-hat", type=int, default=321, help="nu_hat samples (default 321)")
     n = sub.add_parser("noise", help="the noisy limit cycle inferred from a trajectory "
@@ -269,10 +288,10 @@ def _check(args):
     """Argument errors (before any file is read)."""
     checks = [(args.n_links >= 3, "--n-links must be at least 3"),
               (args.smoothing_degree >= 0, "--smoothing-degree must be >= 0"),
+              (args.frame_rate is None or args.frame_rate > 0, "--frame-rate must be positive"),
               (args.output.suffix == ".nc", "--output must end in .nc"),
               (args.plot is None or args.plot.suffix in (".png", ".pdf"),
-               "--plot must end in .png or .pdf"),
-              (args.output.parent.is_dir(), f"--output: no folder {args.output.parent}")]
+               "--plot must end in .png or .pdf")]
     if args.command == "modulus":
         checks += [(args.sperm_number > 0, "--sperm-number must be positive"),
                    (args.drag_ratio > 0, "--drag-ratio must be positive"),
@@ -287,6 +306,11 @@ def _check(args):
         if path is not None and _same_file(path, args.input):
             raise ValueError(f"{option} {path} is the input file {args.input}: refusing to "
                              "overwrite it; choose another name")
+        if path is not None:
+            check_writable(path, option)
+    if args.command == "modulus":
+        check([filament_cost(f"--n-links {args.n_links} with --n-phase {args.n_phase}",
+                             args.n_links, args.n_phase, None, args.n_nu_hat)])
 
 
 def _same_file(a, b):
@@ -334,30 +358,51 @@ def _compute(args):
 
 def main(argv=None):
     """Entry point of the ``oddehd`` command."""
-    from numpy.linalg import LinAlgError
-
     from .io import save_figure, write_netcdf
+    from .script import EXPECTED_ERRORS, Stopped, one_line, stop_on_signals
 
     args = _parser().parse_args(argv)
+    stop_on_signals()
     try:
-        _check(args)
-        with warnings.catch_warnings(record=True) as caught:
-            warnings.simplefilter("always", WaveformWarning)
-            ds, title, figure = _compute(args)
-    except (WaveformError, ValueError, OSError, LinAlgError) as err:
-        print("oddehd: error: " + " ".join(str(err).split()), file=sys.stderr)
-        return 2
+        try:
+            with warnings.catch_warnings(record=True) as caught:
+                warnings.simplefilter("always", WaveformWarning)
+                warnings.simplefilter("always", WorkWarning)
+                warnings.simplefilter("always", InferenceWarning)
+                _check(args)
+                _say_warnings(caught)
+                ds, title, figure = _compute(args)
+        except EXPECTED_ERRORS as err:
+            print(f"oddehd: error: {one_line(err)}", file=sys.stderr)
+            return 2
+        _say_warnings(caught)
+        params = {k: (str(v) if isinstance(v, Path) else v) for k, v in vars(args).items()}
+        ds = with_provenance(ds, params, title, git_commit(Path(__file__).parent),
+                             code_digests(__file__))
+        fig = figure() if args.plot else None  # drawn before anything is written
+        try:
+            write_netcdf(ds, args.output)
+            if fig is not None:
+                save_figure(fig, [args.plot])
+        except OSError as err:
+            print(f"oddehd: error: {one_line(err)}", file=sys.stderr)
+            return 1
+    except (Stopped, KeyboardInterrupt) as err:
+        signum = err.signum if isinstance(err, Stopped) else int(signal.SIGINT)
+        print(f"oddehd: stopped by {signal.Signals(signum).name}", file=sys.stderr)
+        return 128 + signum
+    return 0
+
+
+def _say_warnings(caught):
+    """The project's warnings as one line each on standard error (others as Python shows
+    them); the list is emptied."""
     for w in caught:
-        if issubclass(w.category, WaveformWarning):
+        if issubclass(w.category, (WaveformWarning, WorkWarning, InferenceWarning)):
             print("oddehd: warning: " + " ".join(str(w.message).split()), file=sys.stderr)
         else:
             warnings.showwarning(w.message, w.category, w.filename, w.lineno)
-    params = {k: (str(v) if isinstance(v, Path) else v) for k, v in vars(args).items()}
-    write_netcdf(with_provenance(ds, params, title, git_commit(Path(__file__).parent),
-                                 code_digests(__file__)), args.output)
-    if args.plot:
-        save_figure(figure(), [args.plot])
-    return 0
+    caught.clear()
 
 
 if __name__ == "__main__":

@@ -105,26 +105,26 @@ def modulus_on_circles(filament, basis, normal_form, radii, n_phase, nu_hat, cla
     """
     if n_phase < 1:
         raise ValueError(f"n_phase must be at least 1, got {n_phase}")
-    phi = 2.0 * np.pi * np.arange(n_phase) / n_phase
     s = basis.s.values
-    q = np.zeros((n_phase, s.size))
+    q = np.zeros(s.size)  # one phase sample at a time: n_phase may be large
     k_mean = np.empty((len(radii), s.size, s.size))
     excluded = np.zeros(len(radii), dtype=int)
     total = len(radii) * n_phase
     for i, r in enumerate(radii):
-        q[:, 0], q[:, 1] = r * np.cos(phi), r * np.sin(phi)
         # Radius 0 is the mean shape at every phase: one sample stands for all.
         samples = 1 if r == 0 else n_phase
         weight = n_phase // samples  # phase samples each computed shape stands for
         k_sum, kept = np.zeros((s.size, s.size)), 0
         for j in range(samples):
+            phi = 2.0 * np.pi * j / n_phase
+            q[0], q[1] = r * np.cos(phi), r * np.sin(phi)
             # Shapes the hydrodynamics cannot describe are left out, and counted.
-            problem = filament.geometry_problem(basis.sigma0.values + basis.W.values @ q[j])
+            problem = filament.geometry_problem(basis.sigma0.values + basis.W.values @ q)
             if problem is None:
-                k_sum += intrinsic_elasticity(filament, basis, normal_form, q[j], clamped)
+                k_sum += intrinsic_elasticity(filament, basis, normal_form, q, clamped)
                 kept += 1
             else:
-                warnings.warn(f"r = {r:g}, phase {phi[j]:.3f}: {problem}; phase sample "
+                warnings.warn(f"r = {r:g}, phase {phi:.3f}: {problem}; phase sample "
                               "left out of the average", GeometryWarning, stacklevel=2)
             if progress is not None:
                 progress(i * n_phase + (j + 1) * weight, total)

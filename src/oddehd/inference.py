@@ -36,8 +36,10 @@ beyond the normal form.  The rest of the project sees xarray in and out.
 
 from __future__ import annotations
 
+import contextlib
 import functools
 import os
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -141,6 +143,39 @@ def _elastic_from_drift(c, cov_c, noise, diff, diff_var):
     return values, cov
 
 
+class InferenceError(ValueError):
+    """SFI or JAX failed on a trajectory: the step and the cause, in one line."""
+
+
+class InferenceWarning(UserWarning):
+    """An estimate that cannot be formed from this trajectory (it is NaN)."""
+
+
+@contextlib.contextmanager
+def _step(name):
+    """Whatever SFI or JAX raises inside becomes an :class:`InferenceError` naming the
+    step: the cause is the trajectory (or a limit of SFI's), not our code."""
+    try:
+        yield
+    except Exception as err:
+        raise InferenceError(f"{name} failed ({type(err).__name__}: "
+                             f"{' '.join(str(err).split())})") from err
+
+
+def _entropy_production(inf):
+    """SFI's entropy production of a linear fit, or NaN with an :class:`InferenceWarning`
+    where SFI cannot form it (its error bar is the square root of ``2 DeltaS + (2
+    N_b)^2``, complex when an ill-conditioned Gram matrix makes ``DeltaS`` very negative:
+    seen with strong tracking noise)."""
+    try:
+        return inf.compute_entropy_production()
+    except (TypeError, ValueError, ArithmeticError) as err:
+        warnings.warn("SFI's entropy production cannot be formed from this trajectory "
+                      f"({type(err).__name__}: {' '.join(str(err).split())}); "
+                      "entropy_production_sfi is NaN", InferenceWarning, stacklevel=2)
+        return {"Sdot_debiased": np.nan, "Sdot_error": np.nan}
+
+
 def _collection(x, dt):
     SFI = _sfi()
     return SFI.OverdampedLangevinInference(SFI.TrajectoryCollection.from_arrays(X=x, dt=dt))
@@ -182,40 +217,47 @@ def _fit(x, dt, estimator, noise, bases):
     variances)}`` and, for the linear estimator, SFI's entropy production.
     """
     normal_form, _, diffusion = bases
-    inf = _collection(x, dt)
     fits, entropy = {}, None
+    with _step(f"SFI's {estimator} drift fit"):
+        inf = _collection(x, dt)
+        if estimator == "linear":
+            inf.compute_diffusion_constant()
+            inf.infer_force_linear(normal_form)
+        else:
+            # Clean (model-generated or smoothed) data at coarse sampling: no
+            # measurement-noise instrument (SFI's advice), two RK4 substeps.
+            inf.infer_force(normal_form, eiv=False, n_substeps=2)
+            inf.compute_force_error()
+            cov = np.asarray(inf.force_coefficients_covariance, dtype=float)
+        c = np.asarray(inf.force_coefficients, dtype=float)
     if estimator == "linear":
-        inf.compute_diffusion_constant()
-        inf.infer_force_linear(normal_form)
-        entropy = inf.compute_entropy_production()
-        for k, model in enumerate(noise):  # SFI fits diffusion once per object
-            fit = inf if k == 0 else _collection(x, dt)
-            if k:
-                fit.compute_diffusion_constant()
-            d, var = _diffusion(fit, diffusion[model], linear=True)
-            fits[model] = (_sandwich(inf, fit, normal_form, x, dt), d, var)
-    else:
-        # Clean (model-generated or smoothed) data at coarse sampling: no
-        # measurement-noise instrument (SFI's advice), two RK4 substeps.
-        inf.infer_force(normal_form, eiv=False, n_substeps=2)
-        inf.compute_force_error()
-        cov = np.asarray(inf.force_coefficients_covariance, dtype=float)
-        for model in noise:  # each refit replaces the previous diffusion
-            fits[model] = (cov, *_diffusion(inf, diffusion[model], linear=False))
-    return np.asarray(inf.force_coefficients, dtype=float), fits, entropy
+        with _step("SFI's entropy production"):
+            entropy = _entropy_production(inf)
+    for k, model in enumerate(noise):
+        with _step(f"SFI's {estimator} diffusion fit ({model} noise)"):
+            if estimator == "linear":  # SFI fits diffusion once per object
+                fit = inf if k == 0 else _collection(x, dt)
+                if k:
+                    fit.compute_diffusion_constant()
+                d, var = _diffusion(fit, diffusion[model], linear=True)
+                fits[model] = (_sandwich(inf, fit, normal_form, x, dt), d, var)
+            else:  # each refit replaces the previous diffusion
+                fits[model] = (cov, *_diffusion(inf, diffusion[model], linear=False))
+    return c, fits, entropy
 
 
 def _select_cubic(x, dt, estimator, bases, p=0.05, max_k=10):
     """Terms of the general cubic drift that PASTIS keeps (a boolean per term); the
     beam search stops at ``max_k`` terms (2.5 times the normal form's four)."""
     _, cubic, _ = bases
-    inf = _collection(x, dt)
-    if estimator == "linear":
-        inf.compute_diffusion_constant()
-        inf.infer_force_linear(cubic)
-    else:
-        inf.infer_force(cubic, eiv=False, n_substeps=2)
-    inf.sparsify_force(criterion="PASTIS", p=p, max_k=max_k)
+    with _step("SFI's PASTIS selection among cubic drifts"):
+        inf = _collection(x, dt)
+        if estimator == "linear":
+            inf.compute_diffusion_constant()
+            inf.infer_force_linear(cubic)
+        else:
+            inf.infer_force(cubic, eiv=False, n_substeps=2)
+        inf.sparsify_force(criterion="PASTIS", p=p, max_k=max_k)
     kept = np.zeros(len(NORMAL_FORM_TERMS) + len(COMPLEMENT_TERMS), dtype=bool)
     kept[np.asarray(inf.force_support, dtype=int)] = True
     return kept

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import xarray as xr
 
-from .atomic import temporary_beside
+from .atomic import temporary_beside, write_error
 
 
 def write_netcdf(ds, path):
@@ -24,9 +24,21 @@ def write_netcdf(ds, path):
     try:
         ds.to_netcdf(tmp, engine="netcdf4", encoding=encoding)
         os.replace(tmp, path)
+    except (OSError, RuntimeError) as err:  # netCDF4 reports a full disk as RuntimeError
+        Path(tmp).unlink(missing_ok=True)
+        raise write_error(path, err) from err
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
+
+
+class UnreadableFileError(OSError):
+    """A file that is missing or not readable NetCDF; ``path`` names it (so that the
+    workflow's scripts can say how to rebuild it)."""
+
+    def __init__(self, path, err):
+        self.path = str(path)
+        super().__init__(f"{path}: not a readable NetCDF file ({' '.join(str(err).split())})")
 
 
 def read_netcdf(path):
@@ -34,15 +46,14 @@ def read_netcdf(path):
 
     Raises
     ------
-    OSError
+    UnreadableFileError
         Naming the file, when it is missing or not readable NetCDF.
     """
     try:
         with xr.open_dataset(path, engine="netcdf4") as ds:
             return ds.load()
     except (OSError, ValueError, RuntimeError) as err:
-        raise OSError(f"{path}: not a readable NetCDF file ({err}); delete it and rerun "
-                      "the workflow to regenerate it") from err
+        raise UnreadableFileError(path, err) from err
 
 
 def save_figure(fig, paths, dpi=200):
@@ -65,6 +76,9 @@ def save_figure(fig, paths, dpi=200):
                 meta = {"CreationDate": None} if fmt == "pdf" else {"Software": None}
                 fig.savefig(tmp, format=fmt, metadata=meta, dpi=dpi)
                 os.replace(tmp, path)
+            except OSError as err:
+                Path(tmp).unlink(missing_ok=True)
+                raise write_error(path, err) from err
             except BaseException:
                 Path(tmp).unlink(missing_ok=True)
                 raise

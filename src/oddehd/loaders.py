@@ -30,6 +30,8 @@ MIN_POINTS = 4
 S_TOLERANCE = 1e-9
 #: Fewest samples of a q(t) trajectory for the noise inference.
 MIN_SAMPLES = 16
+#: A frame interval longer than this many times the median one is a gap in the record.
+MAX_GAP = 1.5
 
 
 class WaveformError(ValueError):
@@ -57,6 +59,45 @@ def _check_real(values, what, path):
         bad = int(np.sum(~np.isfinite(values)))
         _fail(path, f"{what} has {bad} NaN or infinite values")
     return values
+
+
+def check_input_file(path):
+    """Raise :class:`WaveformError` unless ``path`` is a regular file, saying what it is."""
+    path = Path(path)
+    if path.is_file():
+        return path
+    if path.is_dir():
+        _fail(path, "is a directory, not a data file")
+    if path.exists():
+        _fail(path, "is not a regular file (a device, a pipe or a socket): give a data file")
+    _fail(path, "no such file")
+
+
+def check_time_gaps(time, path="waveform", units=""):
+    """Raise :class:`WaveformError` naming the largest gap when one frame interval is
+    longer than :data:`MAX_GAP` times the median one (frames lost, or two records
+    joined): the phase speed and the noise fit assume an unbroken record."""
+    steps = np.diff(np.asarray(time, dtype=float))
+    median = float(np.median(steps))
+    i = int(np.argmax(steps))
+    if steps[i] > MAX_GAP * median:
+        unit = f" {units}" if units and units != "1" else ""
+        _fail(path, f"the record has a gap in time: {steps[i]:.4g}{unit} between t = "
+                    f"{time[i]:.6g} and {time[i + 1]:.6g}{unit}, {steps[i] / median:.3g} times "
+                    f"the median frame interval {median:.4g}{unit}; split the record at the "
+                    "gap, or give the part without it")
+
+
+def check_uniform_time(time, path="trajectory", units=""):
+    """Raise :class:`WaveformError` unless ``time`` is uniformly sampled (relative 1e-6),
+    naming the largest gap or the range of the intervals (the noise fit needs a fixed
+    interval)."""
+    check_time_gaps(time, path, units)
+    steps = np.diff(np.asarray(time, dtype=float))
+    if not np.allclose(steps, steps.mean(), rtol=1e-6, atol=0):
+        _fail(path, f"time is not uniformly sampled: frame intervals from {steps.min():.6g} to "
+                    f"{steps.max():.6g} (the noise fit needs a fixed interval; resample the "
+                    "record)")
 
 
 def validate_waveform(ds, path="waveform"):
@@ -88,6 +129,7 @@ def validate_waveform(ds, path="waveform"):
     time = _check_real(ds["time"].values, "time", path)
     if not np.all(np.diff(time) > 0):
         _fail(path, "time is not strictly increasing")
+    check_time_gaps(time, path, ds["time"].attrs.get("units", ""))
     if kind == "tangent_angle":
         s = _check_real(ds["s"].values, "arclength s", path)
         if not np.all(np.diff(s) > 0):
@@ -122,6 +164,12 @@ def _time_axis(n_frames, frame_rate):
 def _read_mat(path, frame_rate, cell):
     from scipy.io import loadmat
 
+    with open(path, "rb") as file:
+        header = file.read(520)
+    if header.startswith(b"MATLAB 7.3") or header[512:520] == b"\x89HDF\r\n\x1a\n":
+        _fail(path, "a MATLAB v7.3 (HDF5) file, which is not supported: save it as v7 in "
+                    "MATLAB (save(filename, 'X', 'Y', 'Z', '-v7')), or write the centreline "
+                    "as NetCDF or CSV (docs/waveform_formats.md)")
     try:
         mat = loadmat(path)
     except Exception as err:  # scipy raises several types for corrupt files
@@ -213,9 +261,7 @@ def load_waveform(path, frame_rate=None, cell=None):
         ``x``, ``y`` [, ``z``] on (``time``, ``point``), or ``tangent_angle``
         on (``time``, ``s``).
     """
-    path = Path(path)
-    if not path.is_file():
-        raise WaveformError(f"{path}: no such file")
+    path = check_input_file(path)
     suffix = path.suffix.lower()
     if suffix == ".mat":
         if frame_rate is None:
@@ -262,9 +308,7 @@ def load_trajectory(path):
     WaveformError
         Naming the file and what is wrong.
     """
-    path = Path(path)
-    if not path.is_file():
-        raise WaveformError(f"{path}: no such file")
+    path = check_input_file(path)
     ds = _read_netcdf(path)
     if "q" not in ds.data_vars:
         _fail(path, f"missing variable 'q' (found {sorted(ds.data_vars)})")
@@ -279,9 +323,7 @@ def load_trajectory(path):
     if q.sizes["time"] < MIN_SAMPLES:
         _fail(path, f"too few samples: {q.sizes['time']} (need at least {MIN_SAMPLES})")
     time = _check_real(q["time"].values, "time", path)
-    steps = np.diff(time)
-    if not np.all(steps > 0):
+    if not np.all(np.diff(time) > 0):
         _fail(path, "time is not strictly increasing")
-    if not np.allclose(steps, steps.mean(), rtol=1e-6, atol=0):
-        _fail(path, "time is not uniformly sampled (the inference needs a fixed interval)")
+    check_uniform_time(time, path, q["time"].attrs.get("units", ""))
     return q.transpose("time", "mode")

@@ -152,7 +152,13 @@ def run(main, snakemake=None, doc=None, argv=None):
         _end(f"{name}: stopped by {signal.Signals(signum).name}; no output written",
              128 + signum, logger, echo=log is not None)
     except EXPECTED_ERRORS as err:
-        _end(f"{name}: error: {one_line(err)}", 1, logger, echo=log is not None)
+        message = one_line(err)
+        if snakemake is not None and getattr(err, "path", None) in inputs.values():
+            # Deleting the file and rerunning would not do: Snakemake does not rebuild a
+            # missing intermediate whose products are up to date.
+            message += (f"; rebuild it with: snakemake --force {err.path} (and your usual "
+                        "options), then run snakemake again")
+        _end(f"{name}: error: {message}", 1, logger, echo=log is not None)
     except Exception:
         logger.exception("failed")
         raise
