@@ -7,6 +7,7 @@ import os
 import stat
 import subprocess
 import sys
+from pathlib import Path
 from types import SimpleNamespace
 
 import numpy as np
@@ -297,3 +298,135 @@ def test_noise_refuses_to_overwrite_its_input_and_bad_options(tmp_path):
         proc = oddehd_cli("noise", source, *args)
         assert proc.returncode == 2 and len(proc.stderr.strip().splitlines()) == 1, proc.stderr
     assert source.read_bytes() == before and not (tmp_path / "o.nc").exists()
+
+
+@pytest.mark.parametrize("option", ["--kd", "--drag-ratio", "--sperm-number", "--nu-hat-max",
+                                    "--frame-rate", "--plane-angle"])
+@pytest.mark.parametrize("value", ["inf", "nan", "-inf"])
+def test_a_non_finite_option_is_refused_naming_it(tmp_path, option, value):
+    proc = oddehd_cli("modulus", beat(tmp_path / "w.nc"), "-o", tmp_path / "o.nc",
+                      f"{option}={value}")
+    assert proc.returncode == 2
+    assert proc.stderr.strip().splitlines() == [
+        f"oddehd: error: argument {option}: '{value}' is not a finite number "
+        "(see oddehd modulus --help)"]
+    assert not (tmp_path / "o.nc").exists()
+
+
+def test_sizes_that_cannot_fit_in_memory_are_refused_at_once(tmp_path):
+    proc = oddehd_cli("modulus", beat(tmp_path / "w.nc"), "-o", tmp_path / "o.nc",
+                      "--n-links", 100000)
+    assert proc.returncode == 2
+    line, = proc.stderr.strip().splitlines()
+    assert line.startswith("oddehd: error: --n-links 100000 with --n-phase 64 needs about "
+                           "1.17 TiB of memory (this machine has ")
+    assert not (tmp_path / "o.nc").exists()
+
+
+@pytest.mark.parametrize("option", ["--output", "--plot"])
+@pytest.mark.parametrize("where, message", [
+    (lambda d, suffix: (d / f"folder{suffix}").mkdir() or d / f"folder{suffix}",
+     "is a directory"),
+    (lambda d, suffix: Path("/proc") / f"out{suffix}", "cannot write in /proc"),
+    (lambda d, suffix: d / "missing" / f"o{suffix}", "no folder"),
+])
+def test_an_output_that_cannot_be_written_is_refused_before_computing(tmp_path, option, where,
+                                                                      message):
+    source = beat(tmp_path / "w.nc")
+    if option == "--output":
+        args = ["-o", where(tmp_path, ".nc")]
+    else:
+        args = ["-o", tmp_path / "o.nc", "--plot", where(tmp_path, ".png")]
+    before = sorted(tmp_path.rglob("*"))
+    proc = oddehd_cli("modulus", source, *args, "--n-links", 20, "--n-phase", 4)
+    assert proc.returncode == 2, proc.stderr
+    line, = proc.stderr.strip().splitlines()
+    assert line.startswith(f"oddehd: error: {option}") and message in line, line
+    assert sorted(tmp_path.rglob("*")) == before
+
+
+def _in_a_full_file_system(code, size="256k"):
+    """Run Python ``code`` with ``FULL`` a folder on a tmpfs of ``size`` (a user and mount
+    namespace: no root needed where unprivileged namespaces are allowed)."""
+    import shutil
+
+    script = (f"mkdir -p /tmp/oddehd-full && mount -t tmpfs -o size={size} tmpfs "
+              f"/tmp/oddehd-full && FULL=/tmp/oddehd-full {sys.executable} -c \"$0\"")
+    if shutil.which("unshare") is None:
+        return None
+    proc = subprocess.run(["unshare", "--user", "--map-root-user", "--mount", "sh", "-c",
+                           script, code], capture_output=True, text=True)
+    if "mount:" in proc.stderr or "unshare:" in proc.stderr:
+        return None
+    return proc
+
+
+def test_a_full_disk_is_reported_as_a_full_disk(tmp_path, monkeypatch):
+    """Writing a NetCDF file onto a full file system (netCDF4 says "NetCDF: HDF error"):
+    one OSError, errno ENOSPC, "no space left on device", no temporary file left.  On a
+    real 256 KiB tmpfs where the machine allows it, and always with the same failure
+    injected (a writer that raises as netCDF4 does, and no free space)."""
+    import errno
+
+    from oddehd import atomic, io as oddehd_io
+
+    source = beat(tmp_path / "w.nc")
+    code = ("import os, errno, numpy as np, xarray as xr\n"
+            "from oddehd.io import write_netcdf\n"
+            "p = os.environ['FULL'] + '/big.nc'\n"
+            "ds = xr.Dataset({'v': ('x', np.random.default_rng(0).random(200000))})\n"
+            "try:\n    write_netcdf(ds, p)\n"
+            "except OSError as e:\n    print(e.errno == errno.ENOSPC, e, sorted(os.listdir(os.environ['FULL'])))\n")
+    real = _in_a_full_file_system(code)
+    if real is not None:
+        assert real.stdout.startswith("True ") and "no space left on device" in real.stdout, (
+            real.stdout + real.stderr)
+        assert real.stdout.rstrip().endswith("[]")
+    monkeypatch.setattr(atomic, "free_bytes", lambda folder: 0)
+    monkeypatch.setattr(xr.Dataset, "to_netcdf",
+                        lambda self, path, **kw: (open(path, "wb").write(b"x"),
+                                                  (_ for _ in ()).throw(
+                                                      RuntimeError("NetCDF: HDF error"))))
+    with pytest.raises(OSError) as err:
+        oddehd_io.write_netcdf(xr.Dataset({"v": ("x", [1.0])}), tmp_path / "o.nc")
+    assert err.value.errno == errno.ENOSPC and "no space left on device" in str(err.value)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["w.nc"]
+    proc = oddehd_cli("modulus", source, "-o", tmp_path / "o.nc")
+    assert proc.returncode == 2 and "--output" in proc.stderr
+    assert "no space left on device" in proc.stderr
+
+
+def _with_gap(path, seconds=5.0):
+    ds = xr.load_dataset(path)
+    t = ds.time.values.copy()
+    t[30:] += seconds
+    ds.assign_coords(time=("time", t, {"units": "s"})).to_netcdf(path)
+    return path
+
+
+@pytest.mark.parametrize("command", ["modulus", "noise"])
+def test_a_gap_in_time_is_refused_naming_the_file_and_the_gap(tmp_path, command):
+    source = _with_gap(beat(tmp_path / "w.nc"))
+    proc = oddehd_cli(command, source, "-o", tmp_path / "o.nc", "--n-links", 20)
+    assert proc.returncode == 2
+    line, = proc.stderr.strip().splitlines()
+    assert f"{source}: the record has a gap in time: 5.01 s between t = 0.29 and 5.3 s" in line
+    assert not (tmp_path / "o.nc").exists()
+
+
+@pytest.mark.parametrize("make, message", [
+    (lambda p: p, "is a directory, not a data file"),
+    (lambda p: "/dev/null", "is not a regular file"),
+    (lambda p: (p / "v73.mat").write_bytes(
+        b"MATLAB 7.3 MAT-file, Platform: GLNXA64".ljust(512, b" ") + b"\x89HDF\r\n\x1a\n"
+        + bytes(64)) and p / "v73.mat", "a MATLAB v7.3 (HDF5) file, which is not supported: "
+                                        "save it as v7"),
+])
+@pytest.mark.parametrize("command", ["modulus", "noise"])
+def test_an_input_that_is_no_data_file_is_named_for_what_it_is(tmp_path, make, message,
+                                                               command):
+    source = make(tmp_path)
+    proc = oddehd_cli(command, source, "-o", tmp_path / "o.nc", "--frame-rate", 90)
+    assert proc.returncode == 2
+    line, = proc.stderr.strip().splitlines()
+    assert line.startswith(f"oddehd: error: {source}: {message}"), line

@@ -199,3 +199,84 @@ def test_bad_trajectories_are_refused(change, message):
         fit_normal_form(change(q))
     with pytest.raises(ValueError, match="noise must be among"):
         fit_normal_form(q, noise="pink")
+
+
+def _sfi_class():
+    from oddehd.inference import _sfi
+
+    return _sfi().OverdampedLangevinInference
+
+
+def test_an_entropy_production_sfi_cannot_form_is_nan_with_a_warning(monkeypatch):
+    """SFI's error bar is sqrt(2 DeltaS + (2 N_b)^2), complex when an ill-conditioned
+    Gram matrix makes DeltaS very negative (seen with strong tracking noise): float()
+    then raises TypeError inside SFI.  The estimate becomes NaN, the fit goes on."""
+    from oddehd.inference import InferenceWarning
+
+    def negative_delta_s(self, *args, **kwargs):
+        return float((2.0 * -50.0 + (2.0 * 4) ** 2) ** 0.5)  # what SFI computes
+
+    monkeypatch.setattr(_sfi_class(), "compute_entropy_production", negative_delta_s)
+    q = simulated("additive", n_periods=20).isel(trajectory=0)
+    with pytest.warns(InferenceWarning, match="entropy production cannot be formed"):
+        fit = fit_normal_form(q, noise="additive", estimator="linear", select_model=False)
+    assert np.isnan(float(fit.entropy_production_sfi))
+    assert np.isfinite(float(fit.ke.squeeze()))
+
+
+@pytest.mark.parametrize("method, step", [
+    ("infer_force_linear", "SFI's linear drift fit failed (RuntimeError: XLA ran out"),
+    ("infer_diffusion_linear", "SFI's linear diffusion fit (additive noise) failed "
+                               "(RuntimeError: XLA ran out"),
+])
+def test_whatever_sfi_raises_is_one_line_naming_the_step(monkeypatch, method, step):
+    from oddehd.inference import InferenceError
+
+    def fail(self, *args, **kwargs):
+        raise RuntimeError("XLA ran out of memory\n  (a multi-line message)")
+
+    monkeypatch.setattr(_sfi_class(), method, fail)
+    q = simulated("additive", n_periods=20).isel(trajectory=0)
+    with pytest.raises(InferenceError) as err:
+        fit_normal_form(q, noise="additive", estimator="linear", select_model=False)
+    assert str(err.value).startswith(step) and "\n" not in str(err.value)
+
+
+def test_a_record_with_strong_tracking_noise_gives_no_traceback(tmp_path):
+    """The synthetic microscopy record (90 fps, 279 frames, 46 um) with 1 um of tracking
+    noise, seed 1, where SFI's entropy production cannot be formed on the development
+    machine: `oddehd noise` ends with status 0 and one warning line instead of
+    SFI's TypeError (elsewhere the estimate may form: then it is finite)."""
+    import contextlib
+    import io
+
+    from oddehd.cli import main
+    from oddehd.synthetic import microscopy_record
+
+    source = tmp_path / "record.nc"
+    microscopy_record(tracking_noise_um=1.0, seed=1).drop_vars("q_true").to_netcdf(source)
+    err = io.StringIO()
+    with contextlib.redirect_stderr(err):
+        status = main(["noise", str(source), "-o", str(tmp_path / "fit.nc"), "--noise",
+                       "additive", "--estimator", "linear", "--no-model-selection"])
+    assert status == 0, err.getvalue()
+    assert "Traceback" not in err.getvalue()
+    ep = float(xr.load_dataset(tmp_path / "fit.nc").entropy_production_sfi)
+    warned = "oddehd: warning: SFI's entropy production cannot be formed" in err.getvalue()
+    assert warned == np.isnan(ep), err.getvalue()
+
+
+def test_the_command_names_the_input_and_the_step_of_an_sfi_failure(monkeypatch, tmp_path):
+    from test_cli import oddehd_cli, trajectory_file
+
+    def fail(self, *args, **kwargs):
+        raise RuntimeError("XLA ran out of memory")
+
+    monkeypatch.setattr(_sfi_class(), "infer_force_linear", fail)
+    source = trajectory_file(tmp_path / "q.nc", n=200)
+    proc = oddehd_cli("noise", source, "-o", tmp_path / "o.nc", "--estimator", "linear")
+    assert proc.returncode == 2
+    assert proc.stderr.strip().splitlines() == [
+        f"oddehd: error: {source}: SFI's linear drift fit failed (RuntimeError: XLA ran out "
+        "of memory)"]
+    assert not (tmp_path / "o.nc").exists()

@@ -108,3 +108,57 @@ def test_corrupt_intermediate_is_named(built_workflow, tmp_path):
     assert proc.returncode != 0
     log = (workdir / "logs" / "sinusoidal" / "modulus.log").read_text()
     assert f"{basis.relative_to(workdir)}: not a readable NetCDF file" in log
+
+
+def test_very_long_job_is_announced_before_it_starts(tmp_path):
+    """noise.simulation.n_traj = 1e12 (an integer, valid to the schema) runs, but the
+    estimated time is said first."""
+    workdir = copy_workflow(tmp_path)
+    edit_config(workdir, lambda c: c["noise"]["simulation"].update(n_traj=10**12))
+    proc = snakemake(workdir, "--dry-run", "results/noise/multiplicative.nc")
+    text = proc.stdout + proc.stderr
+    assert ("config: warning: noise.simulation (n_traj = 1000000000000, histogram n_q = 40): "
+            "about") in text, text
+    assert "years of computing" in text
+
+
+@pytest.mark.parametrize("make, problem", [
+    (lambda d: d / "none.mat", "no such file"),
+    (lambda d: d, "a directory"),
+])
+def test_a_mistyped_data_path_is_refused_in_a_built_directory(built_workflow, tmp_path, make,
+                                                              problem):
+    """Snakemake would say "Nothing to be done" (it does not look at the inputs of
+    up-to-date jobs) and keep the old data figures."""
+    workdir = clone_built(built_workflow, tmp_path)
+    path = make(workdir / "data")
+    edit_config(workdir, lambda c: c["human_sperm"].update(data_path=str(path),
+                                                          data_sha256=None))
+    proc = snakemake(workdir, check=False)
+    text = proc.stdout + proc.stderr
+    assert proc.returncode != 0, text
+    assert f"human_sperm.data_path: {path}: {problem}" in text, text
+    assert "Nothing to be done" not in text
+
+
+def test_following_the_advice_for_a_truncated_intermediate_rebuilds_everything(
+        built_workflow, tmp_path):
+    """The job that reads a truncated intermediate fails naming it and says how to rebuild
+    it; doing exactly that, then running snakemake again, restores every result."""
+    workdir = clone_built(built_workflow, tmp_path)
+    before = sorted(p.relative_to(workdir) for p in (workdir / "results").rglob("*.nc"))
+    basis = workdir / "results" / "sinusoidal" / "shape_basis.nc"
+    basis.write_bytes(basis.read_bytes()[:100])
+    proc = snakemake(workdir, check=False)
+    assert proc.returncode != 0
+    log = (workdir / "logs" / "sinusoidal" / "modulus.log").read_text()
+    advice = "snakemake --force results/sinusoidal/shape_basis.nc"
+    assert "results/sinusoidal/shape_basis.nc: not a readable NetCDF file" in log, log
+    assert f"rebuild it with: {advice}" in log, log
+    assert "Traceback" not in log
+    snakemake(workdir, *advice.split()[1:])
+    snakemake(workdir)
+    after = sorted(p.relative_to(workdir) for p in (workdir / "results").rglob("*.nc"))
+    assert after == before
+    dry = snakemake(workdir, "--dry-run")
+    assert "Nothing to be done" in dry.stdout + dry.stderr

@@ -207,6 +207,16 @@ def test_figure_targets_build_only_what_they_need(tmp_path):
     (lambda c: c["sinusoidal"].update(sperm_nubmer=3.0), "sperm_nubmer"),
     (lambda c: c.update(sinusodial=c.pop("sinusoidal")), "sinusodial"),
     (lambda c: c["sinusoidal"]["modulus"].update(radii=[-1.0]), "radii"),
+    # Valid to the schema (NaN passes exclusiveMinimum, infinity every bound), not to
+    # the physics; and sizes that cannot fit in memory.
+    (lambda c: c["noise"].update(D_r=float("nan")), "not a finite number: noise.D_r"),
+    (lambda c: c["sweeps"]["sinusoidal"].update(sperm_number=[2.0, float("inf")]),
+     "not a finite number: sweeps.sinusoidal.sperm_number[1]"),
+    (lambda c: c["chlamydomonas"]["elasticity"].update(kno=float("-inf")),
+     "chlamydomonas.elasticity.kno"),
+    (lambda c: c["sinusoidal"].update(n_links=100000),
+     "sinusoidal.modulus (n_links = 100000) needs about 1.17 TiB of memory"),
+    (lambda c: c["noise"]["histogram"].update(n_q=100000), "noise.simulation"),
 ])
 def test_bad_config_refused_before_any_job(tmp_path, change, key):
     workdir = copy_workflow(tmp_path)

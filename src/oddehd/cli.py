@@ -358,39 +358,46 @@ def _compute(args):
 
 def main(argv=None):
     """Entry point of the ``oddehd`` command."""
-    from .io import save_figure, write_netcdf
-    from .script import EXPECTED_ERRORS, Stopped, one_line, stop_on_signals
+    from .script import Stopped, stop_on_signals
 
     args = _parser().parse_args(argv)
-    stop_on_signals()
     try:
-        try:
-            with warnings.catch_warnings(record=True) as caught:
-                warnings.simplefilter("always", WaveformWarning)
-                warnings.simplefilter("always", WorkWarning)
-                warnings.simplefilter("always", InferenceWarning)
-                _check(args)
-                _say_warnings(caught)
-                ds, title, figure = _compute(args)
-        except EXPECTED_ERRORS as err:
-            print(f"oddehd: error: {one_line(err)}", file=sys.stderr)
-            return 2
-        _say_warnings(caught)
-        params = {k: (str(v) if isinstance(v, Path) else v) for k, v in vars(args).items()}
-        ds = with_provenance(ds, params, title, git_commit(Path(__file__).parent),
-                             code_digests(__file__))
-        fig = figure() if args.plot else None  # drawn before anything is written
-        try:
-            write_netcdf(ds, args.output)
-            if fig is not None:
-                save_figure(fig, [args.plot])
-        except OSError as err:
-            print(f"oddehd: error: {one_line(err)}", file=sys.stderr)
-            return 1
+        with stop_on_signals():
+            return _run(args)
     except (Stopped, KeyboardInterrupt) as err:
         signum = err.signum if isinstance(err, Stopped) else int(signal.SIGINT)
         print(f"oddehd: stopped by {signal.Signals(signum).name}", file=sys.stderr)
         return 128 + signum
+
+
+def _run(args):
+    """The command, after its arguments are parsed: its exit status."""
+    from .io import save_figure, write_netcdf
+    from .script import EXPECTED_ERRORS, one_line
+
+    try:
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always", WaveformWarning)
+            warnings.simplefilter("always", WorkWarning)
+            warnings.simplefilter("always", InferenceWarning)
+            _check(args)
+            _say_warnings(caught)
+            ds, title, figure = _compute(args)
+    except EXPECTED_ERRORS as err:
+        print(f"oddehd: error: {one_line(err)}", file=sys.stderr)
+        return 2
+    _say_warnings(caught)
+    params = {k: (str(v) if isinstance(v, Path) else v) for k, v in vars(args).items()}
+    ds = with_provenance(ds, params, title, git_commit(Path(__file__).parent),
+                         code_digests(__file__))
+    fig = figure() if args.plot else None  # drawn before anything is written
+    try:
+        write_netcdf(ds, args.output)
+        if fig is not None:
+            save_figure(fig, [args.plot])
+    except OSError as err:
+        print(f"oddehd: error: {one_line(err)}", file=sys.stderr)
+        return 1
     return 0
 
 

@@ -86,13 +86,15 @@ def config_costs(config):
     # The main run, then each noise strength of the sweep at an eighth of n_traj (twice:
     # the multiplicative model and the literal tensor).
     steps *= 1 + 2 * len(noise["sweep"]) / 8
-    costs.append(simulation_cost(f"noise.simulation (n_traj = {sim['n_traj']})", steps, 2,
-                                 hist["n_r"], hist["n_q"]))
+    costs.append(simulation_cost(
+        f"noise.simulation (n_traj = {sim['n_traj']}, histogram n_q = {hist['n_q']})", steps, 2,
+        hist["n_r"], hist["n_q"]))
     fit = config["human_sperm"]["noise_fit"]
     fsim, fhist = fit["simulation"], fit["histogram"]
     steps = 1.1 * fsim["n_traj"] * fsim["n_periods"] * fsim["steps_per_period"] * len(fit["noise"])
-    costs.append(simulation_cost(f"human_sperm.noise_fit.simulation (n_traj = {fsim['n_traj']})",
-                                 steps, 1, fhist["n_r"], fhist["n_q"]))
+    costs.append(simulation_cost(
+        f"human_sperm.noise_fit.simulation (n_traj = {fsim['n_traj']}, histogram n_q = "
+        f"{fhist['n_q']})", steps, 1, fhist["n_r"], fhist["n_q"]))
     lc = config["limit_cycle_trajectory"]
     costs.append(_array("limit_cycle_trajectory.n_times", 2 * lc["n_times"]))
     return costs

@@ -9,6 +9,7 @@ parameters (``python workflow/scripts/<script>.py --help``).
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import logging
 import os
@@ -61,18 +62,26 @@ def _raise_stopped(signum, frame):
     raise Stopped(signum)
 
 
+@contextlib.contextmanager
 def stop_on_signals():
-    """Turn SIGINT and SIGTERM into :class:`Stopped` in this process's main thread.
+    """Within the block, SIGINT and SIGTERM raise :class:`Stopped` in the main thread.
 
     Python's default SIGTERM ends the process on the spot (a temporary file may be
     left beside an output) and its SIGINT prints a traceback; with this, both unwind
     the stack (the SDE kernels stop within milliseconds: :mod:`oddehd.sde`), so that
     the caller can say in one line what stopped it.  A SIGINT that the process was
-    started with ignored (``nohup``, a background job) stays ignored.
+    started with ignored (``nohup``, a background job) stays ignored.  The previous
+    handlers are restored on leaving the block.
     """
-    if signal.getsignal(signal.SIGINT) is not signal.SIG_IGN:
-        signal.signal(signal.SIGINT, _raise_stopped)
-    signal.signal(signal.SIGTERM, _raise_stopped)
+    previous = {sig: signal.getsignal(sig) for sig in (signal.SIGINT, signal.SIGTERM)}
+    for sig, handler in previous.items():
+        if not (sig == signal.SIGINT and handler is signal.SIG_IGN):
+            signal.signal(sig, _raise_stopped)
+    try:
+        yield
+    finally:
+        for sig, handler in previous.items():
+            signal.signal(sig, handler)
 
 
 #: Errors that are about the input, the parameters or the machine, not a bug: reported
@@ -136,7 +145,6 @@ def run(main, snakemake=None, doc=None, argv=None):
     logging.basicConfig(level=logging.INFO, handlers=[handler], force=True,
                         format="%(asctime)s %(levelname)s %(name)s: %(message)s")
     logging.captureWarnings(True)
-    stop_on_signals()
     logger = logging.getLogger(Path(sys.argv[0]).stem)
     code = params.pop("code", None)
     logger.info("inputs %s outputs %s params %s", inputs, outputs, params)
@@ -146,7 +154,8 @@ def run(main, snakemake=None, doc=None, argv=None):
         return with_provenance(ds, params, title, commit, code)
 
     try:
-        main(inputs, outputs, params, stamp)
+        with stop_on_signals():
+            main(inputs, outputs, params, stamp)
     except (Stopped, KeyboardInterrupt) as err:
         signum = err.signum if isinstance(err, Stopped) else int(signal.SIGINT)
         _end(f"{name}: stopped by {signal.Signals(signum).name}; no output written",
