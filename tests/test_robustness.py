@@ -151,7 +151,8 @@ def test_following_the_advice_for_a_truncated_intermediate_rebuilds_everything(
     basis.write_bytes(basis.read_bytes()[:100])
     proc = snakemake(workdir, check=False)
     assert proc.returncode != 0
-    log = (workdir / "logs" / "sinusoidal" / "modulus.log").read_text()
+    # The first of its readers to run fails (the modulus, the swimming, Fig. 14's ...).
+    log = "".join(p.read_text() for p in (workdir / "logs").rglob("*.log"))
     advice = "snakemake --force results/sinusoidal/shape_basis.nc"
     assert "results/sinusoidal/shape_basis.nc: not a readable NetCDF file" in log, log
     assert f"rebuild it with: {advice}" in log, log

@@ -210,6 +210,19 @@ def _sandwich(force, diffusion, fields, x, dt):
     return g_inv @ h @ g_inv
 
 
+def _drift_fit(x, dt, estimator, basis):
+    """SFI's inference object after its drift fit on ``basis`` with ``estimator``."""
+    inf = _collection(x, dt)
+    if estimator == "linear":
+        inf.compute_diffusion_constant()
+        inf.infer_force_linear(basis)
+    else:
+        # Clean (model-generated or smoothed) data at coarse sampling: no
+        # measurement-noise instrument (SFI's advice), two RK4 substeps.
+        inf.infer_force(basis, eiv=False, n_substeps=2)
+    return inf
+
+
 def _fit(x, dt, estimator, noise, bases):
     """One SFI fit of the normal-form drift, and of the diffusion of each noise model.
 
@@ -219,14 +232,8 @@ def _fit(x, dt, estimator, noise, bases):
     normal_form, _, diffusion = bases
     fits, entropy = {}, None
     with _step(f"SFI's {estimator} drift fit"):
-        inf = _collection(x, dt)
-        if estimator == "linear":
-            inf.compute_diffusion_constant()
-            inf.infer_force_linear(normal_form)
-        else:
-            # Clean (model-generated or smoothed) data at coarse sampling: no
-            # measurement-noise instrument (SFI's advice), two RK4 substeps.
-            inf.infer_force(normal_form, eiv=False, n_substeps=2)
+        inf = _drift_fit(x, dt, estimator, normal_form)
+        if estimator != "linear":
             inf.compute_force_error()
             cov = np.asarray(inf.force_coefficients_covariance, dtype=float)
         c = np.asarray(inf.force_coefficients, dtype=float)
@@ -251,12 +258,7 @@ def _select_cubic(x, dt, estimator, bases, p=0.05, max_k=10):
     beam search stops at ``max_k`` terms (2.5 times the normal form's four)."""
     _, cubic, _ = bases
     with _step("SFI's PASTIS selection among cubic drifts"):
-        inf = _collection(x, dt)
-        if estimator == "linear":
-            inf.compute_diffusion_constant()
-            inf.infer_force_linear(cubic)
-        else:
-            inf.infer_force(cubic, eiv=False, n_substeps=2)
+        inf = _drift_fit(x, dt, estimator, cubic)
         inf.sparsify_force(criterion="PASTIS", p=p, max_k=max_k)
     kept = np.zeros(len(NORMAL_FORM_TERMS) + len(COMPLEMENT_TERMS), dtype=bool)
     kept[np.asarray(inf.force_support, dtype=int)] = True
