@@ -17,15 +17,17 @@ PROMPT = 3.0
 ENDLESS = dict(n_traj=10**9, t_run=100.0, dt=0.002)
 
 
-def _default_sigint():
-    # A background test run may have started us with SIGINT ignored; a terminal's
-    # Ctrl-C reaches a foreground process with the default disposition.
-    signal.signal(signal.SIGINT, signal.SIG_DFL)
+#: Runs its arguments with SIGINT at its default disposition: a background test run may
+#: have started us with SIGINT ignored, which children inherit, while a terminal's Ctrl-C
+#: reaches a foreground process with the default one.  (Not a preexec_fn: that forks a
+#: process that has JAX's threads, which JAX warns may deadlock.)
+_LAUNCH = ("import os, signal, sys; signal.signal(signal.SIGINT, signal.SIG_DFL); "
+           "os.execvp(sys.argv[1], sys.argv[1:])")
 
 
 def _start(args, **kw):
-    return subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                            preexec_fn=_default_sigint, **kw)
+    return subprocess.Popen([sys.executable, "-c", _LAUNCH, *map(str, args)],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, **kw)
 
 
 def _wait_for(condition, what, timeout=120):
