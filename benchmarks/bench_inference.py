@@ -1,4 +1,4 @@
-"""Time of a fit of the stochastic normal form (oddehd.inference) to 10^5 samples.
+"""Time of a fit of the stochastic normal form (oddehd.stochastic.inference) to 10^5 samples.
 
     python benchmarks/bench_inference.py
 
@@ -21,12 +21,12 @@ from pathlib import Path
 
 import numpy as np
 
-from oddehd.sde import trajectories
+from oddehd.stochastic.sde import trajectories
 
 N_SAMPLES = 100_000
 FIT = """
 import xarray as xr
-from oddehd.inference import fit_normal_form
+from oddehd.stochastic.inference import fit_normal_form
 q = xr.load_dataarray({path!r})
 fit_normal_form(q, noise={noise!r}, estimator={estimator!r})
 """

@@ -12,7 +12,8 @@ import timeit
 
 import numpy as np
 
-from oddehd.hydrodynamics import Filament, joint_positions
+from oddehd.filament.hydrodynamics import Filament
+from oddehd.filament.kinematics import joint_positions
 
 
 def best(fn, number=50, repeat=7):

@@ -2,7 +2,7 @@
 
     python benchmarks/bench_sde.py
 
-For each model, times oddehd.sde.simulate with every estimator on (moments,
+For each model, times oddehd.stochastic.sde.simulate with every estimator on (moments,
 histograms and current sampled every 10 steps, area and work increments every
 step) and with the estimators off (burn-in only), after a warm-up call that
 compiles the kernel.  Goal: at least 3e7 trajectory-steps per second.
@@ -12,7 +12,7 @@ import time
 
 import numba
 
-from oddehd.sde import simulate
+from oddehd.stochastic.sde import simulate
 
 P = dict(ke=-1.0, ko=1.0, kn=1.0, kno=1.0, D_r=0.3, D_theta=0.3)
 

@@ -14,8 +14,8 @@ import time
 import numpy as np
 from scipy.linalg import cho_factor, cho_solve
 
-from oddehd.hydrodynamics import Filament
-from oddehd.stokeslets import regularized_stokeslet
+from oddehd.filament.hydrodynamics import Filament
+from oddehd.filament.stokeslets import regularized_stokeslet
 
 
 def median_time(fn, repeat=30):

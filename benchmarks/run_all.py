@@ -34,11 +34,11 @@ import bench_mobility  # noqa: E402
 import bench_sde  # noqa: E402
 import bench_stokeslets  # noqa: E402
 
-from oddehd.elasticity import intrinsic_elasticity  # noqa: E402
-from oddehd.hydrodynamics import Filament  # noqa: E402
-from oddehd.normal_form import NormalForm  # noqa: E402
-from oddehd.shape_basis import pca_basis  # noqa: E402
-from oddehd.waveforms import travelling_wave  # noqa: E402
+from oddehd.filament.elasticity import intrinsic_elasticity  # noqa: E402
+from oddehd.filament.hydrodynamics import Filament  # noqa: E402
+from oddehd.stochastic.normal_form import NormalForm  # noqa: E402
+from oddehd.data.shape_basis import pca_basis  # noqa: E402
+from oddehd.data.waveforms import travelling_wave  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from oddehd.centreline import (
+from oddehd.data.centreline import (
     best_projection_angle,
     dresdner_katz,
     link_angles_from_tangent,
@@ -11,9 +11,10 @@ from oddehd.centreline import (
     relative_angles,
     tangent_angle,
 )
-from oddehd.models import basis_dataset, data_waveform, dresdner_katz_waveform
-from oddehd.shape_basis import project
-from oddehd.waveforms import travelling_wave
+from oddehd.data.shape_basis import basis_dataset
+from oddehd.data.centreline import data_waveform, dresdner_katz_waveform
+from oddehd.data.shape_basis import project
+from oddehd.data.waveforms import travelling_wave
 
 
 def arc(kappa, n_points=400):
@@ -105,8 +106,8 @@ def test_scaling_to_the_data_orbit():
 def test_two_mode_variance_is_the_pca_share():
     """The plane search's score is pca_basis's explained variance of two modes, also
     with fewer frames than links (where the basis is completed)."""
-    from oddehd.centreline import two_mode_variance
-    from oddehd.shape_basis import pca_basis
+    from oddehd.data.centreline import two_mode_variance
+    from oddehd.data.shape_basis import pca_basis
 
     rng = np.random.default_rng(4)
     for n_links, n_frames in ((20, 64), (40, 12)):

@@ -230,7 +230,7 @@ def test_tangent_angle_arclength_outside_the_unit_interval_is_refused(tmp_path):
 def trajectory_file(path, n=3200, **change):
     """A NetCDF q(t) of the noisy normal form (ke=-1, ko=1, kn=1, kno=0.5), 64 samples
     per period, with one defect applied by ``change``."""
-    from oddehd.sde import trajectories
+    from oddehd.stochastic.sde import trajectories
 
     period = 2 * np.pi / 1.5
     q = trajectories("multiplicative", -1.0, 1.0, 1.0, 0.5, 0.1, 0.1, n_samples=n,

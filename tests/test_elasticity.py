@@ -3,12 +3,17 @@
 import numpy as np
 import pytest
 
-from oddehd.elasticity import intrinsic_elasticity, modulus_on_circles, odd_elastic_modulus
-from oddehd.hydrodynamics import Filament, joint_positions
-from oddehd.normal_form import NormalForm
-from oddehd.shape_basis import pca_basis
-from oddehd.swimming import CircleGait
-from oddehd.waveforms import travelling_wave
+from oddehd.filament.elasticity import (
+    intrinsic_elasticity,
+    modulus_on_circles,
+    odd_elastic_modulus,
+)
+from oddehd.filament.hydrodynamics import Filament
+from oddehd.filament.kinematics import joint_positions
+from oddehd.stochastic.normal_form import NormalForm
+from oddehd.data.shape_basis import pca_basis
+from oddehd.filament.swimming import CircleGait
+from oddehd.data.waveforms import travelling_wave
 
 RNG = np.random.default_rng(7)
 NU_HAT = 2 * np.pi * np.linspace(-4, 4, 161)

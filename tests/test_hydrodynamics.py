@@ -4,7 +4,8 @@ import numpy as np
 import pytest
 from numpy.polynomial.legendre import leggauss
 
-from oddehd.hydrodynamics import Filament, centreline, joint_positions, link_angles, spd_inverse
+from oddehd.filament.hydrodynamics import Filament, spd_inverse
+from oddehd.filament.kinematics import centreline, joint_positions, link_angles
 
 RNG = np.random.default_rng(20261214)
 

@@ -1,6 +1,6 @@
 """The stochastic normal form inferred with SFI, validated on our own simulator.
 
-Trajectories of known parameters come from :func:`oddehd.sde.trajectories` (the
+Trajectories of known parameters come from :func:`oddehd.stochastic.sde.trajectories` (the
 engine checked against the closed forms in test_sde.py).  Fine sampling: 128
 samples per period, 100 periods: the linear diffusion estimates carry a bias of
 relative order (2 pi / samples per period)^2 (1 % at 64), which must stay below
@@ -11,14 +11,9 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from oddehd.inference import (
-    ELASTIC,
-    NORMAL_FORM_TERMS,
-    areal_velocity,
-    fit_normal_form,
-)
-from oddehd.noise import NoisyLimitCycle
-from oddehd.sde import trajectories
+from oddehd.stochastic.inference import ELASTIC, NORMAL_FORM_TERMS, areal_velocity, fit_normal_form
+from oddehd.stochastic.noise import NoisyLimitCycle
+from oddehd.stochastic.sde import trajectories
 
 TRUTH = {"ke": -1.0, "ko": 1.0, "kn": 1.0, "kno": 0.5}
 NOISE = {"additive": {"D": 0.2}, "multiplicative": {"D_r": 0.1, "D_theta": 0.2}}
@@ -202,7 +197,7 @@ def test_bad_trajectories_are_refused(change, message):
 
 
 def _sfi_class():
-    from oddehd.inference import _sfi
+    from oddehd.stochastic.inference import _sfi
 
     return _sfi().OverdampedLangevinInference
 
@@ -211,7 +206,7 @@ def test_an_entropy_production_sfi_cannot_form_is_nan_with_a_warning(monkeypatch
     """SFI's error bar is sqrt(2 DeltaS + (2 N_b)^2), complex when an ill-conditioned
     Gram matrix makes DeltaS very negative (seen with strong tracking noise): float()
     then raises TypeError inside SFI.  The estimate becomes NaN, the fit goes on."""
-    from oddehd.inference import InferenceWarning
+    from oddehd.stochastic.inference import InferenceWarning
 
     def negative_delta_s(self, *args, **kwargs):
         return float((2.0 * -50.0 + (2.0 * 4) ** 2) ** 0.5)  # what SFI computes
@@ -230,7 +225,7 @@ def test_an_entropy_production_sfi_cannot_form_is_nan_with_a_warning(monkeypatch
                                "(RuntimeError: XLA ran out"),
 ])
 def test_whatever_sfi_raises_is_one_line_naming_the_step(monkeypatch, method, step):
-    from oddehd.inference import InferenceError
+    from oddehd.stochastic.inference import InferenceError
 
     def fail(self, *args, **kwargs):
         raise RuntimeError("XLA ran out of memory\n  (a multi-line message)")
@@ -251,7 +246,7 @@ def test_a_record_with_strong_tracking_noise_gives_no_traceback(tmp_path):
     import io
 
     from oddehd.cli import main
-    from oddehd.synthetic import microscopy_record
+    from oddehd.data.synthetic import microscopy_record
 
     source = tmp_path / "record.nc"
     microscopy_record(tracking_noise_um=1.0, seed=1).drop_vars("q_true").to_netcdf(source)

@@ -53,7 +53,7 @@ def _stop(proc, sig, group=False):
 def test_sigint_stops_a_library_simulation():
     """simulate() in a plain script: a KeyboardInterrupt within a second (the threads'
     kernels check a stop flag), not when the simulation is done."""
-    code = ("import sys; from oddehd.sde import simulate; print('go', flush=True); "
+    code = ("import sys; from oddehd.stochastic.sde import simulate; print('go', flush=True); "
             f"simulate('multiplicative', -1, 1, 1, 1, 0.3, 0.3, **{ENDLESS!r})")
     proc = _start([sys.executable, "-c", code])
     assert proc.stdout.readline() == "go\n"

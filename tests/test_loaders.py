@@ -6,7 +6,7 @@ import pytest
 import scipy.io as sio
 import xarray as xr
 
-from oddehd.loaders import WaveformError, load_waveform
+from oddehd.data.loaders import WaveformError, load_waveform
 
 
 def arc_frames(n_frames=12, n_points=30):

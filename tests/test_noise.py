@@ -7,7 +7,11 @@ import pytest
 from scipy.integrate import quad
 from scipy.special import gamma
 
-from oddehd.noise import NoisyLimitCycle, literal_tensor_radial_drift, small_noise_areal_velocity
+from oddehd.stochastic.noise import (
+    NoisyLimitCycle,
+    literal_tensor_radial_drift,
+    small_noise_areal_velocity,
+)
 
 MULT = [(-1.0, 1.0, 1.0, 1.0, 0.3, 0.3), (-2.0, 0.5, 3.0, -0.7, 0.4, 1.1),
         (-1.0, 1.0, 0.5, 2.0, 1.5, 0.2)]  # the last has D_r > |ke|: singular at 0

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from oddehd.normal_form import EPSILON, NormalForm, integrate_normal_form
+from oddehd.stochastic.normal_form import EPSILON, NormalForm, integrate_normal_form
 
 
 @pytest.mark.parametrize("ke, ko, kn, kno, r0", [

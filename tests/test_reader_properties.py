@@ -23,7 +23,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from oddehd.cli import main
-from oddehd.loaders import MIN_FRAMES, MIN_POINTS, WaveformError, load_waveform
+from oddehd.data.loaders import MIN_FRAMES, MIN_POINTS, WaveformError, load_waveform
 
 #: Examples per (format, defect) for the reader, and for the whole command (slower).
 READER_EXAMPLES = 25

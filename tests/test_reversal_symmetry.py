@@ -10,11 +10,11 @@ is each broken hypothesis.
 import numpy as np
 import pytest
 
-from oddehd.elasticity import modulus_on_circles
-from oddehd.hydrodynamics import Filament
-from oddehd.normal_form import NormalForm
-from oddehd.shape_basis import pca_basis
-from oddehd.waveforms import travelling_wave
+from oddehd.filament.elasticity import modulus_on_circles
+from oddehd.filament.hydrodynamics import Filament
+from oddehd.stochastic.normal_form import NormalForm
+from oddehd.data.shape_basis import pca_basis
+from oddehd.data.waveforms import travelling_wave
 
 N = 20
 NU_HAT = 2 * np.pi * np.linspace(-4, 4, 41)

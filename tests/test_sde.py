@@ -4,9 +4,9 @@ import numba
 import numpy as np
 import pytest
 
-from oddehd.noise import NoisyLimitCycle
-from oddehd import sde
-from oddehd.sde import simulate, trajectories
+from oddehd.stochastic.noise import NoisyLimitCycle
+from oddehd.stochastic import sde
+from oddehd.stochastic.sde import simulate, trajectories
 
 P = dict(ke=-2.0, ko=1.0, kn=1.25, kno=0.8)  # kn != |ke|, so that paper typos would show
 RUN = dict(n_traj=2048, t_burn=5.0, t_run=50.0, dt=1e-3, seed=11)

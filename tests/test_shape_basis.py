@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from oddehd.shape_basis import circle_shapes, pca_basis, project
-from oddehd.waveforms import shape_dataarray, travelling_wave
+from oddehd.data.shape_basis import circle_shapes, pca_basis, project
+from oddehd.data.waveforms import shape_dataarray, travelling_wave
 
 
 @pytest.fixture

@@ -6,7 +6,7 @@ import json
 import yaml
 
 from conftest import HUMAN_SPERM_DATA, ROOT
-from oddehd.loaders import load_waveform
+from oddehd.data.loaders import load_waveform
 
 FOLDER = HUMAN_SPERM_DATA.parent
 

@@ -4,8 +4,8 @@ paper's closed forms, and the dynamics it generates."""
 import numpy as np
 import pytest
 
-from oddehd.elasticity import odd_elastic_modulus
-from oddehd.solvable import (
+from oddehd.filament.elasticity import odd_elastic_modulus
+from oddehd.filament.solvable import (
     chain_elasticity,
     filament_kernel,
     fourth_derivative_matrix,

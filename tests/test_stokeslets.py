@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
-from oddehd.hydrodynamics import Filament, viscosity
-from oddehd.stokeslets import (
+from oddehd.filament.hydrodynamics import Filament, viscosity
+from oddehd.filament.stokeslets import (
     LINE_BLOB_PER_RADIUS,
     cylinder_drag,
     regularized_stokeslet,
@@ -208,10 +208,14 @@ def test_geometry_guard():
 def test_the_circle_of_radius_zero_is_the_mean_shape():
     """r = 0 is one shape at every phase (computed once): its K is the intrinsic
     elasticity at q = 0, computed directly, and its excluded samples count every phase."""
-    from oddehd.elasticity import GeometryWarning, intrinsic_elasticity, modulus_on_circles
-    from oddehd.normal_form import NormalForm
-    from oddehd.shape_basis import pca_basis
-    from oddehd.waveforms import travelling_wave
+    from oddehd.filament.elasticity import (
+        GeometryWarning,
+        intrinsic_elasticity,
+        modulus_on_circles,
+    )
+    from oddehd.stochastic.normal_form import NormalForm
+    from oddehd.data.shape_basis import pca_basis
+    from oddehd.data.waveforms import travelling_wave
 
     basis = pca_basis(travelling_wave(40, 3 * np.pi, 1.0))
     nf, f = NormalForm(), stokeslet_filament()
@@ -233,10 +237,10 @@ def test_the_circle_of_radius_zero_is_the_mean_shape():
 def test_excluded_phase_samples_are_counted_not_averaged():
     """modulus_on_circles leaves shapes outside the model out of the average, counts them
     and warns."""
-    from oddehd.elasticity import GeometryWarning, modulus_on_circles
-    from oddehd.normal_form import NormalForm
-    from oddehd.shape_basis import pca_basis
-    from oddehd.waveforms import travelling_wave
+    from oddehd.filament.elasticity import GeometryWarning, modulus_on_circles
+    from oddehd.stochastic.normal_form import NormalForm
+    from oddehd.data.shape_basis import pca_basis
+    from oddehd.data.waveforms import travelling_wave
 
     basis = pca_basis(travelling_wave(40, 3 * np.pi, 1.0))
     f, nf = Filament(40, 3.0), NormalForm()

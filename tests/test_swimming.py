@@ -3,11 +3,11 @@
 import numpy as np
 import pytest
 
-from oddehd.hydrodynamics import Filament
-from oddehd.normal_form import NormalForm
-from oddehd.shape_basis import pca_basis
-from oddehd.swimming import CircleGait, LineGait, swim
-from oddehd.waveforms import travelling_wave
+from oddehd.filament.hydrodynamics import Filament
+from oddehd.stochastic.normal_form import NormalForm
+from oddehd.data.shape_basis import pca_basis
+from oddehd.filament.swimming import CircleGait, LineGait, swim
+from oddehd.data.waveforms import travelling_wave
 
 
 @pytest.fixture(scope="module")
@@ -58,7 +58,7 @@ def test_rotation_and_translation_covariance(setup):
 
 
 def test_rotate_equals_starting_rotated(setup):
-    from oddehd.swimming import rotate
+    from oddehd.filament.swimming import rotate
 
     filament, _, gait = setup
     a = rotate(swim(filament, gait, gait.period, 40, n_snapshots=4), 0.8)

@@ -4,8 +4,10 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from oddehd.loaders import load_waveform
-from oddehd.models import basis_dataset, data_waveform, modulus_dataset
+from oddehd.data.loaders import load_waveform
+from oddehd.data.shape_basis import basis_dataset
+from oddehd.data.centreline import data_waveform
+from oddehd.figures.models import modulus_dataset
 
 
 def test_documented_user_route(tmp_path):

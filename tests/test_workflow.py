@@ -158,39 +158,57 @@ PLOTS = {"plot_fig2": 1, "plot_fig5": 1, "plot_model_figure": 4, "plot_noise": 1
 
 
 def edit_module(workdir, module, text):
-    """Append ``text`` to the copy's src/oddehd/<module>.py."""
+    """Append ``text`` to the copy's src/oddehd/<module>.py (``module`` a path such as
+    ``filament/hydrodynamics``)."""
     path = workdir / "src" / "oddehd" / f"{module}.py"
     path.write_text(path.read_text() + text)
 
 
+def restore_module(workdir, module):
+    name = f"src/oddehd/{module}.py"
+    shutil.copy(ROOT / name, workdir / name)
+
+
+#: Jobs that use the filament's hydrodynamics (a Filament), not only its geometry.
+HYDRODYNAMIC_RULES = {"modulus", "swimming", "convergence", "elastic_matrix", "swimming_formula",
+                      "hydrodynamics_moduli", "sweep_point", "sweep_combine", "plot_model_figure",
+                      "plot_verification", "plot_fig14", "plot_sweep", "reproduce_all"}
+
+
 def test_a_library_change_reruns_exactly_the_jobs_that_run_it(built_workflow, tmp_path):
     """Each rule depends on the digests of the oddehd modules its script imports
-    (directly or through each other): editing one reruns exactly its dependents."""
+    (directly or through each other, with their packages' __init__): editing one reruns
+    exactly its dependents."""
     workdir = clone_built(built_workflow, tmp_path, package=True)
     # The copy of the package is the same code: nothing to do.
     assert "Nothing to be done" in snakemake(workdir, "--dry-run").stdout
     # Comments and docstrings do not count.
-    path = workdir / "src" / "oddehd" / "hydrodynamics.py"
+    path = workdir / "src" / "oddehd" / "filament" / "hydrodynamics.py"
     path.write_text(path.read_text().replace('"""Hydrodynamics', '"""Hydrodynamics (edited)', 1)
                     .replace("    def shape_mobility(", "    # a comment\n    def shape_mobility("))
     assert "(edited)" in path.read_text()
     assert "Nothing to be done" in snakemake(workdir, "--dry-run").stdout
     everything = planned_jobs(workdir, "--forceall")
-    edit_module(workdir, "noise", "\n_CHANGED = 1\n")
+    edit_module(workdir, "stochastic/noise", "\n_CHANGED = 1\n")
     # The noise simulations, and the fit to the data, which uses the closed forms.
     assert planned_jobs(workdir) == {"noise_statistics": 2, "plot_noise": 1, "noise_fit": 1,
                                      "plot_fig13": 1, "reproduce_all": 1}
-    shutil.copy(ROOT / "src/oddehd/noise.py", workdir / "src/oddehd")
-    edit_module(workdir, "plotting", "\n_CHANGED = 1\n")
+    restore_module(workdir, "stochastic/noise")
+    edit_module(workdir, "figures/plotting", "\n_CHANGED = 1\n")
     assert planned_jobs(workdir) == PLOTS
-    shutil.copy(ROOT / "src/oddehd/plotting.py", workdir / "src/oddehd")
-    edit_module(workdir, "hydrodynamics", "\n_CHANGED = 1\n")
-    # Everything built on the filament (waveforms use its joints), not the normal-form
-    # trajectory nor the noise.
-    not_filament = {"limit_cycle_trajectory", "plot_fig5", "noise_statistics", "plot_noise"}
-    expected = {rule: n for rule, n in everything.items() if rule not in not_filament}
+    restore_module(workdir, "figures/plotting")
+    edit_module(workdir, "filament/hydrodynamics", "\n_CHANGED = 1\n")
+    # The jobs that solve the filament's hydrodynamics, not the waveforms and bases (they
+    # need its geometry only), nor the normal-form trajectory, the noise or its fit.
+    expected = {rule: n for rule, n in everything.items() if rule in HYDRODYNAMIC_RULES}
     assert planned_jobs(workdir) == expected
     assert expected["modulus"] == 4 and expected["sweep_point"] == 8
+    restore_module(workdir, "filament/hydrodynamics")
+    edit_module(workdir, "filament/kinematics", "\n_CHANGED = 1\n")
+    # The geometry: everything built on the filament, the waveforms and bases included.
+    not_filament = {"limit_cycle_trajectory", "plot_fig5", "noise_statistics", "plot_noise"}
+    assert planned_jobs(workdir) == {rule: n for rule, n in everything.items()
+                                     if rule not in not_filament}
 
 
 def test_figure_targets_build_only_what_they_need(tmp_path):

@@ -3,11 +3,11 @@ sampled like it (docs/noise_inference.md, "Coarse sampling").
 
     python docs/studies/noise_inference_sampling.py [--seeds 40] > table.md
 
-Simulates the stochastic normal form (oddehd.sde) at the parameters inferred from the
+Simulates the stochastic normal form (oddehd.stochastic.sde) at the parameters inferred from the
 data (results/human_sperm/data/noise_fit.nc: multiplicative noise, parametric
 estimator; for additive noise its additive fit), samples each record like the data
 (8.8 frames per beat, 31 beats), fits it with both estimators
-(oddehd.inference.fit_normal_form), and prints, per parameter, the bias and spread
+(oddehd.stochastic.inference.fit_normal_form), and prints, per parameter, the bias and spread
 over the seeds, the mean reported standard error and the coverage of the 2-sigma
 intervals.  Deterministic (seeded).
 """
@@ -19,8 +19,8 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from oddehd.inference import fit_normal_form
-from oddehd.sde import trajectories
+from oddehd.stochastic.inference import fit_normal_form
+from oddehd.stochastic.sde import trajectories
 
 FRAMES_PER_BEAT, BEATS = 8.8, 31
 ROOT = Path(__file__).resolve().parents[2]

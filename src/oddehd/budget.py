@@ -34,7 +34,7 @@ _RFT_MATRICES = 16
 _STOKESLET_COPIES = 5
 _FLOPS = 1e10
 _SDE_STEPS_PER_SECOND = 3e7
-_SDE_CHUNKS = 64  # oddehd.sde.N_CHUNKS (not imported: that would load numba)
+_SDE_CHUNKS = 64  # oddehd.stochastic.sde.N_CHUNKS (not imported: that would load numba)
 
 
 class BudgetError(ValueError):

@@ -26,9 +26,11 @@ import numpy as np
 from . import __version__
 from .atomic import check_writable
 from .budget import WorkWarning, check, filament_cost
-from .inference import InferenceWarning
-from .loaders import WaveformError, WaveformWarning, check_uniform_time, load_waveform
-from .models import basis_dataset, data_waveform, modulus_dataset
+from .stochastic.inference import InferenceWarning
+from .data.loaders import WaveformError, WaveformWarning, check_uniform_time, load_waveform
+from .data.shape_basis import basis_dataset
+from .data.centreline import data_waveform
+from .figures.models import modulus_dataset
 from .provenance import code_digests, git_commit, with_provenance
 
 #: Below this fraction of the shape variance in the two leading PCA modes the beat is
@@ -76,26 +78,26 @@ def waveform_basis(path, *, n_links=80, frame_rate=None, cell=None, smoothing_de
     Parameters
     ----------
     path : str or pathlib.Path
-        Waveform file (see :func:`oddehd.loaders.load_waveform`).
+        Waveform file (see :func:`oddehd.data.loaders.load_waveform`).
     n_links : int
     frame_rate, cell :
         For MATLAB files.
     smoothing_degree, plane_angle :
-        See :func:`oddehd.models.data_waveform`.
+        See :func:`oddehd.data.centreline.data_waveform`.
 
     Returns
     -------
     xarray.Dataset
-        As :func:`oddehd.models.basis_dataset`, with ``cycles_in_record``.
+        As :func:`oddehd.data.shape_basis.basis_dataset`, with ``cycles_in_record``.
 
     Raises
     ------
-    oddehd.loaders.WaveformError
+    oddehd.data.loaders.WaveformError
         For unusable data: no motion, or a record shorter than one beat cycle.
 
     Warns
     -----
-    oddehd.loaders.WaveformWarning
+    oddehd.data.loaders.WaveformWarning
         When the two leading modes hold less than half of the shape variance.
     """
     data = load_waveform(path, frame_rate=frame_rate, cell=cell)
@@ -127,7 +129,7 @@ def modulus_from_file(path, *, n_links=80, sperm_number=3.0, drag_ratio=0.5, cla
     Parameters
     ----------
     path : str or pathlib.Path
-        Waveform file (see :func:`oddehd.loaders.load_waveform`).
+        Waveform file (see :func:`oddehd.data.loaders.load_waveform`).
     n_links, sperm_number, drag_ratio, clamped :
         The N-link filament.
     kd : float
@@ -135,7 +137,7 @@ def modulus_from_file(path, *, n_links=80, sperm_number=3.0, drag_ratio=0.5, cla
     frame_rate, cell :
         For MATLAB files.
     smoothing_degree, plane_angle :
-        See :func:`oddehd.models.data_waveform`.
+        See :func:`oddehd.data.centreline.data_waveform`.
     n_phase, nu_hat_max_over_2pi, n_nu_hat :
         Phase samples and the nu_hat grid.
     progress : callable, optional
@@ -149,7 +151,7 @@ def modulus_from_file(path, *, n_links=80, sperm_number=3.0, drag_ratio=0.5, cla
 
     Raises
     ------
-    oddehd.loaders.WaveformError
+    oddehd.data.loaders.WaveformError
         For unusable data (:func:`waveform_basis`).
     """
     basis = waveform_basis(path, n_links=n_links, frame_rate=frame_rate, cell=cell,
@@ -187,17 +189,18 @@ def noise_from_file(path, *, noise=("additive", "multiplicative"),
         (such as the workflow's ``shape_basis.nc``), or any waveform file that
         :func:`modulus_from_file` reads (its PCA as there: :func:`waveform_basis`).
     noise, estimator, select_model :
-        See :func:`oddehd.inference.fit_normal_form`.
+        See :func:`oddehd.stochastic.inference.fit_normal_form`.
     n_links, frame_rate, cell, smoothing_degree, plane_angle :
         For waveform files, as :func:`waveform_basis`.
 
     Returns
     -------
     xarray.Dataset
-        :func:`oddehd.inference.noise_fit_dataset`.
+        :func:`oddehd.figures.noise_fit.noise_fit_dataset`.
     """
-    from .loaders import MissingVariableError, is_trajectory_file, load_trajectory
-    from .inference import InferenceError, noise_fit_dataset
+    from .data.loaders import MissingVariableError, is_trajectory_file, load_trajectory
+    from .stochastic.inference import InferenceError
+    from .figures.noise_fit import noise_fit_dataset
 
     if is_trajectory_file(path):
         q = load_trajectory(path)
@@ -327,7 +330,9 @@ def _compute(args):
                    smoothing_degree=args.smoothing_degree or None,
                    plane_angle=args.plane_angle)
     if args.command == "noise":
-        from .plotting import plot_fig13
+        from .figures.plotting import plot_fig13
+
+        os.environ.setdefault("JAX_PLATFORMS", "cpu")  # no accelerator probing: a small fit
 
         ds = noise_from_file(
             args.input, noise=args.noise or ("additive", "multiplicative"),
@@ -343,11 +348,9 @@ def _compute(args):
         progress=_progress_bar(sys.stderr) if show else None, **reading)
 
     def figure():
-        import matplotlib.pyplot as plt
+        from .figures.plotting import plot_modulus, subplots
 
-        from .plotting import plot_modulus
-
-        fig, ax = plt.subplots(figsize=(4.2, 3.2), layout="constrained")
+        fig, ax = subplots(figsize=(4.2, 3.2))
         plot_modulus(ax, ds, float(ds.r[0]))
         ax.set_title(f"{args.input.name}: limit cycle")
         ax.legend(fontsize="small")

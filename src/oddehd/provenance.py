@@ -62,11 +62,11 @@ def _module_file(module, package_dir):
     return None
 
 
-def _imported_modules(tree, module, package):
-    """Modules of ``package`` named by every import statement of ``tree`` (any depth)."""
-    parent = module.split(".")[:-1] if module else []
-    if module and module.count(".") == 0:  # the package's __init__
-        parent = [module]
+def _imported_modules(tree, module, package, is_package=False):
+    """Modules of ``package`` named by every import statement of ``tree`` (any depth);
+    ``is_package``: ``tree`` is the ``__init__`` of ``module`` (relative imports then
+    start from ``module`` itself)."""
+    parent = module.split(".") if is_package else (module.split(".")[:-1] if module else [])
     for node in ast.walk(tree):
         if isinstance(node, ast.Import):
             yield from (a.name for a in node.names)
@@ -104,8 +104,8 @@ def _module_info(path, module, package, memo):
     entry = memo.get(key)
     if entry is None or entry[0] != sha:
         tree = ast.parse(source, filename=str(path))
-        entry = memo[key] = [sha, _code_digest(tree),
-                             list(_imported_modules(tree, module, package))]
+        names = _imported_modules(tree, module, package, Path(path).name == "__init__.py")
+        entry = memo[key] = [sha, _code_digest(tree), list(names)]
     return entry[1], tuple(entry[2])
 
 
@@ -114,7 +114,10 @@ def code_digests(script, package_dir=PACKAGE_DIR, package=PACKAGE, memo=None):
 
     The import closure is static: every ``import`` of the script and, in turn, of
     each module it reaches (also imports inside functions) that names a module of
-    ``package``; the package's ``__init__`` always runs.  Used by the workflow as
+    ``package``, with the ``__init__`` of every package above it (they run first);
+    the package's ``__init__`` always runs.  The package ``__init__`` files export
+    their names lazily (by name, not by ``import`` statements), so that a job depends
+    on the modules it uses, not on a whole subpackage.  Used by the workflow as
     a parameter of each rule, so that a change of the code a job runs reruns it,
     and recorded in every output file.
 
@@ -144,7 +147,12 @@ def code_digests(script, package_dir=PACKAGE_DIR, package=PACKAGE, memo=None):
         key = "script" if path == script else \
             f"{package}/{path.relative_to(package_dir).as_posix()}"
         digests[key], names = _module_info(path, module, package, memo)
-        new = [name for name in names if name not in seen]
+        # A module's packages run before it: oddehd.filament.elasticity brings in
+        # oddehd.filament (its __init__).
+        names = [prefix for name in names
+                 for prefix in (".".join(name.split(".")[:k])
+                                for k in range(2, name.count(".") + 2))]
+        new = [name for name in dict.fromkeys(names) if name not in seen]
         seen.update(new)  # each name is looked up once (most are not modules)
         pending += [(name, found) for name in new
                     if (found := _module_file(name, package_dir)) is not None]

@@ -68,7 +68,7 @@ def stop_on_signals():
 
     Python's default SIGTERM ends the process on the spot (a temporary file may be
     left beside an output) and its SIGINT prints a traceback; with this, both unwind
-    the stack (the SDE kernels stop within milliseconds: :mod:`oddehd.sde`), so that
+    the stack (the SDE kernels stop within milliseconds: :mod:`oddehd.stochastic.sde`), so that
     the caller can say in one line what stopped it.  A SIGINT that the process was
     started with ignored (``nohup``, a background job) stays ignored.  The previous
     handlers are restored on leaving the block.

@@ -1,8 +1,8 @@
 """Measured human sperm centreline -> relative angles of the N-link filament."""
 
 from oddehd.io import write_netcdf
-from oddehd.loaders import load_waveform
-from oddehd.models import data_waveform
+from oddehd.data.loaders import load_waveform
+from oddehd.data.centreline import data_waveform
 from oddehd.script import run
 
 

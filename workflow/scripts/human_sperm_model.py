@@ -1,7 +1,7 @@
 """Dresdner-Katz human sperm model waveform -> relative angles of the N-link filament."""
 
 from oddehd.io import write_netcdf
-from oddehd.models import dresdner_katz_waveform
+from oddehd.data.centreline import dresdner_katz_waveform
 from oddehd.script import run
 
 

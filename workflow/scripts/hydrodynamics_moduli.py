@@ -3,7 +3,7 @@
 import xarray as xr
 
 from oddehd.io import read_netcdf, write_netcdf
-from oddehd.models import modulus_dataset, modulus_peaks
+from oddehd.figures.models import modulus_dataset, modulus_peaks
 from oddehd.script import run
 
 

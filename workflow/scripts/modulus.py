@@ -1,6 +1,6 @@
 """Odd-bending modulus averaged over circles in the (q1, q2) plane."""
 
-from oddehd.models import modulus_dataset
+from oddehd.figures.models import modulus_dataset
 from oddehd.script import derive, run
 
 

@@ -1,6 +1,6 @@
 """PCA shape basis (sigma0, W) of a waveform, with the data's apparent coordinates q."""
 
-from oddehd.models import basis_dataset
+from oddehd.data.shape_basis import basis_dataset
 from oddehd.script import derive, run
 
 

@@ -1,7 +1,7 @@
 """One point of a parameter sweep: the modulus and its peaks."""
 
 from oddehd.io import write_netcdf
-from oddehd.models import sweep_point_dataset
+from oddehd.figures.models import sweep_point_dataset
 from oddehd.script import run
 
 

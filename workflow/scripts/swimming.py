@@ -1,6 +1,6 @@
 """Free swimming of the filament along its limit cycle over whole beats."""
 
-from oddehd.models import swimming_dataset
+from oddehd.figures.models import swimming_dataset
 from oddehd.script import derive, run
 
 

@@ -4,7 +4,7 @@ import numpy as np
 
 from oddehd.io import write_netcdf
 from oddehd.script import run
-from oddehd.waveforms import travelling_wave
+from oddehd.data.waveforms import travelling_wave
 
 
 def main(input, output, params, stamp):

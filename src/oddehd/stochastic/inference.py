@@ -61,21 +61,24 @@ COMPLEMENT_TERMS = ("1 ey", "1 ex", "x ey", "y ey", "x2 ex", "xy ex", "y2 ex", "
 
 
 def _sfi():
-    """Import SFI with double precision and JAX's persistent compilation cache (most
-    of a small fit's time is XLA compilation; $ODDEHD_JAX_CACHE, default
-    ~/.cache/oddehd/jax, empty to turn it off)."""
-    import jax
-
+    """Import SFI (the ``inference`` extra) with double precision and JAX's persistent
+    compilation cache (most of a small fit's time is XLA compilation; $ODDEHD_JAX_CACHE,
+    default ~/.cache/oddehd/jax, empty to turn it off), at the first fit, not on import.
+    The platform is JAX's choice ($JAX_PLATFORMS: the workflow's noise-fit script and
+    ``oddehd noise`` ask for the CPU)."""
+    try:
+        import jax
+        import SFI
+    except ImportError as err:
+        raise InferenceError(f"the noise fit needs StochasticForceInference and JAX ({err}): "
+                             "pip install 'oddehd[inference]'") from None
     jax.config.update("jax_enable_x64", True)
-    jax.config.update("jax_platforms", "cpu")
     cache = os.environ.get("ODDEHD_JAX_CACHE",
                            str(Path(os.environ.get("XDG_CACHE_HOME", Path.home() / ".cache"))
                                / "oddehd" / "jax"))
     if cache:
         jax.config.update("jax_compilation_cache_dir", cache)
         jax.config.update("jax_persistent_cache_min_compile_time_secs", 0.0)
-    import SFI
-
     return SFI
 
 
@@ -287,7 +290,7 @@ def areal_velocity(x, dt, n_blocks=16):
 
 
 def _closed_forms(values, cov, model, strengths, strength_var):
-    """Entropy production and areal velocity of the normal form (oddehd.noise) at the
+    """Entropy production and areal velocity of the normal form (oddehd.stochastic.noise) at the
     inferred parameters, with standard errors by the delta method; NaN where the
     parameters have no steady limit cycle (ke >= 0 or kn <= 0)."""
     from .noise import NoisyLimitCycle
@@ -430,104 +433,4 @@ def fit_normal_form(q, noise=NOISE_MODELS, estimator=ESTIMATORS, select_model=Tr
     ds.attrs = {"samples_per_period": float(samples_per_period),
                 "sampling_interval": dt, "time_units": units, "n_samples": int(x.shape[0]),
                 "recommended_estimator": recommended}
-    return ds
-
-
-def noise_fit_dataset(q, noise=("additive", "multiplicative"),
-                      estimator=("linear", "parametric"), select_model=True,
-                      simulation=None, histogram=None):
-    """The stochastic normal form inferred from data, beside its closed forms and a
-    simulation of the inferred SDE (Fig. 13).
-
-    Parameters
-    ----------
-    q : xarray.DataArray
-        Apparent coordinates on (``time``, ``mode``), such as ``shape_basis.nc``'s
-        ``q`` (scaled so that the data's mean orbit is the unit circle).
-    noise, estimator, select_model :
-        See :func:`oddehd.inference.fit_normal_form`.
-    simulation : mapping, optional
-        ``n_traj``, ``n_periods`` (after a burn-in of a tenth of them),
-        ``steps_per_period`` and ``seed`` of the simulation of each inferred model
-        (:func:`oddehd.sde.simulate`; time in the unit of ``q``'s time).
-    histogram : mapping, optional
-        ``r_max``, ``n_r`` of the radial histograms, ``q_max``, ``n_q`` of the
-        drift-field grid.
-
-    Returns
-    -------
-    xarray.Dataset
-        The fit (:func:`oddehd.inference.fit_normal_form`), the data ``q_data`` on
-        (``time``, ``component``), and for the recommended estimator, on ``noise``:
-        ``limit_cycle_radius``, the drift field ``f1, f2`` on (``q1``, ``q2``),
-        ``radial_density_theory`` and ``radial_density_sim`` on ``r``, beside the
-        data's ``radial_density_data``.
-    """
-    from .noise import NoisyLimitCycle
-    from .normal_form import NormalForm
-    from .sde import simulate
-
-    simulation = {"n_traj": 256, "n_periods": 200, "steps_per_period": 200, "seed": 0} | (
-        dict(simulation or {}))
-    histogram = {"r_max": 2.0, "n_r": 25, "q_max": 1.8, "n_q": 25} | dict(histogram or {})
-    ds = fit_normal_form(q, noise, estimator, select_model)
-    best = ds.attrs["recommended_estimator"]
-    if best not in ds.estimator.values:
-        best = str(ds.estimator.values[0])
-    x = q.transpose("time", "mode").isel(mode=[0, 1]).values.astype(float)
-    edges = np.linspace(0.0, float(histogram["r_max"]), int(histogram["n_r"]) + 1)
-    r = 0.5 * (edges[1:] + edges[:-1])
-    grid = np.linspace(-float(histogram["q_max"]), float(histogram["q_max"]),
-                       int(histogram["n_q"]))
-    g1, g2 = np.meshgrid(grid, grid, indexing="ij")
-    n_noise = ds.sizes["noise"]
-    theory = np.full((n_noise, r.size), np.nan)
-    sim = np.full((n_noise, r.size), np.nan)
-    drift = np.full((2, n_noise) + g1.shape, np.nan)
-    radius = np.full(n_noise, np.nan)
-    for i, model in enumerate(ds.noise.values):
-        p = {k: float(ds[k].sel(noise=model, estimator=best)) for k in ("ke", "ko", "kn", "kno")}
-        d_r, d_t = ((float(ds.D.sel(estimator=best)),) * 2 if model == "additive" else
-                    (float(ds.D_r.sel(estimator=best)), float(ds.D_theta.sel(estimator=best))))
-        a, w = p["ke"] + p["kn"] * (g1**2 + g2**2), p["ko"] + p["kno"] * (g1**2 + g2**2)
-        drift[:, i] = -a * g1 - w * g2, -a * g2 + w * g1
-        if not NormalForm.from_mapping(p).has_limit_cycle or not (d_r > 0 and d_t > 0):
-            continue
-        radius[i] = np.sqrt(-p["ke"] / p["kn"])
-        theory[i] = NoisyLimitCycle(kind=model, D_r=d_r, D_theta=d_t, **p).radial_density(r)
-        period = 2 * np.pi / abs(p["ko"] + p["kno"] * radius[i] ** 2)
-        dt = period / int(simulation["steps_per_period"])
-        run = simulate(model, D_r=d_r, D_theta=d_t, **p, n_traj=int(simulation["n_traj"]),
-                       t_burn=0.1 * period * int(simulation["n_periods"]),
-                       t_run=period * int(simulation["n_periods"]), dt=dt,
-                       seed=int(simulation["seed"]), r_max=float(histogram["r_max"]),
-                       n_r=int(histogram["n_r"]), q_max=float(histogram["q_max"]),
-                       n_q=int(histogram["n_q"]))
-        sim[i] = run.radial_density.values
-    counts, _ = np.histogram(np.hypot(x[:, 0], x[:, 1]), bins=edges)
-    density = {"units": "1"}
-    ds["q_data"] = (("time", "component"), x, {"long_name": "data's (q1, q2)", "units": "1"})
-    ds["radial_density_data"] = ("r", counts / (x.shape[0] * np.diff(edges)),
-                                 density | {"long_name": "data's density of r (per dr)"})
-    ds["radial_density_theory"] = (("noise", "r"), theory, density | {
-        "long_name": "steady density of r of the inferred model (closed form, per dr)"})
-    ds["radial_density_sim"] = (("noise", "r"), sim, density | {
-        "long_name": "density of r of the inferred model, simulated (per dr)"})
-    rate = {"units": ds.ke.attrs["units"]}
-    ds["f1"] = (("noise", "q1", "q2"), drift[0], rate | {"long_name": "inferred drift, q1"})
-    ds["f2"] = (("noise", "q1", "q2"), drift[1], rate | {"long_name": "inferred drift, q2"})
-    ds["limit_cycle_radius"] = ("noise", radius, {
-        "long_name": "limit-cycle radius sqrt(-ke/kn) of the inferred model", "units": "1"})
-    ds = ds.assign_coords(
-        time=("time", q["time"].values, dict(q["time"].attrs)),
-        component=("component", ["q1", "q2"]),
-        r=("r", r, {"long_name": "radius (bin centre)", "units": "1"}),
-        q1=("q1", grid, {"long_name": "apparent coordinate q1", "units": "1"}),
-        q2=("q2", grid, {"long_name": "apparent coordinate q2", "units": "1"}))
-    ds.attrs["figure_estimator"] = best
-    ko = float(ds.ko.sel(noise=ds.noise.values[-1], estimator=best))
-    ds.attrs["paper_time_unit"] = 1.0 / abs(ko)
-    ds.attrs["paper_time_unit_note"] = (
-        f"the paper's time unit 1/|ko| = {1 / abs(ko):.6g} {ds.attrs['time_units']} "
-        f"({ds.noise.values[-1]} noise, {best} estimator); rates times it are in its units")
     return ds

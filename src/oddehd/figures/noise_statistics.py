@@ -1,7 +1,7 @@
 """The data of Figs 9 and 10: closed forms of the noisy limit cycle beside SDE simulations.
 
-Appendices A and B of the paper; the closed forms are :mod:`oddehd.noise`, the
-simulations :mod:`oddehd.sde`.
+Appendices A and B of the paper; the closed forms are :mod:`oddehd.stochastic.noise`, the
+simulations :mod:`oddehd.stochastic.sde`.
 """
 
 from __future__ import annotations
@@ -9,8 +9,8 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-from .noise import NoisyLimitCycle
-from .sde import simulate
+from ..stochastic.noise import NoisyLimitCycle
+from ..stochastic.sde import simulate
 
 
 def noise_dataset(kind, elasticity, D_r, D_theta, sweep, simulation, histogram):
@@ -27,7 +27,7 @@ def noise_dataset(kind, elasticity, D_r, D_theta, sweep, simulation, histogram):
         Noise strengths ``D`` for Fig. 10 (multiplicative: ``D_r = D_theta = D``).
     simulation : mapping
         ``n_traj, t_burn, t_run, dt, seed, sample_every`` of
-        :func:`oddehd.sde.simulate` (the sweep uses an eighth of ``n_traj``).
+        :func:`oddehd.stochastic.sde.simulate` (the sweep uses an eighth of ``n_traj``).
     histogram : mapping
         ``r_max, n_r, q_max, n_q``.
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-from .hydrodynamics import joint_positions
+from ..filament.kinematics import joint_positions
 
 
 def shape_dataarray(sigma, time, n_links, attrs=None):

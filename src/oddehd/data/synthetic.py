@@ -1,7 +1,7 @@
 """Synthetic microscopy of a noisy beat with known constants (the twin of real records).
 
 A record is made as a microscope and a tracker would make it: the stochastic normal
-form (:func:`oddehd.sde.trajectories`) drives the two leading modes of a sinusoidal
+form (:func:`oddehd.stochastic.sde.trajectories`) drives the two leading modes of a sinusoidal
 flagellum, each frame's centreline is drawn at the frame rate in micrometres, and
 Gaussian tracking noise is added to every point.  The truth is kept in the attributes,
 so that a test can check that the pipeline recovers it.
@@ -12,9 +12,9 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-from .hydrodynamics import centreline
-from .models import basis_dataset
-from .sde import trajectories
+from ..filament.kinematics import centreline
+from .shape_basis import basis_dataset
+from ..stochastic.sde import trajectories
 from .waveforms import travelling_wave
 
 __all__ = ["microscopy_record"]

@@ -163,28 +163,3 @@ def integrate_normal_form(normal_form, q0, t, rtol=1e-10, atol=1e-12):
         name="q",
         attrs={"long_name": "apparent shape coordinates", "units": "1"},
     )
-
-
-def trajectory_dataset(elasticity, q0, t_end, n_times):
-    """Normal-form trajectory from ``q0`` (Fig. 5 inset), with the limit-cycle radius.
-
-    Parameters
-    ----------
-    elasticity : mapping
-        ``ke, ko, kn`` and optional ``kno`` (:meth:`NormalForm.from_mapping`).
-    q0 : sequence of float
-        Initial point in the (q1, q2) plane.
-    t_end : float
-        Final time; ``n_times`` equally spaced outputs from 0.
-
-    Returns
-    -------
-    xarray.Dataset
-        ``q`` on (``time``, ``mode``).
-    """
-    normal_form = NormalForm.from_mapping(elasticity)
-    q = integrate_normal_form(normal_form, q0, np.linspace(0.0, float(t_end), int(n_times)))
-    ds = q.to_dataset()
-    ds.attrs["limit_cycle_radius"] = normal_form.limit_cycle_radius
-    ds.attrs["limit_cycle_period"] = normal_form.limit_cycle_period
-    return ds

@@ -10,7 +10,7 @@ Three models of the (q1, q2) dynamics ``q_dot = -K_hat(q) q + noise``:
     Eq. A02's tensor ``G = sqrt(2 D_r) r e_r e_r + sqrt(2 D_theta) r e_theta e_theta``
     (g_r = r, g_theta = 1) applied to a 2-D white noise in Cartesian coordinates,
     Stratonovich; it carries an extra radial drift (see
-    :func:`oddehd.noise.literal_tensor_radial_drift`).
+    :func:`oddehd.stochastic.noise.literal_tensor_radial_drift`).
 ``"additive"``
     ``dq = -K_hat q dt + sqrt(2 D) dW`` in Cartesian coordinates.
 

@@ -134,7 +134,7 @@ def dresdner_katz(a=0.1087, b=0.0543, k=2 * np.pi, n_frames=64, n_points=2001):
 
 def two_mode_variance(sigma):
     """Fraction of the waveform variance in its two leading PCA modes (the
-    ``explained_variance`` of :func:`oddehd.shape_basis.pca_basis`, from the
+    ``explained_variance`` of :func:`oddehd.data.shape_basis.pca_basis`, from the
     singular values alone)."""
     return _two_mode_share(sigma.transpose("time", "s").values)
 
@@ -167,3 +167,53 @@ def best_projection_angle(x, y, z, n_links, degree=None, n_angles=180):
     ]
     best = int(np.argmax(scores))
     return float(angles[best]), float(scores[best])
+
+
+def data_waveform(data, n_links, smoothing_degree=None, plane_angle=None):
+    """Relative angles of a waveform read by :func:`oddehd.data.loaders.load_waveform`.
+
+    Parameters
+    ----------
+    data : xarray.Dataset
+        Centreline ``x, y[, z]`` on (``time``, ``point``) or ``tangent_angle``
+        on (``time``, ``s``).
+    n_links : int
+    smoothing_degree : int, optional
+        Degree of the Legendre fit of the tangent angle along s (None: none).
+    plane_angle : float, optional
+        For 3-D centrelines, the projection plane's direction in (y, z), in
+        degrees; ``None`` picks the plane in which the beat is most
+        two-dimensional (:func:`oddehd.data.centreline.best_projection_angle`).
+
+    Returns
+    -------
+    xarray.Dataset
+        ``sigma`` on (``time``, ``s``), with the choices made as attributes.
+    """
+    time = data.time.values
+    attrs = {"smoothing_degree": -1 if smoothing_degree is None else int(smoothing_degree)}
+    if "tangent_angle" in data:
+        psi = data.tangent_angle.transpose("time", "s").values
+        s = np.broadcast_to(data.s.values, psi.shape)
+        sigma = sigma_from_tangent(psi, s, n_links, time, smoothing_degree)
+    else:
+        x, y = data.x.transpose("time", "point").values, data.y.transpose("time", "point").values
+        if "z" in data:
+            z = data.z.transpose("time", "point").values
+            if plane_angle is None:
+                angle, _ = best_projection_angle(x, y, z, n_links, smoothing_degree)
+            else:
+                angle = np.radians(plane_angle)
+            x, y = project_to_plane(x, y, z, angle)
+            attrs["projection_angle_deg"] = float(np.degrees(angle))
+        sigma = relative_angles(x, y, n_links, time, smoothing_degree)
+    sigma = sigma.assign_coords(time=sigma.time.assign_attrs(data.time.attrs))
+    ds = sigma.to_dataset()
+    ds.attrs = attrs
+    return ds
+
+
+def dresdner_katz_waveform(n_links, a, b, k, n_frames, n_points):
+    """Relative angles of the Dresdner-Katz human sperm waveform over one period."""
+    x, y, t = dresdner_katz(a, b, k, n_frames, n_points)
+    return relative_angles(x, y, n_links, t).to_dataset()

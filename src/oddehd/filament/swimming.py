@@ -1,7 +1,7 @@
 """Free swimming along a prescribed shape gait.
 
 The force- and torque-free body-frame velocity ``z0_dot = P Q^{-1} sigma_dot``
-(:meth:`oddehd.hydrodynamics.Filament.rigid_velocity`) is rotated into the lab
+(:meth:`oddehd.filament.hydrodynamics.Filament.rigid_velocity`) is rotated into the lab
 frame and integrated with the classical fourth-order Runge-Kutta scheme on a
 uniform grid, so that the error of the displacement per beat decreases as
 ``dt**4``.
@@ -14,7 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 import xarray as xr
 
-from .hydrodynamics import centreline
+from .kinematics import centreline
 
 
 @dataclass(frozen=True)
@@ -79,7 +79,7 @@ def swim(filament, gait, t_end, n_steps, n_snapshots=0, origin=(0.0, 0.0), angle
 
     Parameters
     ----------
-    filament : oddehd.hydrodynamics.Filament
+    filament : oddehd.filament.hydrodynamics.Filament
     gait : object
         With ``shape(t)`` and ``rate(t)`` returning ``sigma`` and ``sigma_dot``.
     t_end : float

@@ -30,10 +30,10 @@ def intrinsic_elasticity(filament, basis, normal_form, q, clamped=False):
 
     Parameters
     ----------
-    filament : oddehd.hydrodynamics.Filament
+    filament : oddehd.filament.hydrodynamics.Filament
     basis : xarray.Dataset
-        Shape basis with ``sigma0`` and ``W`` (see :mod:`oddehd.shape_basis`).
-    normal_form : oddehd.normal_form.NormalForm
+        Shape basis with ``sigma0`` and ``W`` (see :mod:`oddehd.data.shape_basis`).
+    normal_form : oddehd.stochastic.normal_form.NormalForm
     q : array_like, shape (n_joints,)
         Apparent shape coordinates.
     clamped : bool
@@ -81,9 +81,9 @@ def modulus_on_circles(filament, basis, normal_form, radii, n_phase, nu_hat, cla
 
     Parameters
     ----------
-    filament : oddehd.hydrodynamics.Filament
+    filament : oddehd.filament.hydrodynamics.Filament
     basis : xarray.Dataset
-    normal_form : oddehd.normal_form.NormalForm
+    normal_form : oddehd.stochastic.normal_form.NormalForm
     radii : sequence of float
         Radii ``r`` of the circles (``r = 0`` is the mean shape: computed once).
     n_phase : int
@@ -100,7 +100,7 @@ def modulus_on_circles(filament, basis, normal_form, radii, n_phase, nu_hat, cla
         ``modulus_real``, ``modulus_imag`` on (``r``, ``nu_hat``) and the
         averaged matrix ``K`` on (``r``, ``s``, ``s_prime``), averaged over the
         phase samples whose shape the filament's hydrodynamics can describe
-        (:meth:`oddehd.hydrodynamics.Filament.geometry_problem`); the others are
+        (:meth:`oddehd.filament.hydrodynamics.Filament.geometry_problem`); the others are
         counted in ``n_excluded_phase_samples`` with a :class:`GeometryWarning`.
     """
     if n_phase < 1:

@@ -3,19 +3,23 @@
 from __future__ import annotations
 
 import matplotlib
+import matplotlib.ticker
+import numpy as np
+from matplotlib.figure import Figure
 
-matplotlib.use("Agg")
 
-import matplotlib.pyplot as plt  # noqa: E402
-import matplotlib.ticker  # noqa: E402
-import numpy as np  # noqa: E402
+def subplots(*args, figsize, layout="constrained", **kwargs):
+    """``pyplot.subplots`` without pyplot: a Figure of its own, drawn by whichever
+    backend its file format needs (no process-wide backend, no figure manager)."""
+    fig = Figure(figsize=figsize, layout=layout)
+    return fig, fig.subplots(*args, **kwargs)
 
 
 def plot_waveforms(ax, swimming):
     """Superposed centreline snapshots of a swimming filament (panel (a) of Figs 6-8)."""
     # The base's path is drawn dotted; for a clamped base it is a single point.
     n = swimming.sizes["snapshot_time"]
-    colours = plt.cm.viridis(np.linspace(0.0, 1.0, n))
+    colours = matplotlib.colormaps["viridis"](np.linspace(0.0, 1.0, n))
     for k in range(n):
         ax.plot(swimming.x_node[k], swimming.y_node[k], color=colours[k], lw=0.8)
     ax.plot(swimming.x, swimming.y, color="k", lw=0.8, ls=":", label="base")
@@ -42,7 +46,7 @@ def plot_model_figure(modulus, swimming, note=""):
     ``note`` (e.g. the data source) is written above the panels.
     """
     radii = modulus.r.values
-    fig, axes = plt.subplots(1, 1 + radii.size, figsize=(3.0 * (1.6 + radii.size), 3.0),
+    fig, axes = subplots(1, 1 + radii.size, figsize=(3.0 * (1.6 + radii.size), 3.0),
                              width_ratios=[1.6] + [1] * radii.size, layout="constrained")
     plot_waveforms(axes[0], swimming)
     axes[0].set_title("(a)")
@@ -58,7 +62,7 @@ def plot_model_figure(modulus, swimming, note=""):
 
 def plot_fig2(basis, note=""):
     """Fig. 2 (a, b): two leading PCA modes against arclength, and every frame in (q1, q2)."""
-    fig, (ax_a, ax_b) = plt.subplots(1, 2, figsize=(7.0, 3.2), layout="constrained")
+    fig, (ax_a, ax_b) = subplots(1, 2, figsize=(7.0, 3.2), layout="constrained")
     for mode, style in ((1, "b-"), (2, "r--")):
         w = basis.W.sel(mode=mode)
         ax_a.plot(basis.s, w / np.sqrt((w**2).sum()), style, label=f"mode {mode}")
@@ -83,7 +87,7 @@ def plot_fig2(basis, note=""):
 
 def plot_fig5(trajectory, limit_cycle_radius):
     """Fig. 5 inset: a q1-q2 trajectory spiralling onto the limit cycle."""
-    fig, ax = plt.subplots(figsize=(3.2, 3.2), layout="constrained")
+    fig, ax = subplots(figsize=(3.2, 3.2), layout="constrained")
     phi = np.linspace(0.0, 2.0 * np.pi, 400)
     ax.plot(limit_cycle_radius * np.cos(phi), limit_cycle_radius * np.sin(phi),
             color="0.6", lw=2.5, label="limit cycle")
@@ -100,7 +104,7 @@ def plot_fig5(trajectory, limit_cycle_radius):
 def plot_fig9(noise):
     """Fig. 9: (a) steady areal density along a radius ('volcano') with the SDE histogram;
     (b) the density on the (q1, q2) plane with probability-current vectors."""
-    fig, (ax_a, ax_b) = plt.subplots(1, 2, figsize=(7.6, 3.4), layout="constrained")
+    fig, (ax_a, ax_b) = subplots(1, 2, figsize=(7.6, 3.4), layout="constrained")
     r = noise.r
     with np.errstate(divide="ignore", invalid="ignore"):
         sim_areal = noise.radial_density_sim / (2 * np.pi * r)
@@ -131,7 +135,7 @@ def plot_fig9(noise):
 
 def plot_fig10(multiplicative, additive):
     """J and entropy production against the noise strength, theory and simulation."""
-    fig, axes = plt.subplots(1, 2, figsize=(7.6, 3.2), layout="constrained")
+    fig, axes = subplots(1, 2, figsize=(7.6, 3.2), layout="constrained")
     series = [(multiplicative, "multiplicative", "multiplicative", "tab:blue", "o"),
               (multiplicative, "literal", "literal A02 tensor", "tab:green", "^"),
               (additive, "additive", "additive", "tab:red", "s")]
@@ -153,7 +157,7 @@ def plot_fig10(multiplicative, additive):
 
 def plot_fig3(matrix):
     """Fig. 3 with a real K: K, its symmetric and antisymmetric parts, |2-D transform|."""
-    fig, axes = plt.subplots(1, 4, figsize=(13.0, 3.2), layout="constrained")
+    fig, axes = subplots(1, 4, figsize=(13.0, 3.2), layout="constrained")
     lim = float(np.abs(matrix.K).max())
     for ax, name, title in zip(axes, ("K", "K_even", "K_odd"),
                                ("(a) $K$", "(b) $K_e$ (reciprocal)", "(c) $K_o$ (non-reciprocal)")):
@@ -181,7 +185,7 @@ def plot_fig3(matrix):
 
 def plot_fig11(formula):
     """Swimming formula: simulated mean velocity against F_12 J as the cycle shrinks."""
-    fig, (ax_a, ax_b) = plt.subplots(1, 2, figsize=(7.6, 3.2), layout="constrained")
+    fig, (ax_a, ax_b) = subplots(1, 2, figsize=(7.6, 3.2), layout="constrained")
     r = formula.r
     sim = formula.velocity_sim.sel(component="v_x")
     pred = formula.velocity_formula.sel(component="v_x")
@@ -204,14 +208,14 @@ def plot_fig11(formula):
 def plot_fig12(convergence):
     """Convergence of the modulus with n_links (fixed physical waveform) and phase samples.
 
-    ``convergence`` maps a title to a Dataset of :func:`oddehd.verification.convergence_dataset`.
+    ``convergence`` maps a title to a Dataset of :func:`oddehd.figures.verification.convergence_dataset`.
     """
-    fig, axes = plt.subplots(2, len(convergence), figsize=(4.2 * len(convergence), 6.4),
+    fig, axes = subplots(2, len(convergence), figsize=(4.2 * len(convergence), 6.4),
                              layout="constrained", squeeze=False)
     for col, (title, ds) in enumerate(convergence.items()):
         ax = axes[0, col]
         x = ds.nu_hat / (2 * np.pi)
-        colours = plt.cm.viridis(np.linspace(0, 0.9, ds.sizes["n_links"]))
+        colours = matplotlib.colormaps["viridis"](np.linspace(0, 0.9, ds.sizes["n_links"]))
         for c, n in zip(colours, ds.n_links.values):
             ax.plot(x, ds.modulus_imag.sel(n_links=n) / n, ":", color=c, label=f"N={n}")
             ax.plot(x, ds.modulus_real.sel(n_links=n) / n, "--", color=c)
@@ -255,9 +259,9 @@ def plot_sweep(sweep, title=""):
     hydrodynamic model).
     """
     ds = sweep.isel(n_links=0, hydrodynamics=0)
-    fig, axes = plt.subplots(2, 2, figsize=(7.6, 5.6), layout="constrained", sharex=True)
+    fig, axes = subplots(2, 2, figsize=(7.6, 5.6), layout="constrained", sharex=True)
     styles = ["-", "--", ":", "-."]
-    colours = plt.cm.plasma(np.linspace(0.0, 0.8, ds.sizes["wavenumber_over_2pi"]))
+    colours = matplotlib.colormaps["plasma"](np.linspace(0.0, 0.8, ds.sizes["wavenumber_over_2pi"]))
     panels = (("odd_position", "odd peak $\\hat\\nu/2\\pi$"), ("odd_height", "odd peak height"),
               ("even_position", "even peak $\\hat\\nu/2\\pi$"),
               ("even_height", "even peak height (signed)"))
@@ -283,9 +287,9 @@ def plot_fig13(fit, note=""):
     simulations; (c) the elastic constants with standard errors, by noise model and
     estimator; (d) the noise strengths and the entropy production, SFI's estimate and
     the normal form's closed form.  ``fit`` is
-    :func:`oddehd.inference.noise_fit_dataset`.
+    :func:`oddehd.figures.noise_fit.noise_fit_dataset`.
     """
-    fig, axes = plt.subplots(1, 4, figsize=(15.0, 3.6), layout="constrained")
+    fig, axes = subplots(1, 4, figsize=(15.0, 3.6), layout="constrained")
     best = fit.attrs["figure_estimator"]
     units = fit.ke.attrs["units"]
     colours = {"additive": "tab:red", "multiplicative": "tab:blue"}
@@ -376,9 +380,9 @@ def plot_fig14(sinusoidal, sperm):
                f"{float(r) / sinusoidal.attrs['limit_cycle_radius']:g}")
               for k, r in enumerate(sinusoidal.r.values[:2])]
     panels.append((sperm, float(sperm.r.values[0]), "(c) human sperm model, limit cycle"))
-    fig, axes = plt.subplots(1, len(panels), figsize=(4.0 * len(panels), 3.2),
+    fig, axes = subplots(1, len(panels), figsize=(4.0 * len(panels), 3.2),
                              layout="constrained")
-    colours = plt.cm.tab10(np.arange(10))
+    colours = matplotlib.colormaps["tab10"](np.arange(10))
     for ax, (ds, r, title) in zip(axes, panels):
         k = ds.nu_hat / (2 * np.pi)
         for i, name in enumerate(ds.hydrodynamics.values):

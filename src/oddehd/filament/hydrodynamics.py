@@ -23,7 +23,7 @@ rigidly, so every entry of ``M`` is a quadratic form of one suffix sum of the
 links' 3x3 resistances, and the shape mobility is dominated by one inversion.
 
 ``hydrodynamics="stokeslets"`` replaces RFT by the method of regularized
-Stokeslets (:mod:`oddehd.stokeslets`): point forces at ``points_per_link`` points
+Stokeslets (:mod:`oddehd.filament.stokeslets`): point forces at ``points_per_link`` points
 per link (blob ``eps = filament_radius``), and the head as surface points, in one
 solve, so that all parts interact.  With the point velocities ``u = T zdot``
 (every coordinate moves a tail of points rigidly) and the point mobility
@@ -38,6 +38,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .kinematics import centreline, link_angles, segments_cross
+
 #: Number of rigid-body coordinates (x1, y1, theta1) of a planar filament.
 N_RIGID = 3
 #: Hydrodynamic models of :class:`Filament`.
@@ -50,7 +52,7 @@ def viscosity(xi_perp, filament_radius, length=1.0):
 
     The filament of the Stokeslet model (a line of blobs of radius ``a``) has the
     drag of the prolate spheroid of semi-axes ``length / 2`` and ``a`` (Chwang & Wu
-    1975; :mod:`oddehd.stokeslets`), so ``mu = xi_perp length / F_perp(mu = 1)``.
+    1975; :mod:`oddehd.filament.stokeslets`), so ``mu = xi_perp length / F_perp(mu = 1)``.
     Calibrated on the straight rod, not on a wave, it needs no wavelength (unlike
     Lighthill's or Gray & Hancock's coefficients) and makes a straight filament
     equally draggy in both models; what differs is then nonlocal.
@@ -85,53 +87,6 @@ def spd_inverse(a):
     if info != 0:
         raise np.linalg.LinAlgError(f"matrix is not positive definite (LAPACK info {info})")
     return np.triu(inv) + np.triu(inv, 1).T
-
-
-def link_angles(sigma, angle=0.0):
-    """Absolute angle of each link.
-
-    Parameters
-    ----------
-    sigma : array_like, shape (n_links - 1,)
-        Relative angles between neighbouring links.
-    angle : float
-        Angle of the first link with the x axis.
-
-    Returns
-    -------
-    numpy.ndarray, shape (n_links,)
-    """
-    sigma = np.asarray(sigma, dtype=float)
-    return angle + np.concatenate(([0.0], np.cumsum(sigma)))
-
-
-def centreline(sigma, origin=(0.0, 0.0), angle=0.0):
-    """Positions of the ``n_links + 1`` nodes (base, joints, tip).
-
-    Parameters
-    ----------
-    sigma : array_like, shape (n_links - 1,)
-        Relative angles between neighbouring links.
-    origin : (float, float)
-        Position of the base.
-    angle : float
-        Angle of the first link.
-
-    Returns
-    -------
-    numpy.ndarray, shape (n_links + 1, 2)
-    """
-    theta = link_angles(sigma, angle)
-    h = 1.0 / theta.size
-    steps = h * np.stack([np.cos(theta), np.sin(theta)], axis=-1)
-    return np.asarray(origin, dtype=float) + np.concatenate(
-        [np.zeros((1, 2)), np.cumsum(steps, axis=0)]
-    )
-
-
-def joint_positions(n_links):
-    """Arclength of the joints, ``s_alpha = alpha / n_links``, alpha = 1..n_links-1."""
-    return np.arange(1, n_links) / n_links
 
 
 @dataclass(frozen=True)
@@ -240,7 +195,7 @@ class Filament:
         """
         sigma = self._check_sigma(sigma)
         nodes = centreline(sigma)
-        if _segments_cross(nodes, link_angles(sigma)):
+        if segments_cross(nodes, link_angles(sigma)):
             return "the filament crosses itself"
         if self.hydrodynamics == "stokeslets":
             p, s = self._points(sigma)
@@ -447,25 +402,3 @@ def _sphere_twist_resistance(centre, radius, viscosity):
     r[:2, 2] = r[2, :2] = ft * jc
     r[2, 2] = ft * (jc @ jc) + fr
     return r
-
-
-def _segments_cross(nodes, theta):
-    """Whether two non-adjacent segments of the polyline ``nodes`` (n + 1, 2), of link
-    angles ``theta``, cross.
-
-    A polyline whose link directions span less than pi is monotone along the
-    bisecting direction and cannot cross itself (the common case, checked in O(n));
-    otherwise every pair of non-adjacent segments is tested.
-    """
-    if np.ptp(theta) < np.pi:
-        return False
-
-    def orient(p, q, r):
-        return np.sign((q[..., 0] - p[..., 0]) * (r[..., 1] - p[..., 1])
-                       - (q[..., 1] - p[..., 1]) * (r[..., 0] - p[..., 0]))
-
-    a, b = nodes[:-1], nodes[1:]
-    i, j = np.triu_indices(len(a), k=2)
-    p1, p2, q1, q2 = a[i], b[i], a[j], b[j]
-    return bool(np.any((orient(p1, p2, q1) * orient(p1, p2, q2) < 0)
-                       & (orient(q1, q2, p1) * orient(q1, q2, p2) < 0)))

@@ -145,3 +145,28 @@ def scale_to_mean_orbit(basis, q):
     scaled = basis.copy(deep=True)
     scaled["W"][:, :2] = basis.W[:, :2] * radius
     return scaled, radius
+
+
+def basis_dataset(waveform, scale_to_data_orbit=False):
+    """PCA basis of ``waveform.sigma``, the data's coordinates ``q`` and diagnostics.
+
+    With ``scale_to_data_orbit`` the first two modes are scaled so that the
+    data's mean orbit is the unit circle (then ``W`` is not orthonormal).
+    Attributes: ``variance_two_modes``, ``phase_frequency`` (cycles per unit
+    of the waveform's time), ``mean_orbit_radius`` (unscaled basis).
+    """
+    basis = pca_basis(waveform.sigma)
+    q = project(waveform.sigma, basis)
+    radius = float(np.mean(np.hypot(q.sel(mode=1), q.sel(mode=2))))
+    if scale_to_data_orbit:
+        basis, radius = scale_to_mean_orbit(basis, q)
+        q = project(waveform.sigma, basis)
+    basis["q"] = q
+    basis.attrs = {
+        "variance_two_modes": float(basis.explained_variance[:2].sum()),
+        "phase_frequency": phase_frequency(q),
+        "phase_frequency_units": "cycles per " + waveform.time.attrs.get("units", "1"),
+        "mean_orbit_radius": radius,
+        "scaled_to_data_orbit": int(bool(scale_to_data_orbit)),
+    } | {f"waveform_{k}": v for k, v in waveform.attrs.items() if k != "parameters"}
+    return basis

@@ -9,19 +9,12 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-from .elasticity import modulus_on_circles
-from .hydrodynamics import Filament
-from .normal_form import NormalForm
-from .centreline import (
-    best_projection_angle,
-    dresdner_katz,
-    project_to_plane,
-    relative_angles,
-    sigma_from_tangent,
-)
-from .shape_basis import pca_basis, phase_frequency, project, scale_to_mean_orbit
-from .swimming import CircleGait, rotate, swim
-from .waveforms import travelling_wave
+from ..filament.elasticity import modulus_on_circles
+from ..filament.hydrodynamics import Filament
+from ..stochastic.normal_form import NormalForm
+from ..data.shape_basis import basis_dataset
+from ..filament.swimming import CircleGait, rotate, swim
+from ..data.waveforms import travelling_wave
 
 
 #: Keys of a model section that define its filament (:func:`build_filament`).
@@ -61,90 +54,15 @@ def nu_hat_grid(nu_hat_max_over_2pi, n_nu_hat):
     return 2.0 * np.pi * np.linspace(-nu_hat_max_over_2pi, nu_hat_max_over_2pi, n_nu_hat)
 
 
-def data_waveform(data, n_links, smoothing_degree=None, plane_angle=None):
-    """Relative angles of a waveform read by :func:`oddehd.loaders.load_waveform`.
-
-    Parameters
-    ----------
-    data : xarray.Dataset
-        Centreline ``x, y[, z]`` on (``time``, ``point``) or ``tangent_angle``
-        on (``time``, ``s``).
-    n_links : int
-    smoothing_degree : int, optional
-        Degree of the Legendre fit of the tangent angle along s (None: none).
-    plane_angle : float, optional
-        For 3-D centrelines, the projection plane's direction in (y, z), in
-        degrees; ``None`` picks the plane in which the beat is most
-        two-dimensional (:func:`oddehd.centreline.best_projection_angle`).
-
-    Returns
-    -------
-    xarray.Dataset
-        ``sigma`` on (``time``, ``s``), with the choices made as attributes.
-    """
-    time = data.time.values
-    attrs = {"smoothing_degree": -1 if smoothing_degree is None else int(smoothing_degree)}
-    if "tangent_angle" in data:
-        psi = data.tangent_angle.transpose("time", "s").values
-        s = np.broadcast_to(data.s.values, psi.shape)
-        sigma = sigma_from_tangent(psi, s, n_links, time, smoothing_degree)
-    else:
-        x, y = data.x.transpose("time", "point").values, data.y.transpose("time", "point").values
-        if "z" in data:
-            z = data.z.transpose("time", "point").values
-            if plane_angle is None:
-                angle, _ = best_projection_angle(x, y, z, n_links, smoothing_degree)
-            else:
-                angle = np.radians(plane_angle)
-            x, y = project_to_plane(x, y, z, angle)
-            attrs["projection_angle_deg"] = float(np.degrees(angle))
-        sigma = relative_angles(x, y, n_links, time, smoothing_degree)
-    sigma = sigma.assign_coords(time=sigma.time.assign_attrs(data.time.attrs))
-    ds = sigma.to_dataset()
-    ds.attrs = attrs
-    return ds
-
-
-def dresdner_katz_waveform(n_links, a, b, k, n_frames, n_points):
-    """Relative angles of the Dresdner-Katz human sperm waveform over one period."""
-    x, y, t = dresdner_katz(a, b, k, n_frames, n_points)
-    return relative_angles(x, y, n_links, t).to_dataset()
-
-
-def basis_dataset(waveform, scale_to_data_orbit=False):
-    """PCA basis of ``waveform.sigma``, the data's coordinates ``q`` and diagnostics.
-
-    With ``scale_to_data_orbit`` the first two modes are scaled so that the
-    data's mean orbit is the unit circle (then ``W`` is not orthonormal).
-    Attributes: ``variance_two_modes``, ``phase_frequency`` (cycles per unit
-    of the waveform's time), ``mean_orbit_radius`` (unscaled basis).
-    """
-    basis = pca_basis(waveform.sigma)
-    q = project(waveform.sigma, basis)
-    radius = float(np.mean(np.hypot(q.sel(mode=1), q.sel(mode=2))))
-    if scale_to_data_orbit:
-        basis, radius = scale_to_mean_orbit(basis, q)
-        q = project(waveform.sigma, basis)
-    basis["q"] = q
-    basis.attrs = {
-        "variance_two_modes": float(basis.explained_variance[:2].sum()),
-        "phase_frequency": phase_frequency(q),
-        "phase_frequency_units": "cycles per " + waveform.time.attrs.get("units", "1"),
-        "mean_orbit_radius": radius,
-        "scaled_to_data_orbit": int(bool(scale_to_data_orbit)),
-    } | {f"waveform_{k}": v for k, v in waveform.attrs.items() if k != "parameters"}
-    return basis
-
-
 def modulus_dataset(basis, filament, clamped, elasticity, modulus, progress=None):
     """Odd-bending modulus on the configured circles for one model.
 
     Parameters
     ----------
     basis : xarray.Dataset
-        Shape basis (:func:`oddehd.shape_basis.pca_basis`).
+        Shape basis (:func:`oddehd.data.shape_basis.pca_basis`).
     filament : mapping
-        ``n_links, sperm_number, drag_ratio`` (:class:`oddehd.hydrodynamics.Filament`).
+        ``n_links, sperm_number, drag_ratio`` (:class:`oddehd.filament.hydrodynamics.Filament`).
     clamped : bool
         Clamped base instead of a free swimmer.
     elasticity : mapping

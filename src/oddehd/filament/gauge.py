@@ -2,7 +2,7 @@
 
 The body-frame velocity ``xi = (v_x, v_y, omega)`` of the base frame is linear in
 the shape rate: ``xi = A_alpha(q) q_dot_alpha`` with ``A_alpha = P Q^{-1} w_alpha``
-(:meth:`oddehd.hydrodynamics.Filament.rigid_velocity` along the basis vector
+(:meth:`oddehd.filament.hydrodynamics.Filament.rigid_velocity` along the basis vector
 ``w_alpha``).  With ``g_dot = g xi_hat`` in SE(2), a small loop of signed area
 ``S`` in the (q1, q2) plane gives ``g(T) = g(0) exp(S F_12)`` to second order, with
 the curvature
@@ -67,7 +67,7 @@ def log_se2(x, y, theta):
 
 
 def mean_body_velocity(swimming, period):
-    """Mean body-frame velocity over one period from a :func:`oddehd.swimming.swim` run.
+    """Mean body-frame velocity over one period from a :func:`oddehd.filament.swimming.swim` run.
 
     The displacement ``g(0)^-1 g(T)`` expressed through :func:`log_se2`, divided by T.
     """

@@ -9,11 +9,12 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-from .gauge import curvature, mean_body_velocity
-from .models import basis_dataset, build_filament, filament_of, modulus_dataset, nu_hat_grid
-from .normal_form import NormalForm
-from .swimming import CircleGait, swim
-from .waveforms import travelling_wave
+from ..filament.gauge import curvature, mean_body_velocity
+from ..data.shape_basis import basis_dataset
+from .models import build_filament, filament_of, modulus_dataset, nu_hat_grid
+from ..stochastic.normal_form import NormalForm
+from ..filament.swimming import CircleGait, swim
+from ..data.waveforms import travelling_wave
 
 #: Relative changes of the modulus below this are rounding, not convergence: between
 #: CPUs and BLAS kernels the modulus differs by up to ~1e-14 of its scale (and a change
@@ -29,7 +30,7 @@ def swimming_formula_dataset(basis, filament, elasticity, radii, n_steps):
     For each limit-cycle radius ``r`` (``kn = |ke| / r^2``) the filament swims one
     beat along the circle of radius r; its mean body velocity is compared with
     ``F_12 J``, ``J = ko r^2 / 2 + kno r^4 / 2``, ``F_12`` the curvature of the
-    connection at the mean shape (:func:`oddehd.gauge.curvature`).
+    connection at the mean shape (:func:`oddehd.filament.gauge.curvature`).
     """
     fil = build_filament(filament, elasticity)
     f12 = curvature(fil, basis)

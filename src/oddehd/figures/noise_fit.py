@@ -1,0 +1,110 @@
+"""The data of Fig. 13: the stochastic normal form inferred from data
+(:func:`oddehd.stochastic.inference.fit_normal_form`), beside its closed forms and a
+simulation of the inferred SDE."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..stochastic.inference import fit_normal_form
+from ..stochastic.noise import NoisyLimitCycle
+from ..stochastic.normal_form import NormalForm
+from ..stochastic.sde import simulate
+
+__all__ = ["noise_fit_dataset"]
+
+
+def noise_fit_dataset(q, noise=("additive", "multiplicative"),
+                      estimator=("linear", "parametric"), select_model=True,
+                      simulation=None, histogram=None):
+    """The stochastic normal form inferred from data, beside its closed forms and a
+    simulation of the inferred SDE (Fig. 13).
+
+    Parameters
+    ----------
+    q : xarray.DataArray
+        Apparent coordinates on (``time``, ``mode``), such as ``shape_basis.nc``'s
+        ``q`` (scaled so that the data's mean orbit is the unit circle).
+    noise, estimator, select_model :
+        See :func:`oddehd.stochastic.inference.fit_normal_form`.
+    simulation : mapping, optional
+        ``n_traj``, ``n_periods`` (after a burn-in of a tenth of them),
+        ``steps_per_period`` and ``seed`` of the simulation of each inferred model
+        (:func:`oddehd.stochastic.sde.simulate`; time in the unit of ``q``'s time).
+    histogram : mapping, optional
+        ``r_max``, ``n_r`` of the radial histograms, ``q_max``, ``n_q`` of the
+        drift-field grid.
+
+    Returns
+    -------
+    xarray.Dataset
+        The fit (:func:`oddehd.stochastic.inference.fit_normal_form`), the data ``q_data`` on
+        (``time``, ``component``), and for the recommended estimator, on ``noise``:
+        ``limit_cycle_radius``, the drift field ``f1, f2`` on (``q1``, ``q2``),
+        ``radial_density_theory`` and ``radial_density_sim`` on ``r``, beside the
+        data's ``radial_density_data``.
+    """
+    simulation = {"n_traj": 256, "n_periods": 200, "steps_per_period": 200, "seed": 0} | (
+        dict(simulation or {}))
+    histogram = {"r_max": 2.0, "n_r": 25, "q_max": 1.8, "n_q": 25} | dict(histogram or {})
+    ds = fit_normal_form(q, noise, estimator, select_model)
+    best = ds.attrs["recommended_estimator"]
+    if best not in ds.estimator.values:
+        best = str(ds.estimator.values[0])
+    x = q.transpose("time", "mode").isel(mode=[0, 1]).values.astype(float)
+    edges = np.linspace(0.0, float(histogram["r_max"]), int(histogram["n_r"]) + 1)
+    r = 0.5 * (edges[1:] + edges[:-1])
+    grid = np.linspace(-float(histogram["q_max"]), float(histogram["q_max"]),
+                       int(histogram["n_q"]))
+    g1, g2 = np.meshgrid(grid, grid, indexing="ij")
+    n_noise = ds.sizes["noise"]
+    theory = np.full((n_noise, r.size), np.nan)
+    sim = np.full((n_noise, r.size), np.nan)
+    drift = np.full((2, n_noise) + g1.shape, np.nan)
+    radius = np.full(n_noise, np.nan)
+    for i, model in enumerate(ds.noise.values):
+        p = {k: float(ds[k].sel(noise=model, estimator=best)) for k in ("ke", "ko", "kn", "kno")}
+        d_r, d_t = ((float(ds.D.sel(estimator=best)),) * 2 if model == "additive" else
+                    (float(ds.D_r.sel(estimator=best)), float(ds.D_theta.sel(estimator=best))))
+        a, w = p["ke"] + p["kn"] * (g1**2 + g2**2), p["ko"] + p["kno"] * (g1**2 + g2**2)
+        drift[:, i] = -a * g1 - w * g2, -a * g2 + w * g1
+        if not NormalForm.from_mapping(p).has_limit_cycle or not (d_r > 0 and d_t > 0):
+            continue
+        radius[i] = np.sqrt(-p["ke"] / p["kn"])
+        theory[i] = NoisyLimitCycle(kind=model, D_r=d_r, D_theta=d_t, **p).radial_density(r)
+        period = 2 * np.pi / abs(p["ko"] + p["kno"] * radius[i] ** 2)
+        dt = period / int(simulation["steps_per_period"])
+        run = simulate(model, D_r=d_r, D_theta=d_t, **p, n_traj=int(simulation["n_traj"]),
+                       t_burn=0.1 * period * int(simulation["n_periods"]),
+                       t_run=period * int(simulation["n_periods"]), dt=dt,
+                       seed=int(simulation["seed"]), r_max=float(histogram["r_max"]),
+                       n_r=int(histogram["n_r"]), q_max=float(histogram["q_max"]),
+                       n_q=int(histogram["n_q"]))
+        sim[i] = run.radial_density.values
+    counts, _ = np.histogram(np.hypot(x[:, 0], x[:, 1]), bins=edges)
+    density = {"units": "1"}
+    ds["q_data"] = (("time", "component"), x, {"long_name": "data's (q1, q2)", "units": "1"})
+    ds["radial_density_data"] = ("r", counts / (x.shape[0] * np.diff(edges)),
+                                 density | {"long_name": "data's density of r (per dr)"})
+    ds["radial_density_theory"] = (("noise", "r"), theory, density | {
+        "long_name": "steady density of r of the inferred model (closed form, per dr)"})
+    ds["radial_density_sim"] = (("noise", "r"), sim, density | {
+        "long_name": "density of r of the inferred model, simulated (per dr)"})
+    rate = {"units": ds.ke.attrs["units"]}
+    ds["f1"] = (("noise", "q1", "q2"), drift[0], rate | {"long_name": "inferred drift, q1"})
+    ds["f2"] = (("noise", "q1", "q2"), drift[1], rate | {"long_name": "inferred drift, q2"})
+    ds["limit_cycle_radius"] = ("noise", radius, {
+        "long_name": "limit-cycle radius sqrt(-ke/kn) of the inferred model", "units": "1"})
+    ds = ds.assign_coords(
+        time=("time", q["time"].values, dict(q["time"].attrs)),
+        component=("component", ["q1", "q2"]),
+        r=("r", r, {"long_name": "radius (bin centre)", "units": "1"}),
+        q1=("q1", grid, {"long_name": "apparent coordinate q1", "units": "1"}),
+        q2=("q2", grid, {"long_name": "apparent coordinate q2", "units": "1"}))
+    ds.attrs["figure_estimator"] = best
+    ko = float(ds.ko.sel(noise=ds.noise.values[-1], estimator=best))
+    ds.attrs["paper_time_unit"] = 1.0 / abs(ko)
+    ds.attrs["paper_time_unit_note"] = (
+        f"the paper's time unit 1/|ko| = {1 / abs(ko):.6g} {ds.attrs['time_units']} "
+        f"({ds.noise.values[-1]} noise, {best} estimator); rates times it are in its units")
+    return ds

@@ -1,0 +1,82 @@
+"""Kinematics of the planar N-link filament: link angles, node positions, joints.
+
+The filament of length 1 has ``n_links`` rigid links of length ``1 / n_links``; its
+shape is the relative angles ``sigma`` between neighbouring links (Moreau, Giraldi &
+Gadelha 2018).  Pure geometry, no hydrodynamics: the waveforms and the data readers
+need it too.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["link_angles", "centreline", "joint_positions", "segments_cross"]
+
+
+def link_angles(sigma, angle=0.0):
+    """Absolute angle of each link.
+
+    Parameters
+    ----------
+    sigma : array_like, shape (n_links - 1,)
+        Relative angles between neighbouring links.
+    angle : float
+        Angle of the first link with the x axis.
+
+    Returns
+    -------
+    numpy.ndarray, shape (n_links,)
+    """
+    sigma = np.asarray(sigma, dtype=float)
+    return angle + np.concatenate(([0.0], np.cumsum(sigma)))
+
+
+def centreline(sigma, origin=(0.0, 0.0), angle=0.0):
+    """Positions of the ``n_links + 1`` nodes (base, joints, tip).
+
+    Parameters
+    ----------
+    sigma : array_like, shape (n_links - 1,)
+        Relative angles between neighbouring links.
+    origin : (float, float)
+        Position of the base.
+    angle : float
+        Angle of the first link.
+
+    Returns
+    -------
+    numpy.ndarray, shape (n_links + 1, 2)
+    """
+    theta = link_angles(sigma, angle)
+    h = 1.0 / theta.size
+    steps = h * np.stack([np.cos(theta), np.sin(theta)], axis=-1)
+    return np.asarray(origin, dtype=float) + np.concatenate(
+        [np.zeros((1, 2)), np.cumsum(steps, axis=0)]
+    )
+
+
+def joint_positions(n_links):
+    """Arclength of the joints, ``s_alpha = alpha / n_links``, alpha = 1..n_links-1."""
+    return np.arange(1, n_links) / n_links
+
+
+def segments_cross(nodes, theta):
+    """Whether two non-adjacent segments of the polyline ``nodes`` (n + 1, 2), of link
+    angles ``theta``, cross.
+
+    A polyline whose link directions span less than pi is monotone along the
+    bisecting direction and cannot cross itself (the common case, checked in O(n));
+    otherwise every pair of non-adjacent segments is tested.
+    """
+    if np.ptp(theta) < np.pi:
+        return False
+
+    def orient(p, q, r):
+        return np.sign((q[..., 0] - p[..., 0]) * (r[..., 1] - p[..., 1])
+                       - (q[..., 1] - p[..., 1]) * (r[..., 0] - p[..., 0]))
+
+    a, b = nodes[:-1], nodes[1:]
+    i, j = np.triu_indices(len(a), k=2)
+    p1, p2, q1, q2 = a[i], b[i], a[j], b[j]
+    return bool(np.any((orient(p1, p2, q1) * orient(p1, p2, q2) < 0)
+                       & (orient(q1, q2, p1) * orient(q1, q2, p2) < 0)))
