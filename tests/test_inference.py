@@ -275,3 +275,30 @@ def test_the_command_names_the_input_and_the_step_of_an_sfi_failure(monkeypatch,
         f"oddehd: error: {source}: SFI's linear drift fit failed (RuntimeError: XLA ran out "
         "of memory)"]
     assert not (tmp_path / "o.nc").exists()
+
+
+def test_without_the_inference_extra_the_command_names_it(monkeypatch, tmp_path):
+    """`pip install oddehd` has no SFI nor JAX: `oddehd noise` says in one line which
+    extra to install (the core install was also checked by hand in a clean venv)."""
+    import sys
+
+    from test_cli import oddehd_cli, trajectory_file
+
+    monkeypatch.setitem(sys.modules, "SFI", None)  # import SFI raises ImportError
+    source = trajectory_file(tmp_path / "q.nc", n=200)
+    proc = oddehd_cli("noise", source, "-o", tmp_path / "o.nc")
+    assert proc.returncode == 2
+    line, = proc.stderr.strip().splitlines()
+    assert line.startswith("oddehd: error: ") and "pip install 'oddehd[inference]'" in line
+    assert not (tmp_path / "o.nc").exists()
+
+
+def test_the_core_dependencies_leave_out_sfi_and_jax():
+    import tomllib
+    from pathlib import Path
+
+    project = tomllib.loads((Path(__file__).parents[1] / "pyproject.toml").read_text())["project"]
+    core = " ".join(project["dependencies"]).lower()
+    assert "jax" not in core and "stochasticforceinference" not in core
+    assert any(d.startswith("StochasticForceInference") for d in
+               project["optional-dependencies"]["inference"])

@@ -26,6 +26,7 @@ import numpy as np
 from . import __version__
 from .atomic import check_writable
 from .budget import WorkWarning, check, filament_cost
+from .filament.elasticity import GeometryWarning
 from .stochastic.inference import InferenceWarning
 from .data.loaders import WaveformError, WaveformWarning, check_uniform_time, load_waveform
 from .data.shape_basis import basis_dataset
@@ -405,13 +406,18 @@ def _run(args):
 
 
 def _say_warnings(caught):
-    """The project's warnings as one line each on standard error (others as Python shows
-    them); the list is emptied."""
+    """The project's warnings as one line each on standard error (phase samples left out
+    as one line for them all; others as Python shows them); the list is emptied."""
+    left_out = [w for w in caught if issubclass(w.category, GeometryWarning)]
     for w in caught:
         if issubclass(w.category, (WaveformWarning, WorkWarning, InferenceWarning)):
             print("oddehd: warning: " + " ".join(str(w.message).split()), file=sys.stderr)
-        else:
+        elif not issubclass(w.category, GeometryWarning):
             warnings.showwarning(w.message, w.category, w.filename, w.lineno)
+    if left_out:
+        print(f"oddehd: warning: {len(left_out)} phase samples left out of the average, the "
+              f"first because {' '.join(str(left_out[0].message).split())} (counted in "
+              "n_excluded_phase_samples)", file=sys.stderr)
     caught.clear()
 
 

@@ -351,6 +351,7 @@ def fit_normal_form(q, noise=NOISE_MODELS, estimator=ESTIMATORS, select_model=Tr
         if bad or not values:
             raise ValueError(f"{name} must be among {allowed}, got {values}")
     x, dt = _check_trajectory(q)
+    _sfi()  # the extra is installed, or one line says which to install
     units = q["time"].attrs.get("units", "1")
     rate_units = "s-1" if units == "s" else ("1" if units == "1" else f"({units})-1")
     bases = _bases()
