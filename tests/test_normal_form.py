@@ -61,3 +61,17 @@ def test_no_limit_cycle_is_an_error():
         NormalForm(kd=-1.0)
     with pytest.raises(ValueError, match="length >= 2"):
         NormalForm().apparent_elasticity([1.0])
+
+
+def test_the_sde_kernels_drift_is_the_normal_forms():
+    """The numba kernel's copy of the drift (kept for speed) equals the one written form,
+    NormalForm.planar_drift, on a grid and for odd and even constants of both signs."""
+    from oddehd.stochastic.sde import _drift
+
+    g = np.linspace(-2.0, 2.0, 9)
+    for ke, ko, kn, kno in [(-1.0, 1.0, 1.0, 0.0), (0.3, -2.0, 0.5, 1.5), (-30, 80, 30, -15)]:
+        nf = NormalForm(ke=ke, ko=ko, kn=kn, kno=kno)
+        for q1 in g:
+            for q2 in g:
+                assert np.allclose(_drift(q1, q2, ke, ko, kn, kno), nf.planar_drift(q1, q2),
+                                   rtol=1e-14, atol=1e-14)

@@ -6,6 +6,7 @@ as :mod:`oddehd.io`.
 
 from __future__ import annotations
 
+import contextlib
 import errno
 import os
 import tempfile
@@ -30,6 +31,28 @@ def temporary_beside(path, suffix):
     os.fchmod(fd, 0o666 & ~_umask())
     os.close(fd)
     return tmp
+
+
+@contextlib.contextmanager
+def atomic_write(path, suffix=".tmp"):
+    """Write ``path`` atomically: the block writes the temporary file it is given (a
+    path beside ``path``), which is renamed to ``path`` when the block ends, and removed
+    if the block raises (anything: an error, Ctrl-C).  An interrupted run leaves no
+    truncated file under the final name.  A failed write of the file itself
+    (``OSError``, or the ``RuntimeError`` by which netCDF4 reports a full disk) comes out
+    as :func:`write_error`: one line, a full disk named as such."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = temporary_beside(path, suffix)
+    try:
+        yield tmp
+        os.replace(tmp, path)
+    except (OSError, RuntimeError) as err:
+        Path(tmp).unlink(missing_ok=True)
+        raise write_error(path, err) from err
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
 
 
 #: Free space below which a failed write is taken for a full disk (netCDF4 reports one

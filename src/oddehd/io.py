@@ -2,12 +2,11 @@
 
 from __future__ import annotations
 
-import os
 from pathlib import Path
 
 import xarray as xr
 
-from .atomic import temporary_beside, write_error
+from .atomic import atomic_write
 
 
 def write_netcdf(ds, path):
@@ -16,20 +15,10 @@ def write_netcdf(ds, path):
     An interrupted run leaves no truncated file under the final name, and the
     next write removes the temporary it left.  Variables are zlib-compressed.
     """
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = temporary_beside(path, ".tmp")
     encoding = {name: {"zlib": True, "complevel": 4} for name in ds.data_vars
                 if ds[name].dtype.kind in "fiu" and ds[name].ndim}
-    try:
+    with atomic_write(path) as tmp:
         ds.to_netcdf(tmp, engine="netcdf4", encoding=encoding)
-        os.replace(tmp, path)
-    except (OSError, RuntimeError) as err:  # netCDF4 reports a full disk as RuntimeError
-        Path(tmp).unlink(missing_ok=True)
-        raise write_error(path, err) from err
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
 
 
 class UnreadableFileError(OSError):
@@ -68,19 +57,10 @@ def save_figure(fig, paths, dpi=200):
         for i, path in enumerate(sorted(map(Path, paths), key=lambda p: p.suffix != ".png")):
             if i == 1:
                 fig.set_layout_engine("none")
-            path.parent.mkdir(parents=True, exist_ok=True)
             fmt = path.suffix.lstrip(".")
-            tmp = temporary_beside(path, f".tmp.{fmt}")
-            try:
-                # No dates or software stamps, so that reruns give identical files.
-                meta = {"CreationDate": None} if fmt == "pdf" else {"Software": None}
+            # No dates or software stamps, so that reruns give identical files.
+            meta = {"CreationDate": None} if fmt == "pdf" else {"Software": None}
+            with atomic_write(path, f".tmp.{fmt}") as tmp:
                 fig.savefig(tmp, format=fmt, metadata=meta, dpi=dpi)
-                os.replace(tmp, path)
-            except OSError as err:
-                Path(tmp).unlink(missing_ok=True)
-                raise write_error(path, err) from err
-            except BaseException:
-                Path(tmp).unlink(missing_ok=True)
-                raise
     finally:
         fig.set_layout_engine(engine)

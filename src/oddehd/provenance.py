@@ -10,7 +10,7 @@ import subprocess
 from importlib import metadata
 from pathlib import Path
 
-from .atomic import temporary_beside
+from .atomic import atomic_write
 
 #: This package's name and folder (the copy that is imported, editable or installed).
 PACKAGE = __package__ or "oddehd"
@@ -175,15 +175,8 @@ def write_digest_memo(path, memo):
     path = Path(path)
     if read_digest_memo(path) == memo:
         return
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = temporary_beside(path, ".tmp")
-    try:
-        with open(tmp, "w") as f:
-            json.dump(memo, f, indent=0, sort_keys=True)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    with atomic_write(path) as tmp, open(tmp, "w") as f:
+        json.dump(memo, f, indent=0, sort_keys=True)
 
 
 def with_provenance(ds, params, title, commit="unknown", code=None):

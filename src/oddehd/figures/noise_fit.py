@@ -66,9 +66,9 @@ def noise_fit_dataset(q, noise=("additive", "multiplicative"),
         p = {k: float(ds[k].sel(noise=model, estimator=best)) for k in ("ke", "ko", "kn", "kno")}
         d_r, d_t = ((float(ds.D.sel(estimator=best)),) * 2 if model == "additive" else
                     (float(ds.D_r.sel(estimator=best)), float(ds.D_theta.sel(estimator=best))))
-        a, w = p["ke"] + p["kn"] * (g1**2 + g2**2), p["ko"] + p["kno"] * (g1**2 + g2**2)
-        drift[:, i] = -a * g1 - w * g2, -a * g2 + w * g1
-        if not NormalForm.from_mapping(p).has_limit_cycle or not (d_r > 0 and d_t > 0):
+        normal_form = NormalForm.from_mapping(p)
+        drift[:, i] = normal_form.planar_drift(g1, g2)
+        if not normal_form.has_limit_cycle or not (d_r > 0 and d_t > 0):
             continue
         radius[i] = np.sqrt(-p["ke"] / p["kn"])
         theory[i] = NoisyLimitCycle(kind=model, D_r=d_r, D_theta=d_t, **p).radial_density(r)

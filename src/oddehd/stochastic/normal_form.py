@@ -97,6 +97,21 @@ class NormalForm:
         k[:2, :2] = (self.ke + self.kn * r2) * np.eye(2) + (self.ko + self.kno * r2) * EPSILON
         return k
 
+    def planar_drift(self, q1, q2):
+        """The (q1, q2) block of ``-K_hat(q) q``, elementwise on arrays of points:
+        ``-(ke + kn r^2) q + (ko + kno r^2) J q`` with ``J q = (-q2, q1)``.  The one
+        written form of the normal-form drift (the SDE's numba kernel keeps a copy for
+        speed, held equal to this one by a test).
+
+        Returns
+        -------
+        (numpy.ndarray, numpy.ndarray)
+        """
+        q1, q2 = np.asarray(q1, dtype=float), np.asarray(q2, dtype=float)
+        r2 = q1**2 + q2**2
+        a, w = self.ke + self.kn * r2, self.ko + self.kno * r2
+        return -a * q1 - w * q2, -a * q2 + w * q1
+
     def rate(self, q):
         """``q_dot = -K_hat(q) q``."""
         return -self.apparent_elasticity(q) @ np.asarray(q, dtype=float)
