@@ -28,7 +28,8 @@ from .atomic import check_writable
 from .budget import WorkWarning, check, filament_cost
 from .filament.elasticity import GeometryWarning
 from .stochastic.inference import InferenceWarning
-from .data.loaders import WaveformError, WaveformWarning, check_uniform_time, load_waveform
+from .data.loaders import WaveformError, WaveformWarning, load_waveform
+from .stochastic.trajectory import check_time
 from .data.shape_basis import basis_dataset
 from .data.centreline import data_waveform
 from .figures.models import modulus_dataset
@@ -211,7 +212,7 @@ def noise_from_file(path, *, noise=("additive", "multiplicative"),
                                smoothing_degree=smoothing_degree, plane_angle=plane_angle).q
         except MissingVariableError as err:
             raise MissingVariableError(f"{err}; or a trajectory 'q' on (time, mode)") from None
-        check_uniform_time(q.time.values, path, q.time.attrs.get("units", ""))
+        check_time(q.time.values, path, q.time.attrs.get("units", ""), uniform=True)
     try:
         return noise_fit_dataset(q, noise, estimator, select_model)
     except InferenceError as err:

@@ -22,20 +22,15 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
+from ..stochastic.trajectory import WaveformError, check_real, check_time, check_trajectory
+from ..stochastic.trajectory import fail as _fail
+
 #: Fewest frames accepted: the PCA and the phase-speed estimate need several beats' samples.
 MIN_FRAMES = 8
 #: Fewest samples along the flagellum.
 MIN_POINTS = 4
 #: Rounding allowed on the normalised arclength's range [0, 1].
 S_TOLERANCE = 1e-9
-#: Fewest samples of a q(t) trajectory for the noise inference.
-MIN_SAMPLES = 16
-#: A frame interval longer than this many times the median one is a gap in the record.
-MAX_GAP = 1.5
-
-
-class WaveformError(ValueError):
-    """A waveform file that cannot be used, with the reason."""
 
 
 class MissingVariableError(WaveformError):
@@ -44,21 +39,6 @@ class MissingVariableError(WaveformError):
 
 class WaveformWarning(UserWarning):
     """A waveform that can be used, but whose results need care (the reason says why)."""
-
-
-def _fail(path, message):
-    # One line: messages of the underlying readers can span several.
-    raise WaveformError(" ".join(f"{path}: {message}".split()))
-
-
-def _check_real(values, what, path):
-    """``values`` if they are real numbers, all finite; else a :class:`WaveformError`."""
-    if values.dtype.kind not in "iuf":
-        _fail(path, f"{what} is not real numbers (dtype {values.dtype})")
-    if not np.all(np.isfinite(values)):
-        bad = int(np.sum(~np.isfinite(values)))
-        _fail(path, f"{what} has {bad} NaN or infinite values")
-    return values
 
 
 def check_input_file(path):
@@ -71,33 +51,6 @@ def check_input_file(path):
     if path.exists():
         _fail(path, "is not a regular file (a device, a pipe or a socket): give a data file")
     _fail(path, "no such file")
-
-
-def check_time_gaps(time, path="waveform", units=""):
-    """Raise :class:`WaveformError` naming the largest gap when one frame interval is
-    longer than :data:`MAX_GAP` times the median one (frames lost, or two records
-    joined): the phase speed and the noise fit assume an unbroken record."""
-    steps = np.diff(np.asarray(time, dtype=float))
-    median = float(np.median(steps))
-    i = int(np.argmax(steps))
-    if steps[i] > MAX_GAP * median:
-        unit = f" {units}" if units and units != "1" else ""
-        _fail(path, f"the record has a gap in time: {steps[i]:.4g}{unit} between t = "
-                    f"{time[i]:.6g} and {time[i + 1]:.6g}{unit}, {steps[i] / median:.3g} times "
-                    f"the median frame interval {median:.4g}{unit}; split the record at the "
-                    "gap, or give the part without it")
-
-
-def check_uniform_time(time, path="trajectory", units=""):
-    """Raise :class:`WaveformError` unless ``time`` is uniformly sampled (relative 1e-6),
-    naming the largest gap or the range of the intervals (the noise fit needs a fixed
-    interval)."""
-    check_time_gaps(time, path, units)
-    steps = np.diff(np.asarray(time, dtype=float))
-    if not np.allclose(steps, steps.mean(), rtol=1e-6, atol=0):
-        _fail(path, f"time is not uniformly sampled: frame intervals from {steps.min():.6g} to "
-                    f"{steps.max():.6g} (the noise fit needs a fixed interval; resample the "
-                    "record)")
 
 
 def validate_waveform(ds, path="waveform"):
@@ -120,18 +73,15 @@ def validate_waveform(ds, path="waveform"):
     for name in names:
         if set(ds[name].dims) != set(dims):
             _fail(path, f"variable '{name}' has dims {ds[name].dims}, expected {dims}")
-        _check_real(ds[name].values, f"variable '{name}'", path)
+        check_real(ds[name].values, f"variable '{name}'", path)
     n_time, n_along = ds.sizes["time"], ds.sizes[dims[1]]
     if n_time < MIN_FRAMES:
         _fail(path, f"too few frames: {n_time} (need at least {MIN_FRAMES})")
     if n_along < MIN_POINTS:
         _fail(path, f"too few points along the flagellum: {n_along} (need {MIN_POINTS})")
-    time = _check_real(ds["time"].values, "time", path)
-    if not np.all(np.diff(time) > 0):
-        _fail(path, "time is not strictly increasing")
-    check_time_gaps(time, path, ds["time"].attrs.get("units", ""))
+    check_time(ds["time"].values, path, ds["time"].attrs.get("units", ""))
     if kind == "tangent_angle":
-        s = _check_real(ds["s"].values, "arclength s", path)
+        s = check_real(ds["s"].values, "arclength s", path)
         if not np.all(np.diff(s) > 0):
             _fail(path, "arclength s is not strictly increasing")
         if not (s[0] >= -S_TOLERANCE and s[-1] <= 1 + S_TOLERANCE):
@@ -195,7 +145,7 @@ def _read_mat(path, frame_rate, cell):
         value = np.asarray(value)
         if value.ndim != 2:
             _fail(path, f"'{key}' must be 2-D (points x frames), got shape {value.shape}")
-        arrays[key.lower()] = _check_real(value, f"'{key}'", path).T.astype(float)
+        arrays[key.lower()] = check_real(value, f"'{key}'", path).T.astype(float)
     shapes = {k: v.shape for k, v in arrays.items()}
     if len(set(shapes.values())) != 1:
         _fail(path, f"X, Y, Z shapes differ: {shapes}")
@@ -315,15 +265,5 @@ def load_trajectory(path):
     q = ds["q"]
     if set(q.dims) != {"time", "mode"}:
         _fail(path, f"variable 'q' has dims {q.dims}, expected ('time', 'mode')")
-    if "time" not in ds.coords:
-        _fail(path, "'q' has no 'time' coordinate")
-    _check_real(q.values, "variable 'q'", path)
-    if q.sizes["mode"] < 2:
-        _fail(path, f"'q' has {q.sizes['mode']} mode; need the two of the (q1, q2) plane")
-    if q.sizes["time"] < MIN_SAMPLES:
-        _fail(path, f"too few samples: {q.sizes['time']} (need at least {MIN_SAMPLES})")
-    time = _check_real(q["time"].values, "time", path)
-    if not np.all(np.diff(time) > 0):
-        _fail(path, "time is not strictly increasing")
-    check_uniform_time(time, path, q["time"].attrs.get("units", ""))
+    check_trajectory(q, path)
     return q.transpose("time", "mode")

@@ -45,6 +45,8 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
+from .trajectory import check_trajectory
+
 NOISE_MODELS = ("additive", "multiplicative")
 ESTIMATORS = ("linear", "parametric")
 #: Normal-form parameters, in the order of SFI's coefficients c1..c4.
@@ -115,24 +117,6 @@ def _bases():
     diffusion = {"additive": identity_matrix_basis(2),
                  "multiplicative": make_basis(multiplicative, dim=2, rank=2, n_features=2)}
     return normal_form, cubic, diffusion
-
-
-def _check_trajectory(q):
-    """The (q1, q2) samples and the sampling interval of ``q`` (time, mode)."""
-    if not isinstance(q, xr.DataArray) or set(q.dims) != {"time", "mode"}:
-        raise ValueError(f"q must be a DataArray with dims ('time', 'mode'), got {getattr(q, 'dims', type(q))}")
-    if q.sizes["mode"] < 2:
-        raise ValueError(f"q needs at least two modes, got {q.sizes['mode']}")
-    time = np.asarray(q["time"].values, dtype=float)
-    if time.size < 16:
-        raise ValueError(f"a fit needs at least 16 samples, got {time.size}")
-    steps = np.diff(time)
-    if not (np.all(steps > 0) and np.allclose(steps, steps.mean(), rtol=1e-6, atol=0)):
-        raise ValueError("q must be sampled at uniform, increasing times")
-    x = q.transpose("time", "mode").isel(mode=[0, 1]).values.astype(float)
-    if not np.all(np.isfinite(x)):
-        raise ValueError("q has NaN or infinite values")
-    return x, float(steps.mean())
 
 
 def _elastic_from_drift(c, cov_c, noise, diff, diff_var):
@@ -350,7 +334,7 @@ def fit_normal_form(q, noise=NOISE_MODELS, estimator=ESTIMATORS, select_model=Tr
         bad = [v for v in values if v not in allowed]
         if bad or not values:
             raise ValueError(f"{name} must be among {allowed}, got {values}")
-    x, dt = _check_trajectory(q)
+    x, dt = check_trajectory(q)
     _sfi()  # the extra is installed, or one line says which to install
     units = q["time"].attrs.get("units", "1")
     rate_units = "s-1" if units == "s" else ("1" if units == "1" else f"({units})-1")
