@@ -30,7 +30,7 @@ def median_time(fn, repeat=30):
 def main():
     sigma = np.random.default_rng(0).normal(0.0, 0.05, 79)
     stokes = Filament(80, 3.0, hydrodynamics="stokeslets")
-    points = np.column_stack([stokes._points(sigma)[0], np.zeros(400)])
+    points = np.column_stack([stokes.resistance_model.points(stokes, sigma)[0], np.zeros(400)])
     s = regularized_stokeslet(points, np.full(400, 0.01), stokes.viscosity,
                               planar=np.ones(400, dtype=bool))
     rhs = np.random.default_rng(1).normal(size=(800, 82))

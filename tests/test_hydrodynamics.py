@@ -76,9 +76,19 @@ def test_straight_filament_closed_forms():
 
 
 def test_sperm_number_sets_drag():
-    f = Filament(10, 3.0, ke_over_ko=2.0)
-    assert f.xi_perp == pytest.approx(81.0 * 2.0)
-    assert f.xi_par == pytest.approx(40.5 * 2.0)
+    f = Filament(10, 3.0)
+    assert f.xi_perp == pytest.approx(81.0) and f.xi_par == pytest.approx(40.5)
+
+
+def test_the_config_adapter_puts_the_sperm_number_in_the_normal_forms_units():
+    """xi_perp = Sp**4 |ke| / |ko| (the paper's units: force |ke|, time 1/|ko|)."""
+    from oddehd.figures.models import build_filament
+
+    f = build_filament({"n_links": 10, "sperm_number": 3.0, "drag_ratio": 0.5},
+                       {"ke": -2.0, "ko": 0.5})
+    assert f.xi_perp == pytest.approx(81.0 * 4.0, rel=1e-14)
+    assert build_filament({"n_links": 10, "sperm_number": 3.0, "drag_ratio": 0.5},
+                          {"ke": -1.0, "ko": 1.0}) == Filament(10, 3.0)
 
 
 @pytest.mark.parametrize("clamped", [False, True])

@@ -176,7 +176,7 @@ def test_a_far_head_stops_interacting():
         head = rigid_resistance(pts, eps, f.viscosity)
         separate = alone.copy()
         separate[:3, :3] += head  # the head moves with (x1, y1, theta1); base at the origin
-        together = f._stokeslet_resistance(STRAIGHT, (0.0, 0.0), 0.0, head_centre=centre)
+        together = f.resistance_model.resistance(f, STRAIGHT, (0.0, 0.0), 0.0, head_centre=centre)
         # The translational drags (the shape block's error falls faster still).
         errors.append(np.abs(np.diag(together - separate)[:2] / np.diag(separate)[:2]).max())
     ratios = np.array(errors[:-1]) / np.array(errors[1:])

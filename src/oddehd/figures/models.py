@@ -40,11 +40,13 @@ def build_filament(filament, elasticity):
         ("filament_radius", "filament_radius", float),
         ("points_per_link", "points_per_link", int), ("head_points", "head_points", int))
         if name in hydro}
+    # The filament's sperm number is in the units of |ke| and 1/|ko| = 1: rescaled so
+    # that xi_perp = Sp**4 |ke| / |ko| (a factor 1 for every figure of the paper).
+    units = abs(float(elasticity["ke"]) / float(elasticity["ko"]))
     return Filament(
         n_links=int(filament["n_links"]),
-        sperm_number=float(filament["sperm_number"]),
+        sperm_number=float(filament["sperm_number"]) * units**0.25,
         drag_ratio=float(filament["drag_ratio"]),
-        ke_over_ko=abs(float(elasticity["ke"]) / float(elasticity["ko"])),
         **options,
     )
 

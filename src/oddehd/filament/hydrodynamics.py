@@ -1,5 +1,5 @@
-"""Hydrodynamics of the planar N-link filament: resistive force theory or regularized
-Stokeslets, with or without a head.
+"""The planar N-link filament and its shape mobility, for a resistance model chosen by
+name: resistive force theory or regularized Stokeslets, with or without a head.
 
 The filament of length ``ell = 1`` is made of ``n_links`` rigid links of length
 ``h = 1 / n_links`` (Moreau, Giraldi & Gadêlha 2018).  Its configuration is
@@ -7,29 +7,15 @@ The filament of length ``ell = 1`` is made of ``n_links`` rigid links of length
     z = (x1, y1, theta1, sigma_1, ..., sigma_{n_links-1}),
 
 the base point, the angle of the first link and the relative angles between
-neighbouring links (the shape, ``sigma``).  Each link feels the RFT force
-density ``f = -xi_par (u.t) t - xi_perp (u.n) n``, integrated exactly along
-the link.  Rows of the resistance matrix ``M`` are the generalised forces
-power-conjugate to ``z``: the total force, the total torque about the base and,
-for each joint, the torque about that joint of the links distal to it, so that
-the hydrodynamic generalised force is ``-M zdot`` and ``M`` is symmetric
-positive definite.
+neighbouring links (the shape, ``sigma``; :mod:`oddehd.filament.kinematics`).  The
+resistance model (:mod:`oddehd.filament.resistance`) gives the grand resistance matrix
+``M`` (hydrodynamic generalised force ``-M zdot``); this module turns it into the shape
+mobility ``Q`` (free swimmer or clamped base) and the force-free rigid velocity.
 
 Units follow the paper: ``ell = 1``, time in ``1/|ko|`` and force from ``|ke|``,
-so that ``xi_perp = Sp**4 |ke| / |ko|`` with ``Sp`` the sperm number.
-
-Assembly costs O(n_links**2): each coordinate of ``z`` moves a tail of links
-rigidly, so every entry of ``M`` is a quadratic form of one suffix sum of the
-links' 3x3 resistances, and the shape mobility is dominated by one inversion.
-
-``hydrodynamics="stokeslets"`` replaces RFT by the method of regularized
-Stokeslets (:mod:`oddehd.filament.stokeslets`): point forces at ``points_per_link`` points
-per link (blob ``eps = filament_radius``), and the head as surface points, in one
-solve, so that all parts interact.  With the point velocities ``u = T zdot``
-(every coordinate moves a tail of points rigidly) and the point mobility
-``u = S f``, the generalised forces are ``T^T f`` and ``M = T^T S^-1 T``.  Both
-models take the viscosity from :func:`viscosity`, so that a straight filament has
-the RFT drag ``xi_perp`` across it.
+so that ``xi_perp = Sp**4 |ke| / |ko|`` with ``Sp`` the sperm number.  Both models
+take the viscosity from :func:`viscosity`, so that a straight filament has the RFT
+drag ``xi_perp`` across it.
 """
 
 from __future__ import annotations
@@ -39,11 +25,12 @@ from dataclasses import dataclass
 import numpy as np
 
 from .kinematics import centreline, link_angles, segments_cross
+from .resistance import RESISTANCE_MODELS
 
 #: Number of rigid-body coordinates (x1, y1, theta1) of a planar filament.
 N_RIGID = 3
-#: Hydrodynamic models of :class:`Filament`.
-HYDRODYNAMICS = ("rft", "stokeslets")
+#: Hydrodynamic models of :class:`Filament`, by name.
+HYDRODYNAMICS = tuple(RESISTANCE_MODELS)
 
 
 def viscosity(xi_perp, filament_radius, length=1.0):
@@ -91,7 +78,7 @@ def spd_inverse(a):
 
 @dataclass(frozen=True)
 class Filament:
-    """Planar N-link filament in resistive force theory.
+    """Planar N-link filament in a viscous fluid (RFT or regularized Stokeslets).
 
     Parameters
     ----------
@@ -99,14 +86,15 @@ class Filament:
         Number of rigid links (at least 3); the shape has ``n_links - 1``
         relative angles.
     sperm_number : float
-        ``Sp = ell (xi_perp |ko| / |ke|)**(1/4)``.
+        ``Sp = ell (xi_perp |ko| / |ke|)**(1/4)`` in units where the force unit is
+        ``|ke|`` and the time unit ``1/|ko|`` (the paper's), so that ``xi_perp = Sp**4``;
+        for a normal form in other units the config adapter rescales it
+        (:func:`oddehd.figures.models.build_filament`).
     drag_ratio : float
         ``xi_par / xi_perp``; 1/2 is the slender-body value.
-    ke_over_ko : float
-        ``|ke| / |ko|``, which converts the sperm number into a drag
-        coefficient in the paper's units (1 for all figures of the paper).
     hydrodynamics : {"rft", "stokeslets"}
-        Local resistive force theory (``drag_ratio`` applies), or regularized
+        Name of the resistance model (:data:`oddehd.filament.resistance.RESISTANCE_MODELS`):
+        local resistive force theory (``drag_ratio`` applies), or regularized
         Stokeslets (the drag ratio follows from the geometry).
     head_radius : float
         Radius of a rigid spherical head behind the base, moving with the first
@@ -124,7 +112,6 @@ class Filament:
     n_links: int
     sperm_number: float
     drag_ratio: float = 0.5
-    ke_over_ko: float = 1.0
     hydrodynamics: str = "rft"
     head_radius: float = 0.0
     filament_radius: float = 0.01
@@ -134,7 +121,7 @@ class Filament:
     def __post_init__(self):
         if int(self.n_links) != self.n_links or self.n_links < 3:
             raise ValueError(f"n_links must be an integer >= 3, got {self.n_links!r}")
-        for name in ("sperm_number", "drag_ratio", "ke_over_ko", "filament_radius"):
+        for name in ("sperm_number", "drag_ratio", "filament_radius"):
             if not getattr(self, name) > 0:
                 raise ValueError(f"{name} must be positive, got {getattr(self, name)!r}")
         if self.hydrodynamics not in HYDRODYNAMICS:
@@ -145,11 +132,13 @@ class Filament:
         if int(self.points_per_link) != self.points_per_link or self.points_per_link < 1:
             raise ValueError(f"points_per_link must be a positive integer, "
                              f"got {self.points_per_link!r}")
-        spacing = 1.0 / (self.n_links * self.points_per_link)
-        if self.hydrodynamics == "stokeslets" and self.filament_radius < spacing:
-            raise ValueError(
-                f"Stokeslets {spacing:.3g} apart are too sparse for the blob of radius "
-                f"filament_radius = {self.filament_radius}: raise points_per_link")
+        self.resistance_model.check(self)
+
+    @property
+    def resistance_model(self):
+        """The resistance model named by ``hydrodynamics``
+        (:data:`oddehd.filament.resistance.RESISTANCE_MODELS`)."""
+        return RESISTANCE_MODELS[self.hydrodynamics]
 
     @property
     def n_shape(self):
@@ -164,7 +153,7 @@ class Filament:
     @property
     def xi_perp(self):
         """Perpendicular drag coefficient per unit length."""
-        return self.sperm_number**4 * self.ke_over_ko
+        return self.sperm_number**4
 
     @property
     def xi_par(self):
@@ -197,32 +186,17 @@ class Filament:
         nodes = centreline(sigma)
         if segments_cross(nodes, link_angles(sigma)):
             return "the filament crosses itself"
-        if self.hydrodynamics == "stokeslets":
-            p, s = self._points(sigma)
-            dist = np.hypot(*(p[:, None, :] - p[None, :, :]).transpose(2, 0, 1))
-            far = np.abs(s[:, None] - s[None, :]) > 4 * self.filament_radius
-            if np.any(far & (dist < 2 * self.filament_radius)):
-                return "two parts of the filament overlap"
+        overlap = self.resistance_model.overlap_problem(self, sigma)
+        if overlap is not None:
+            return overlap
         if self.head_radius > 0:
-            radius = self.head_radius + (self.filament_radius
-                                         if self.hydrodynamics == "stokeslets" else 0.0)
+            radius = self.head_radius + self.resistance_model.head_clearance(self)
             centre = self.head_centre()
             beyond = nodes[2:]  # the first link starts on the head's surface
             if np.any(np.hypot(*(beyond - centre).T) < radius):
                 return "the filament enters the head"
         return None
 
-    def _points(self, sigma, origin=(0.0, 0.0), angle=0.0):
-        """Stokeslet positions along the links (n_links * points_per_link, 2) and
-        their arclengths."""
-        k = self.points_per_link
-        theta = link_angles(sigma, angle)
-        starts = centreline(sigma, origin, angle)[:-1]
-        frac = (np.arange(k) + 0.5) / k * self.link_length
-        t = np.stack([np.cos(theta), np.sin(theta)], axis=-1)
-        points = starts[:, None, :] + frac[None, :, None] * t[:, None, :]
-        s = (np.arange(self.n_links)[:, None] * self.link_length + frac[None, :]).ravel()
-        return points.reshape(-1, 2), s
     def _check_sigma(self, sigma):
         sigma = np.asarray(sigma, dtype=float)
         if sigma.shape != (self.n_shape,):
@@ -248,93 +222,7 @@ class Filament:
         -------
         numpy.ndarray, shape (n_links + 2, n_links + 2)
         """
-        sigma = self._check_sigma(sigma)
-        if self.hydrodynamics == "stokeslets":
-            return self._stokeslet_resistance(sigma, origin, angle)
-        n, h = self.n_links, self.link_length
-        xp, xn = self.xi_par, self.xi_perp
-
-        theta = link_angles(sigma, angle)
-        c, s = np.cos(theta), np.sin(theta)
-        p = centreline(sigma, origin, angle)[:-1]  # start of each link (n, 2)
-
-        # Resistance of link i in its own coordinates (velocity of its start,
-        # angular velocity), RFT integrated exactly along the link:
-        # [[h R, a n], [a n^T, b]] with R = xp t t^T + xn n n^T.
-        a, b = xn * h * h / 2.0, xn * h**3 / 3.0
-        r = np.empty((n, 3, 3))
-        r[:, 0, 0] = h * (xp * c * c + xn * s * s)
-        r[:, 1, 1] = h * (xp * s * s + xn * c * c)
-        r[:, 0, 1] = r[:, 1, 0] = h * (xp - xn) * c * s
-        r[:, 0, 2] = r[:, 2, 0] = -a * s
-        r[:, 1, 2] = r[:, 2, 1] = a * c
-        r[:, 2, 2] = b
-        # Moved to twists (v0, omega) about the global origin: V_i = v0 + omega J P_i.
-        tw = np.zeros((n, 3, 3))
-        tw[:, 0, 0] = tw[:, 1, 1] = tw[:, 2, 2] = 1.0
-        tw[:, 0, 2] = -p[:, 1]
-        tw[:, 1, 2] = p[:, 0]
-        r = np.swapaxes(tw, 1, 2) @ r @ tw
-        if self.head_radius > 0:  # Stokes drag of the head, moving with link 0
-            r[0] += _sphere_twist_resistance(self.head_centre(origin, angle),
-                                             self.head_radius, self.viscosity)
-        # tail[m]: resistance of the links m, m+1, ... (those distal to joint m).
-        tail = np.cumsum(r[::-1], axis=0)[::-1]
-
-        # Each coordinate of z moves a tail of links rigidly with a fixed twist:
-        # x1, y1 and theta1 move all links, sigma_k the links k.. (rotation about
-        # P_k).  Columns are ordered by first moved link, so for a <= b
-        # M[a, b] = xi_a . tail[first_b] xi_b, a product of rank 3.
-        xi, first = _coordinate_twists(p)
-        upper = xi @ np.einsum("bkl,bl->kb", tail[first], xi)
-        return np.triu(upper) + np.triu(upper, 1).T
-
-    def _stokeslet_resistance(self, sigma, origin, angle, head_centre=None):
-        """``M = T^T S^-1 T`` with regularized Stokeslets (module docstring); the head,
-        moving with the first link, is centred at ``head_centre`` (default
-        :meth:`head_centre`)."""
-        from scipy.linalg import blas, cho_factor, cho_solve
-
-        from .stokeslets import LINE_BLOB_PER_RADIUS, regularized_stokeslet, sphere_surface
-
-        n, k = self.n_links, self.points_per_link
-        pts, _ = self._points(sigma, origin, angle)
-        link = np.repeat(np.arange(n), k)
-        points = np.column_stack([pts, np.zeros(len(pts))])
-        eps = np.full(len(pts), LINE_BLOB_PER_RADIUS * self.filament_radius)
-        planar = np.ones(len(pts), dtype=bool)
-        if self.head_radius > 0:
-            if head_centre is None:
-                head_centre = self.head_centre(origin, angle)
-            head, head_eps = sphere_surface(self.head_points, self.head_radius)
-            c, s = np.cos(angle), np.sin(angle)  # the head turns with the first link
-            head = head @ np.array([[c, s, 0.0], [-s, c, 0.0], [0.0, 0.0, 1.0]])
-            head[:, :2] += head_centre
-            points = np.concatenate([points, head])
-            eps = np.concatenate([eps, head_eps])
-            planar = np.concatenate([planar, np.zeros(len(head), dtype=bool)])
-            link = np.concatenate([link, np.zeros(len(head), dtype=int)])
-        # Point velocities: coordinate b moves the points of links >= first[b] with
-        # the twist xi[b] (about the origin): u = v0 + omega e_z x p.
-        xi, first = _coordinate_twists(centreline(sigma, origin, angle)[:-1])
-        # S and T are finite where the points and twists are (LAPACK would not
-        # notice a NaN): check those before assembling, not the largest matrices.
-        if not (np.isfinite(points).all() and np.isfinite(xi).all()):
-            raise ValueError("the filament's shape has NaN or infinite coordinates")
-        moved = link[:, None] >= first[None, :]
-        u_x = (xi[:, 0][None, :] - xi[:, 2][None, :] * points[:, 1:2]) * moved
-        u_y = (xi[:, 1][None, :] + xi[:, 2][None, :] * points[:, 0:1]) * moved
-        rows = [u_x, u_y, np.zeros_like(u_x)]
-        t = np.stack(rows, axis=1)  # (point, component, coordinate)
-        keep = np.ones((len(points), 3), dtype=bool)
-        keep[planar, 2] = False
-        t = t[keep]
-        s = regularized_stokeslet(points, eps, self.viscosity, planar=planar)
-        # scipy's BLAS throughout: numpy and scipy each bundle an OpenBLAS thread pool,
-        # and alternating between them costs more than the products themselves.
-        factor = cho_factor(s, overwrite_a=True, check_finite=False)  # S is ours
-        m = blas.dgemm(1.0, t, cho_solve(factor, t, check_finite=False), trans_a=True)
-        return 0.5 * (m + m.T)
+        return self.resistance_model.resistance(self, self._check_sigma(sigma), origin, angle)
 
     def shape_resistance(self, sigma, clamped=False):
         """Inverse shape mobility ``Q^{-1}`` (no matrix inversion needed).
@@ -376,29 +264,3 @@ class Filament:
         m = self.resistance(sigma)
         r = N_RIGID
         return -np.linalg.solve(m[:r, :r], m[:r, r:] @ np.asarray(sigma_dot, float))
-
-
-def _coordinate_twists(starts):
-    """Twists (about the origin) of the coordinates z and the first link each moves.
-
-    x1, y1 translate every link; theta1 and sigma_k rotate the links from 0 and k on
-    about the start of that link: twist (P_y, -P_x, 1).
-    """
-    n = starts.shape[0]
-    xi = np.empty((n + 2, 3))
-    xi[:2] = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]
-    xi[2:, 0], xi[2:, 1], xi[2:, 2] = starts[:, 1], -starts[:, 0], 1.0
-    return xi, np.concatenate(([0, 0], np.arange(n)))
-
-
-def _sphere_twist_resistance(centre, radius, viscosity):
-    """3x3 resistance of a sphere for twists (v0, omega) about the origin: Stokes drag
-    6 pi mu a on the velocity of its centre, 8 pi mu a^3 on the rotation."""
-    c = np.asarray(centre, dtype=float)
-    ft, fr = 6 * np.pi * viscosity * radius, 8 * np.pi * viscosity * radius**3
-    jc = np.array([-c[1], c[0]])  # velocity of the centre per unit omega
-    r = np.zeros((3, 3))
-    r[:2, :2] = ft * np.eye(2)
-    r[:2, 2] = r[2, :2] = ft * jc
-    r[2, 2] = ft * (jc @ jc) + fr
-    return r

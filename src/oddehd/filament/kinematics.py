@@ -10,7 +10,8 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["link_angles", "centreline", "joint_positions", "segments_cross"]
+__all__ = ["link_angles", "centreline", "joint_positions", "coordinate_twists",
+           "segments_cross"]
 
 
 def link_angles(sigma, angle=0.0):
@@ -80,3 +81,16 @@ def segments_cross(nodes, theta):
     p1, p2, q1, q2 = a[i], b[i], a[j], b[j]
     return bool(np.any((orient(p1, p2, q1) * orient(p1, p2, q2) < 0)
                        & (orient(q1, q2, p1) * orient(q1, q2, p2) < 0)))
+
+
+def coordinate_twists(starts):
+    """Twists (about the origin) of the coordinates z and the first link each moves.
+
+    x1, y1 translate every link; theta1 and sigma_k rotate the links from 0 and k on
+    about the start of that link: twist (P_y, -P_x, 1).
+    """
+    n = starts.shape[0]
+    xi = np.empty((n + 2, 3))
+    xi[:2] = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]
+    xi[2:, 0], xi[2:, 1], xi[2:, 2] = starts[:, 1], -starts[:, 0], 1.0
+    return xi, np.concatenate(([0, 0], np.arange(n)))
