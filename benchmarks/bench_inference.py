@@ -21,6 +21,8 @@ from pathlib import Path
 
 import numpy as np
 
+from oddehd.stochastic.noise import NoisyLimitCycle
+from oddehd.stochastic.normal_form import NormalForm
 from oddehd.stochastic.sde import trajectories
 
 N_SAMPLES = 100_000
@@ -40,8 +42,9 @@ def run(code, cache):
 
 
 def main():
-    q = trajectories("multiplicative", -1.0, 1.0, 1.0, 0.5, 0.1, 0.2, n_samples=N_SAMPLES,
-                     sample_interval=2 * np.pi / 1.5 / 64, seed=1).isel(trajectory=0)
+    limit_cycle = NoisyLimitCycle(NormalForm(-1.0, 1.0, 1.0, 0.5), "multiplicative", 0.1, 0.2)
+    q = trajectories(limit_cycle, n_samples=N_SAMPLES, sample_interval=2 * np.pi / 1.5 / 64,
+                     seed=1).isel(trajectory=0)
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / "q.nc"
         q.to_netcdf(path)

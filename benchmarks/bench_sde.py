@@ -12,19 +12,23 @@ import time
 
 import numba
 
+from oddehd.stochastic.noise import NoisyLimitCycle
+from oddehd.stochastic.normal_form import NormalForm
 from oddehd.stochastic.sde import simulate
 
-P = dict(ke=-1.0, ko=1.0, kn=1.0, kno=1.0, D_r=0.3, D_theta=0.3)
+NORMAL_FORM = NormalForm(ke=-1.0, ko=1.0, kn=1.0, kno=1.0)
 
 
-def rate(model, t_burn, t_run, n_traj=4096, dt=2e-3):
+def rate(noise, t_burn, t_run, n_traj=4096, dt=2e-3):
     start = time.perf_counter()
-    simulate(model, **P, n_traj=n_traj, t_burn=t_burn, t_run=t_run, dt=dt)
+    simulate(NoisyLimitCycle(NORMAL_FORM, noise, 0.3, 0.3), n_traj=n_traj, t_burn=t_burn,
+             t_run=t_run, dt=dt)
     return n_traj * round((t_burn + t_run) / dt) / (time.perf_counter() - start)
 
 
 def main():
-    simulate("multiplicative", **P, n_traj=64, t_burn=0.01, t_run=0.01)  # compile
+    simulate(NoisyLimitCycle(NORMAL_FORM, "multiplicative", 0.3, 0.3), n_traj=64, t_burn=0.01,
+             t_run=0.01)  # compile
     print(f"numba threads: {numba.get_num_threads()}")
     print(f"{'model':>15} {'with estimators':>16} {'dynamics only':>14}  [trajectory-steps/s]")
     for model in ("multiplicative", "literal", "additive"):

@@ -15,6 +15,8 @@ import pytest
 import xarray as xr
 
 from oddehd.cli import main
+from oddehd.stochastic.noise import NoisyLimitCycle
+from oddehd.stochastic.normal_form import NormalForm
 
 
 def oddehd_cli(*args, umask=None):
@@ -233,8 +235,9 @@ def trajectory_file(path, n=3200, **change):
     from oddehd.stochastic.sde import trajectories
 
     period = 2 * np.pi / 1.5
-    q = trajectories("multiplicative", -1.0, 1.0, 1.0, 0.5, 0.1, 0.1, n_samples=n,
-                     sample_interval=period / 64, seed=2).isel(trajectory=0)
+    limit_cycle = NoisyLimitCycle(NormalForm(-1.0, 1.0, 1.0, 0.5), "multiplicative", 0.1, 0.1)
+    q = trajectories(limit_cycle, n_samples=n, sample_interval=period / 64,
+                     seed=2).isel(trajectory=0)
     ds = xr.Dataset({"q": q.assign_coords(time=q.time.assign_attrs(units="s"))})
     for name, fn in change.items():
         ds = fn(ds)

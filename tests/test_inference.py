@@ -14,6 +14,7 @@ import xarray as xr
 from oddehd.stochastic.inference import ELASTIC, NORMAL_FORM_TERMS, areal_velocity, fit_normal_form
 from oddehd.stochastic.noise import NoisyLimitCycle
 from oddehd.stochastic.sde import trajectories
+from oddehd.stochastic.normal_form import NormalForm
 
 TRUTH = {"ke": -1.0, "ko": 1.0, "kn": 1.0, "kno": 0.5}
 NOISE = {"additive": {"D": 0.2}, "multiplicative": {"D_r": 0.1, "D_theta": 0.2}}
@@ -25,7 +26,7 @@ def simulated(model, n_traj=1, seed=0, samples_per_period=SAMPLES_PER_PERIOD,
               n_periods=N_PERIODS, noise=None):
     d = noise or NOISE[model]
     d_r, d_t = (d["D"], d["D"]) if model == "additive" else (d["D_r"], d["D_theta"])
-    return trajectories(model, *TRUTH.values(), d_r, d_t,
+    return trajectories(NoisyLimitCycle(NormalForm(*TRUTH.values()), model, d_r, d_t),
                         n_samples=int(samples_per_period * n_periods),
                         sample_interval=PERIOD / samples_per_period, n_traj=n_traj, seed=seed)
 
@@ -129,7 +130,7 @@ def test_entropy_production_of_the_normal_form(long_records):
     (delta-method) standard error, for both noise models."""
     for (model, samples), (_, fit) in long_records.items():
         d = NOISE[model]
-        truth = NoisyLimitCycle(*TRUTH.values(), kind=model, D_r=d.get("D", d.get("D_r")),
+        truth = NoisyLimitCycle(NormalForm(*TRUTH.values()), model, d.get("D", d.get("D_r")),
                                 D_theta=d.get("D", d.get("D_theta"))).entropy_production
         sel = dict(noise=model, estimator="linear")
         value = float(fit.entropy_production_normal_form.sel(**sel))
@@ -151,7 +152,7 @@ def test_sfi_entropy_production_converges_at_first_order(long_records):
     assert 1.4 < bias["additive", 64] / bias["additive", 128] < 4.5, bias
     assert -0.1 < bias["multiplicative", 128] < 0, bias
     d = NOISE["multiplicative"]
-    closed = NoisyLimitCycle.multiplicative(*TRUTH.values(), d["D_r"], d["D_theta"])
+    closed = NoisyLimitCycle.multiplicative(NormalForm(*TRUTH.values()), d["D_r"], d["D_theta"])
     x, fit = long_records["multiplicative", 128]
     assert abs(float(fit.entropy_production_sfi) / closed.entropy_production - 1) > 0.15
 

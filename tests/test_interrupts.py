@@ -53,8 +53,9 @@ def _stop(proc, sig, group=False):
 def test_sigint_stops_a_library_simulation():
     """simulate() in a plain script: a KeyboardInterrupt within a second (the threads'
     kernels check a stop flag), not when the simulation is done."""
-    code = ("import sys; from oddehd.stochastic.sde import simulate; print('go', flush=True); "
-            f"simulate('multiplicative', -1, 1, 1, 1, 0.3, 0.3, **{ENDLESS!r})")
+    code = ("from oddehd import NoisyLimitCycle, NormalForm, simulate; print('go', flush=True); "
+            "lc = NoisyLimitCycle(NormalForm(-1, 1, 1, 1), 'multiplicative', 0.3, 0.3); "
+            f"simulate(lc, **{ENDLESS!r})")
     proc = _start([sys.executable, "-c", code])
     assert proc.stdout.readline() == "go\n"
     time.sleep(1.0)  # inside the kernels
@@ -71,7 +72,7 @@ def test_a_signal_stops_a_workflow_script_with_one_line(tmp_path, sig):
     from pathlib import Path
 
     script = Path(__file__).parents[1] / "workflow" / "scripts" / "noise_statistics.py"
-    params = {"kind": "multiplicative", "elasticity": {"ke": -1, "ko": 1, "kn": 1, "kno": 1},
+    params = {"noise": "multiplicative", "elasticity": {"ke": -1, "ko": 1, "kn": 1, "kno": 1},
               "D_r": 0.3, "D_theta": 0.3, "sweep": [0.3],
               "simulation": ENDLESS | {"t_burn": 1.0, "seed": 1, "sample_every": 10},
               "histogram": {"r_max": 3.0, "n_r": 10, "q_max": 2.5, "n_q": 10}}

@@ -12,6 +12,7 @@ from oddehd.stochastic.noise import (
     literal_tensor_radial_drift,
     small_noise_areal_velocity,
 )
+from oddehd.stochastic.normal_form import NormalForm
 
 MULT = [(-1.0, 1.0, 1.0, 1.0, 0.3, 0.3), (-2.0, 0.5, 3.0, -0.7, 0.4, 1.1),
         (-1.0, 1.0, 0.5, 2.0, 1.5, 0.2)]  # the last has D_r > |ke|: singular at 0
@@ -24,7 +25,7 @@ def qmoment(density, n):
 
 @pytest.mark.parametrize("p", MULT)
 def test_multiplicative_density_normalised_and_moments(p):
-    m = NoisyLimitCycle.multiplicative(*p)
+    m = NoisyLimitCycle.multiplicative(NormalForm(*p[:4]), *p[4:])
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         assert qmoment(m.radial_density, 0) == pytest.approx(1.0, rel=1e-7)
@@ -42,7 +43,7 @@ def test_multiplicative_density_normalised_and_moments(p):
 def test_multiplicative_density_matches_its_fokker_planck_equation():
     """Zero radial flux of A04a: (f_r + D g g') P - D d/dr (g^2 P) = 0 with g = r."""
     ke, kn, d_r = -1.3, 0.8, 0.4
-    m = NoisyLimitCycle.multiplicative(ke, 1.0, kn, 0.0, d_r, 1.0)
+    m = NoisyLimitCycle.multiplicative(NormalForm(ke, 1.0, kn, 0.0), d_r, 1.0)
     r = np.linspace(0.2, 2.5, 200)
     h = 1e-5
     p = m.radial_density
@@ -52,25 +53,25 @@ def test_multiplicative_density_matches_its_fokker_planck_equation():
 
 
 def test_paper_normalisation_n25b_is_not_a_normalisation():
-    m = NoisyLimitCycle.multiplicative(-1.0, 1.0, 1.0, 1.0, 0.3, 0.3)
+    m = NoisyLimitCycle.multiplicative(NormalForm(-1.0, 1.0, 1.0, 1.0), 0.3, 0.3)
     a, b = 1 / 0.3, 1 / 0.6
     ours = b ** (a / 2) / (np.pi * gamma(a / 2))  # per dr dtheta, as N24b
     assert ours == pytest.approx(m.radial_density(1.0) / (2 * np.pi) / (np.exp(-b)))
     # N25b differs from it by sqrt(2 / b) = 2 sqrt(D_r / kn): equal only when kn = 4 D_r.
     assert m.paper_normalisation_n25b() / ours == pytest.approx(np.sqrt(2 / b))
     assert abs(m.paper_normalisation_n25b() / ours - 1) > 0.05
-    equal = NoisyLimitCycle.multiplicative(-1.0, 1.0, 1.2, 1.0, 0.3, 0.3)
+    equal = NoisyLimitCycle.multiplicative(NormalForm(-1.0, 1.0, 1.2, 1.0), 0.3, 0.3)
     a, b = 1 / 0.3, 1.2 / 0.6
     assert equal.paper_normalisation_n25b() == pytest.approx(
         b ** (a / 2) / (np.pi * gamma(a / 2)))
 
 
 def test_peak_radii_and_the_singular_case():
-    m = NoisyLimitCycle.multiplicative(-1.0, 1.0, 1.0, 1.0, 0.3, 0.3)
+    m = NoisyLimitCycle.multiplicative(NormalForm(-1.0, 1.0, 1.0, 1.0), 0.3, 0.3)
     r = np.linspace(1e-3, 3, 300001)
     assert r[np.argmax(m.radial_density(r))] == pytest.approx(np.sqrt(0.7), abs=1e-4)
     assert r[np.argmax(m.areal_density(r))] == pytest.approx(np.sqrt(0.4), abs=1e-4)
-    s = NoisyLimitCycle.multiplicative(-1.0, 1.0, 1.0, 1.0, 1.5, 0.3)
+    s = NoisyLimitCycle.multiplicative(NormalForm(-1.0, 1.0, 1.0, 1.0), 1.5, 0.3)
     assert s.singular_at_origin
     with pytest.warns(UserWarning, match="singular at r = 0"):
         at_zero = s.radial_density(np.array([0.0, 0.5]))
@@ -81,7 +82,7 @@ def test_peak_radii_and_the_singular_case():
 
 
 def test_ke_nonnegative_collapses_to_the_origin():
-    m = NoisyLimitCycle.multiplicative(0.5, 1.2, 1.0, 1.0, 0.3, 0.4)
+    m = NoisyLimitCycle.multiplicative(NormalForm(0.5, 1.2, 1.0, 1.0), 0.3, 0.4)
     assert m.collapses_to_origin
     assert m.areal_velocity == 0.0 and m.work_rate == 0.0
     assert m.entropy_production == pytest.approx(1.2**2 / 0.4)  # (ko)^2 / D_theta
@@ -92,7 +93,7 @@ def test_ke_nonnegative_collapses_to_the_origin():
 @pytest.mark.parametrize("p", MULT[:2])
 def test_multiplicative_entropy_production_and_work(p):
     ke, ko, kn, kno, d_r, d_t = p
-    m = NoisyLimitCycle.multiplicative(*p)
+    m = NoisyLimitCycle.multiplicative(NormalForm(*p[:4]), *p[4:])
     f2 = lambda r: (ko + kno * r**2) ** 2
     assert m.entropy_production == pytest.approx(qmoment(lambda r: f2(r) * m.radial_density(r),
                                                          0) / d_t, rel=1e-7)
@@ -109,7 +110,7 @@ def test_multiplicative_entropy_production_and_work(p):
 @pytest.mark.parametrize("p", ADD)
 def test_additive_normalisation_and_moments(p):
     ke, ko, kn, kno, d = p
-    a = NoisyLimitCycle.additive(*p)
+    a = NoisyLimitCycle.additive(NormalForm(*p[:4]), *p[4:])
     unnorm = lambda r: np.exp(-ke * r**2 / (2 * d) - kn * r**4 / (4 * d))
     z = quad(lambda r: 2 * np.pi * r * unnorm(r), 0, np.inf)[0]
     assert a.normalisation == pytest.approx(1 / z, rel=1e-9)  # Eq. N07b
@@ -125,7 +126,7 @@ def test_additive_normalisation_and_moments(p):
 def test_additive_density_is_stationary():
     """div(f P) - D lap P = 0 on a grid (Cartesian Fokker-Planck, additive noise)."""
     ke, ko, kn, kno, d = -1.0, 1.3, 0.9, 0.6, 0.25
-    a = NoisyLimitCycle.additive(ke, ko, kn, kno, d)
+    a = NoisyLimitCycle.additive(NormalForm(ke, ko, kn, kno), d)
     x = np.linspace(-2.5, 2.5, 501)
     h = x[1] - x[0]
     q1, q2 = np.meshgrid(x, x, indexing="ij")
@@ -149,7 +150,7 @@ def test_small_noise_asymptotics(ke):
     ko, kn, kno = 1.1, 1.4, 0.6
     errors = []
     for d in (1e-3, 1e-4):
-        exact = NoisyLimitCycle.additive(ke, ko, kn, kno, d)
+        exact = NoisyLimitCycle.additive(NormalForm(ke, ko, kn, kno), d)
         j_o, j_no = small_noise_areal_velocity(ke, ko, kn, kno, d)
         x = 4 * d * kn / ke**2  # the paper's expansion variable
         errors.append([abs(exact.J_o / j_o - 1), abs(exact.J_no / j_no - 1)])
@@ -175,11 +176,22 @@ def test_literal_tensor_drift():
 
 
 def test_bad_parameters():
-    with pytest.raises(ValueError, match="kind"):
-        NoisyLimitCycle(-1, 1, 1, 0, "pink", 0.1, 0.1)
+    with pytest.raises(ValueError, match="noise must be one of"):
+        NoisyLimitCycle(NormalForm(-1, 1, 1, 0), "pink", 0.1, 0.1)
     with pytest.raises(ValueError, match="positive"):
-        NoisyLimitCycle.multiplicative(-1, 1, 1, 0, 0.0, 0.1)
+        NoisyLimitCycle.multiplicative(NormalForm(-1, 1, 1, 0), 0.0, 0.1)
     with pytest.raises(ValueError, match="must equal"):
-        NoisyLimitCycle(-1, 1, 1, 0, "additive", 0.1, 0.2)
+        NoisyLimitCycle(NormalForm(-1, 1, 1, 0), "additive", 0.1, 0.2)
     with pytest.raises(ValueError, match="kn"):
-        NoisyLimitCycle.additive(-1, 1, 0, 0, 0.1)
+        NoisyLimitCycle.additive(NormalForm(-1, 1, 0, 0), 0.1)
+
+
+def test_the_literal_tensor_has_no_closed_forms_and_says_so():
+    """The literal A02 tensor is a noise model of the simulator only: a closed form of it
+    is refused, not computed silently with another model's formula."""
+    lit = NoisyLimitCycle(NormalForm(-1, 1, 1, 0), "literal", 0.1, 0.2)
+    for closed_form in (lambda: lit.radial_density([0.5]), lambda: lit.moment(2),
+                        lambda: lit.areal_velocity, lambda: lit.entropy_production,
+                        lambda: lit.current(0.5, 0.5)):
+        with pytest.raises(ValueError, match="literal A02 tensor has no closed forms"):
+            closed_form()

@@ -7,6 +7,7 @@ import pytest
 from oddehd.stochastic.noise import NoisyLimitCycle
 from oddehd.stochastic import sde
 from oddehd.stochastic.sde import simulate, trajectories
+from oddehd.stochastic.normal_form import NormalForm
 
 P = dict(ke=-2.0, ko=1.0, kn=1.25, kno=0.8)  # kn != |ke|, so that paper typos would show
 RUN = dict(n_traj=2048, t_burn=5.0, t_run=50.0, dt=1e-3, seed=11)
@@ -19,12 +20,12 @@ def within(sim, name, value, n_sigma=4.0):
 
 @pytest.fixture(scope="module")
 def multiplicative():
-    return simulate("multiplicative", **P, D_r=0.3, D_theta=0.5, **RUN)
+    return simulate(NoisyLimitCycle(NormalForm(**P), "multiplicative", 0.3, 0.5), **RUN)
 
 
 @pytest.fixture(scope="module")
 def additive():
-    return simulate("additive", **P, D_r=0.3, D_theta=0.3, **RUN)
+    return simulate(NoisyLimitCycle(NormalForm(**P), "additive", 0.3, 0.3), **RUN)
 
 
 def test_ziggurat_layers_have_equal_area():
@@ -66,7 +67,7 @@ def test_normal_generator_is_standard_normal():
 
 
 def test_multiplicative_moments_and_fluxes(multiplicative):
-    th = NoisyLimitCycle.multiplicative(**P, D_r=0.3, D_theta=0.5)
+    th = NoisyLimitCycle.multiplicative(NormalForm(**P), D_r=0.3, D_theta=0.5)
     within(multiplicative, "r2", th.moment(2))
     within(multiplicative, "r4", th.moment(4))
     within(multiplicative, "J", th.areal_velocity)  # time-averaged (q1 dq2 - q2 dq1) / 2
@@ -79,7 +80,7 @@ def test_multiplicative_moments_and_fluxes(multiplicative):
 
 
 def test_additive_moments_and_fluxes(additive):
-    th = NoisyLimitCycle.additive(**P, D=0.3)
+    th = NoisyLimitCycle.additive(NormalForm(**P), D=0.3)
     for name, value in (("r2", th.moment(2)), ("r4", th.moment(4)), ("J", th.areal_velocity),
                         ("J_from_r", th.areal_velocity), ("work_rate", th.work_rate),
                         ("r2_f_theta2", th.entropy_production * 0.3)):
@@ -87,7 +88,7 @@ def test_additive_moments_and_fluxes(additive):
 
 
 def test_histograms_and_current_match_theory(multiplicative):
-    th = NoisyLimitCycle.multiplicative(**P, D_r=0.3, D_theta=0.5)
+    th = NoisyLimitCycle.multiplicative(NormalForm(**P), D_r=0.3, D_theta=0.5)
     r = multiplicative.r.values
     sim = multiplicative.radial_density.values
     # Bin averages of the theory density (bins of width dr).
@@ -109,10 +110,10 @@ def test_histograms_and_current_match_theory(multiplicative):
 
 def test_literal_tensor_is_not_the_parametric_noise():
     """Eq. A02's tensor applied literally adds sqrt(D_r D_theta) r to the radial drift."""
-    lit = simulate("literal", **P, D_r=0.3, D_theta=0.5, **RUN)
-    parametric = NoisyLimitCycle.multiplicative(**P, D_r=0.3, D_theta=0.5)
-    shifted = NoisyLimitCycle.multiplicative(P["ke"] - np.sqrt(0.15), P["ko"], P["kn"],
-                                             P["kno"], 0.3, 0.5)
+    lit = simulate(NoisyLimitCycle(NormalForm(**P), "literal", 0.3, 0.5), **RUN)
+    parametric = NoisyLimitCycle.multiplicative(NormalForm(**P), D_r=0.3, D_theta=0.5)
+    shifted = NoisyLimitCycle.multiplicative(
+        NormalForm(P["ke"] - np.sqrt(0.15), P["ko"], P["kn"], P["kno"]), 0.3, 0.5)
     assert abs(float(lit.r2) - parametric.moment(2)) > 20 * float(lit.r2_stderr)
     within(lit, "r2", shifted.moment(2))
     within(lit, "r4", shifted.moment(4))
@@ -120,11 +121,11 @@ def test_literal_tensor_is_not_the_parametric_noise():
 
 def test_weak_convergence_in_the_time_step():
     """Moments converge at second order, the increment estimator of J at first order."""
-    th = NoisyLimitCycle.multiplicative(**P, D_r=0.3, D_theta=0.5)
+    th = NoisyLimitCycle.multiplicative(NormalForm(**P), D_r=0.3, D_theta=0.5)
     kw = dict(n_traj=4096, t_burn=5.0, t_run=100.0, seed=3)
     bias = []
     for dt in (0.2, 0.1, 0.05):
-        s = simulate("multiplicative", **P, D_r=0.3, D_theta=0.5, dt=dt, **kw)
+        s = simulate(NoisyLimitCycle(NormalForm(**P), "multiplicative", 0.3, 0.5), dt=dt, **kw)
         bias.append((abs(float(s.r2) - th.moment(2)), abs(float(s.J) - th.areal_velocity)))
     (r0, j0), (r1, j1), (r2, j2) = bias
     assert r0 / r1 > 3.0 and r1 / r2 > 3.0
@@ -133,33 +134,33 @@ def test_weak_convergence_in_the_time_step():
 
 def test_deterministic_and_independent_of_threads():
     kw = dict(n_traj=256, t_burn=1.0, t_run=5.0, dt=1e-2, seed=5)
-    a = simulate("multiplicative", **P, D_r=0.3, D_theta=0.5, **kw)
+    a = simulate(NoisyLimitCycle(NormalForm(**P), "multiplicative", 0.3, 0.5), **kw)
     traj = dict(n_samples=40, sample_interval=0.1, n_traj=5, t_burn=1.0, seed=5)
-    qa = trajectories("multiplicative", **P, D_r=0.3, D_theta=0.5, **traj)
+    qa = trajectories(NoisyLimitCycle(NormalForm(**P), "multiplicative", 0.3, 0.5), **traj)
     threads = numba.get_num_threads()
     numba.set_num_threads(1)
     try:
-        b = simulate("multiplicative", **P, D_r=0.3, D_theta=0.5, **kw)
-        qb = trajectories("multiplicative", **P, D_r=0.3, D_theta=0.5, **traj)
+        b = simulate(NoisyLimitCycle(NormalForm(**P), "multiplicative", 0.3, 0.5), **kw)
+        qb = trajectories(NoisyLimitCycle(NormalForm(**P), "multiplicative", 0.3, 0.5), **traj)
     finally:
         numba.set_num_threads(threads)
     assert a.equals(b) and qa.equals(qb)
-    c = simulate("multiplicative", **P, D_r=0.3, D_theta=0.5, **(kw | {"seed": 6}))
+    c = simulate(NoisyLimitCycle(NormalForm(**P), "multiplicative", 0.3, 0.5), **(kw | {"seed": 6}))
     assert not a.equals(c)
 
 
 def test_stable_origin_collapses():
     # ln r drifts at -ke = -0.5 with variance 2 D_r t: after t = 40 even the largest of
     # 64 trajectories (about 2.4 standard deviations up) has r^2 ~ 1e-10.
-    s = simulate("multiplicative", 0.5, 1.0, 1.0, 1.0, 0.2, 0.2, n_traj=64, t_burn=40.0,
-                 t_run=5.0, dt=1e-2)
+    s = simulate(NoisyLimitCycle(NormalForm(0.5, 1.0, 1.0, 1.0), "multiplicative", 0.2, 0.2),
+                 n_traj=64, t_burn=40.0, t_run=5.0, dt=1e-2)
     assert float(s.r2) < 1e-6 and abs(float(s.J)) < 1e-6
 
 
 def test_bad_arguments():
-    with pytest.raises(ValueError, match="model"):
-        simulate("brownian", **P, D_r=0.1, D_theta=0.1)
+    with pytest.raises(ValueError, match="noise must be one of"):
+        simulate(NoisyLimitCycle(NormalForm(**P), "brownian", 0.1, 0.1))
     with pytest.raises(ValueError, match="D_r must equal"):
-        simulate("additive", **P, D_r=0.1, D_theta=0.2)
+        simulate(NoisyLimitCycle(NormalForm(**P), "additive", 0.1, 0.2))
     with pytest.raises(ValueError, match="n_traj"):
-        simulate("multiplicative", **P, D_r=0.1, D_theta=0.1, n_traj=10)
+        simulate(NoisyLimitCycle(NormalForm(**P), "multiplicative", 0.1, 0.1), n_traj=10)

@@ -21,6 +21,8 @@ import xarray as xr
 
 from oddehd.stochastic.inference import fit_normal_form
 from oddehd.stochastic.sde import trajectories
+from oddehd.stochastic.noise import NoisyLimitCycle
+from oddehd.stochastic.normal_form import NormalForm
 
 FRAMES_PER_BEAT, BEATS = 8.8, 31
 ROOT = Path(__file__).resolve().parents[2]
@@ -38,9 +40,9 @@ def study(fit, model, seeds):
     p, d = truth(fit, model)
     d_r, d_t = (d["D"], d["D"]) if model == "additive" else (d["D_r"], d["D_theta"])
     period = 2 * np.pi / abs(p["ko"] + p["kno"] * (-p["ke"] / p["kn"]))
-    q = trajectories(model, *p.values(), d_r, d_t, n_samples=int(FRAMES_PER_BEAT * BEATS),
-                     sample_interval=period / FRAMES_PER_BEAT, n_traj=seeds, seed=20261215,
-                     steps_per_sample=40)
+    q = trajectories(NoisyLimitCycle(NormalForm(*p.values()), model, d_r, d_t),
+                     n_samples=int(FRAMES_PER_BEAT * BEATS), sample_interval=period / FRAMES_PER_BEAT,
+                     n_traj=seeds, seed=20261215, steps_per_sample=40)
     q = q.assign_coords(time=q.time.assign_attrs(units="s"))
     names = list(p) + list(d)
     rows = {est: {n: [] for n in names} for est in ("linear", "parametric")}

@@ -1,18 +1,18 @@
 rule noise_statistics:
     output:
-        noise="results/noise/{kind}.nc",
+        noise="results/noise/{noise}.nc",
     log:
-        "logs/noise/{kind}.log",
+        "logs/noise/{noise}.log",
     benchmark:
-        "logs/benchmarks/noise/{kind}.tsv"
+        "logs/benchmarks/noise/{noise}.tsv"
     wildcard_constraints:
-        kind="multiplicative|additive",
+        noise="multiplicative|additive",
     conda:
         "../envs/oddehd.yaml"
     threads: 2
     params:
         code=code("noise_statistics"),
-        kind=lambda w: w.kind,
+        noise=lambda w: w.noise,
         elasticity=config["noise"]["elasticity"],
         D_r=config["noise"]["D_r"],
         D_theta=config["noise"]["D_theta"],
@@ -20,7 +20,7 @@ rule noise_statistics:
         simulation=config["noise"]["simulation"],
         histogram=config["noise"]["histogram"],
     message:
-        "{wildcards.kind} noise: closed forms and SDE simulation"
+        "{wildcards.noise} noise: closed forms and SDE simulation"
     script:
         "../scripts/noise_statistics.py"
 

@@ -7,7 +7,7 @@ from oddehd.script import run
 
 def main(input, output, params, stamp):
     ds = noise_dataset(**params)
-    write_netcdf(stamp(ds, f"noisy limit cycle ({params['kind']} noise)"), output["noise"])
+    write_netcdf(stamp(ds, f"noisy limit cycle ({params['noise']} noise)"), output["noise"])
 
 
 if __name__ == "__main__":

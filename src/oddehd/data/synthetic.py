@@ -14,6 +14,8 @@ import xarray as xr
 
 from ..filament.kinematics import centreline
 from .shape_basis import basis_dataset
+from ..stochastic.noise import NoisyLimitCycle
+from ..stochastic.normal_form import NormalForm
 from ..stochastic.sde import trajectories
 from .waveforms import travelling_wave
 
@@ -53,7 +55,8 @@ def microscopy_record(*, ke=-30.0, ko=80.0, kn=30.0, kno=-15.0, D=1.5, frame_rat
     """
     wave = travelling_wave(n_links, 2 * np.pi * wavenumber_over_2pi, 1.0).to_dataset()
     basis = basis_dataset(wave, scale_to_data_orbit=True)
-    q = trajectories("additive", ke, ko, kn, kno, D, D, n_samples=n_frames,
+    limit_cycle = NoisyLimitCycle.additive(NormalForm(ke=ke, ko=ko, kn=kn, kno=kno), D)
+    q = trajectories(limit_cycle, n_samples=n_frames,
                      sample_interval=1.0 / frame_rate, seed=seed).isel(trajectory=0)
     sigma = basis.sigma0.values + q.values @ basis.W.values[:, :2].T
     nodes = np.stack([centreline(s) for s in sigma])  # (time, node, xy), length 1

@@ -71,10 +71,11 @@ def noise_fit_dataset(q, noise=("additive", "multiplicative"),
         if not normal_form.has_limit_cycle or not (d_r > 0 and d_t > 0):
             continue
         radius[i] = np.sqrt(-p["ke"] / p["kn"])
-        theory[i] = NoisyLimitCycle(kind=model, D_r=d_r, D_theta=d_t, **p).radial_density(r)
+        limit_cycle = NoisyLimitCycle(normal_form, model, d_r, d_t)
+        theory[i] = limit_cycle.radial_density(r)
         period = 2 * np.pi / abs(p["ko"] + p["kno"] * radius[i] ** 2)
         dt = period / int(simulation["steps_per_period"])
-        run = simulate(model, D_r=d_r, D_theta=d_t, **p, n_traj=int(simulation["n_traj"]),
+        run = simulate(limit_cycle, n_traj=int(simulation["n_traj"]),
                        t_burn=0.1 * period * int(simulation["n_periods"]),
                        t_run=period * int(simulation["n_periods"]), dt=dt,
                        seed=int(simulation["seed"]), r_max=float(histogram["r_max"]),

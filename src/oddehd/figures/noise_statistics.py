@@ -10,15 +10,16 @@ import numpy as np
 import xarray as xr
 
 from ..stochastic.noise import NoisyLimitCycle
+from ..stochastic.normal_form import NormalForm
 from ..stochastic.sde import simulate
 
 
-def noise_dataset(kind, elasticity, D_r, D_theta, sweep, simulation, histogram):
+def noise_dataset(noise, elasticity, D_r, D_theta, sweep, simulation, histogram):
     """Theory and simulation of the noisy limit cycle for Figs 9 and 10.
 
     Parameters
     ----------
-    kind : {"multiplicative", "additive"}
+    noise : {"multiplicative", "additive"}
     elasticity : mapping
         ``ke, ko, kn, kno``.
     D_r, D_theta : float
@@ -35,12 +36,12 @@ def noise_dataset(kind, elasticity, D_r, D_theta, sweep, simulation, histogram):
     -------
     xarray.Dataset
     """
-    e = {k: float(elasticity[k]) for k in ("ke", "ko", "kn", "kno")}
-    if kind == "additive":
+    normal_form = NormalForm(**{k: float(elasticity[k]) for k in ("ke", "ko", "kn", "kno")})
+    if noise == "additive":
         D_theta = D_r
-    theory = NoisyLimitCycle(kind=kind, D_r=float(D_r), D_theta=float(D_theta), **e)
+    theory = NoisyLimitCycle(normal_form, noise, float(D_r), float(D_theta))
     sim_kw = dict(simulation) | dict(histogram)
-    sim = simulate(kind, D_r=D_r, D_theta=D_theta, **e, **sim_kw)
+    sim = simulate(theory, **sim_kw)
 
     ds = sim.rename({name: f"{name}_sim" for name in sim.data_vars})
     r = ds.r.values
@@ -58,7 +59,7 @@ def noise_dataset(kind, elasticity, D_r, D_theta, sweep, simulation, histogram):
     for name, value in scalars.items():
         ds[f"{name}_theory"] = ((), value, {"long_name": f"{name}, closed form", "units": "1"})
     # Entropy production from the simulation: <v D^-1 v> with the sampled radii.
-    ep_name, ep_div = (("f_theta2", D_theta) if kind == "multiplicative"
+    ep_name, ep_div = (("f_theta2", D_theta) if noise == "multiplicative"
                        else ("r2_f_theta2", D_r))
     ds["entropy_production_sim"] = ((), float(ds[f"{ep_name}_sim"]) / ep_div,
                                     {"long_name": "entropy production, simulated", "units": "1"})
@@ -66,23 +67,23 @@ def noise_dataset(kind, elasticity, D_r, D_theta, sweep, simulation, histogram):
                                            {"long_name": "its standard error", "units": "1"})
     ds = ds.rename({f"{n}_stderr_sim": f"{n}_sim_stderr" for n in sim.data_vars
                     if not n.endswith("_stderr") and f"{n}_stderr" in sim.data_vars})
-    models = [kind] + (["literal"] if kind == "multiplicative" else [])
-    ds = ds.merge(_noise_sweep(models, e, sweep, sim_kw))
-    ds.attrs = {"kind": kind}
+    models = [noise] + (["literal"] if noise == "multiplicative" else [])
+    ds = ds.merge(_noise_sweep(models, normal_form, sweep, sim_kw))
+    ds.attrs = {"noise": noise}
     return ds
 
 
-def _noise_sweep(models, elasticity, sweep, sim_kw):
+def _noise_sweep(models, normal_form, sweep, sim_kw):
     """J and entropy production against the noise strength, theory and simulation."""
     kw = dict(sim_kw) | {"n_traj": max(64, int(sim_kw["n_traj"]) // 8)}
-    kind = models[0]
+    noise = models[0]
     out = {}
     d = np.asarray(sweep, dtype=float)
-    th = [NoisyLimitCycle(kind=kind, D_r=x, D_theta=x, **elasticity) for x in d]
+    th = [NoisyLimitCycle(normal_form, noise, x, x) for x in d]
     out["J_theory_sweep"] = ("D", [t.areal_velocity for t in th])
     out["entropy_production_theory_sweep"] = ("D", [t.entropy_production for t in th])
     for model in models:
-        sims = [simulate(model, D_r=x, D_theta=x, **elasticity, **kw) for x in d]
+        sims = [simulate(NoisyLimitCycle(normal_form, model, x, x), **kw) for x in d]
         ep = "f_theta2" if model != "additive" else "r2_f_theta2"
         out[f"J_sim_sweep_{model}"] = ("D", [float(s.J) for s in sims])
         out[f"J_sim_sweep_{model}_stderr"] = ("D", [float(s.J_stderr) for s in sims])
@@ -92,7 +93,7 @@ def _noise_sweep(models, elasticity, sweep, sim_kw):
             "D", [float(s[f"{ep}_stderr"]) / x for s, x in zip(sims, d)])
     # Closed forms on a fine grid too, for smooth curves.
     fine = np.geomspace(d.min(), d.max(), 60)
-    th_fine = [NoisyLimitCycle(kind=kind, D_r=x, D_theta=x, **elasticity) for x in fine]
+    th_fine = [NoisyLimitCycle(normal_form, noise, x, x) for x in fine]
     out["J_theory_fine"] = ("D_fine", [t.areal_velocity for t in th_fine])
     out["entropy_production_theory_fine"] = ("D_fine",
                                              [t.entropy_production for t in th_fine])

@@ -10,6 +10,8 @@ _EXPORTS = {
     "NormalForm": "normal_form",
     "integrate_normal_form": "normal_form",
     "NoisyLimitCycle": "noise",
+    "NOISE_MODELS": "noise",
+    "check_noise": "noise",
     "small_noise_areal_velocity": "noise",
     "literal_tensor_radial_drift": "noise",
     "simulate": "sde",

@@ -278,6 +278,7 @@ def _closed_forms(values, cov, model, strengths, strength_var):
     inferred parameters, with standard errors by the delta method; NaN where the
     parameters have no steady limit cycle (ke >= 0 or kn <= 0)."""
     from .noise import NoisyLimitCycle
+    from .normal_form import NormalForm
 
     p = np.concatenate([values, strengths])
     p_cov = np.zeros((p.size, p.size))
@@ -287,7 +288,7 @@ def _closed_forms(values, cov, model, strengths, strength_var):
     def forms(p):
         d = tuple(p[4:]) * (2 if model == "additive" else 1)
         try:
-            nlc = NoisyLimitCycle(*p[:4], kind=model, D_r=d[0], D_theta=d[1])
+            nlc = NoisyLimitCycle(NormalForm(*p[:4]), model, d[0], d[1])
             return np.array([nlc.entropy_production, nlc.areal_velocity])
         except ValueError:
             return np.full(2, np.nan)

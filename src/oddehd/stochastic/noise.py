@@ -40,58 +40,86 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.special import erfcx, gammaln
 
+from .normal_form import NormalForm
+
+
+#: The noise models of the (q1, q2) plane: the two of the paper, and Eq. A02's tensor
+#: read literally (simulated only: no closed forms).
+NOISE_MODELS = ("multiplicative", "additive", "literal")
+
+
+def check_noise(noise, D_r, D_theta, models=NOISE_MODELS):
+    """The one check of a noise model and its strengths (closed forms, simulator, fit).
+
+    Raises
+    ------
+    ValueError
+        For an unknown model, a strength that is not positive and finite, or additive
+        noise with two strengths.
+    """
+    if noise not in models:
+        raise ValueError(f"noise must be one of {models}, got {noise!r}")
+    if not (np.isfinite(D_r) and np.isfinite(D_theta) and D_r > 0 and D_theta > 0):
+        raise ValueError(f"noise strengths must be positive and finite, got D_r={D_r!r}, "
+                         f"D_theta={D_theta!r}")
+    if noise == "additive" and D_r != D_theta:
+        raise ValueError("additive noise has one strength: D_r must equal D_theta")
+
 
 @dataclass(frozen=True)
 class NoisyLimitCycle:
-    """Normal form in the (q1, q2) plane with one of the two noise models.
+    """The normal form in the (q1, q2) plane with one of the noise models.
 
     Parameters
     ----------
-    ke, ko, kn, kno : float
-        Elasticities of Eq. M11b (``kn > 0``).
-    kind : {"multiplicative", "additive"}
+    normal_form : oddehd.stochastic.normal_form.NormalForm
+        The elasticities of Eq. M11b (``kn > 0``).
+    noise : {"multiplicative", "additive", "literal"}
+        The noise model (:data:`NOISE_MODELS`); the closed forms are those of the first
+        two, the literal tensor is simulated only (:mod:`oddehd.stochastic.sde`).
     D_r, D_theta : float
-        Amplitude and phase diffusion of the multiplicative model; for the
-        additive model ``D_r`` is ``D`` and ``D_theta`` must equal it.
+        Amplitude and phase diffusion; for additive noise ``D_r`` is ``D`` and
+        ``D_theta`` must equal it.
     """
 
-    ke: float
-    ko: float
-    kn: float
-    kno: float
-    kind: str
+    normal_form: NormalForm
+    noise: str
     D_r: float
     D_theta: float
 
     def __post_init__(self):
-        if self.kind not in ("multiplicative", "additive"):
-            raise ValueError(f"kind must be 'multiplicative' or 'additive', got {self.kind!r}")
+        check_noise(self.noise, self.D_r, self.D_theta)
         if not self.kn > 0:
             raise ValueError(f"kn must be positive, got {self.kn!r}")
-        if not (self.D_r > 0 and self.D_theta > 0):
-            raise ValueError(f"noise strengths must be positive, got D_r={self.D_r!r}, "
-                             f"D_theta={self.D_theta!r}")
-        if self.kind == "additive" and self.D_r != self.D_theta:
-            raise ValueError("additive noise has one strength: D_r must equal D_theta")
 
     @classmethod
-    def additive(cls, ke, ko, kn, kno, D):
-        return cls(ke, ko, kn, kno, "additive", D, D)
+    def additive(cls, normal_form, D):
+        return cls(normal_form, "additive", D, D)
 
     @classmethod
-    def multiplicative(cls, ke, ko, kn, kno, D_r, D_theta):
-        return cls(ke, ko, kn, kno, "multiplicative", D_r, D_theta)
+    def multiplicative(cls, normal_form, D_r, D_theta):
+        return cls(normal_form, "multiplicative", D_r, D_theta)
+
+    ke = property(lambda self: self.normal_form.ke, doc="Even linear elasticity.")
+    ko = property(lambda self: self.normal_form.ko, doc="Odd linear elasticity.")
+    kn = property(lambda self: self.normal_form.kn, doc="Even nonlinear elasticity.")
+    kno = property(lambda self: self.normal_form.kno, doc="Odd nonlinear elasticity.")
+
+    def _closed_form(self):
+        if self.noise == "literal":
+            raise ValueError("the literal A02 tensor has no closed forms here: simulate it "
+                             "(oddehd.stochastic.sde)")
 
     # -- multiplicative helpers ------------------------------------------------
     @property
     def collapses_to_origin(self):
         """Multiplicative noise with ``ke >= 0``: the steady state is delta(r) (Eq. N24a)."""
-        return self.kind == "multiplicative" and self.ke >= 0
+        return self.noise == "multiplicative" and self.ke >= 0
 
     @property
     def singular_at_origin(self):
         """Radial density diverges at r = 0 (multiplicative, ``D_r > |ke|``, i.e. a < 1)."""
-        return self.kind == "multiplicative" and self.ke < 0 and self.D_r > -self.ke
+        return self.noise == "multiplicative" and self.ke < 0 and self.D_r > -self.ke
 
     def _ab(self):
         if self.collapses_to_origin:
@@ -108,8 +136,9 @@ class NoisyLimitCycle:
         For multiplicative noise with ``D_r > |ke|`` it diverges at r = 0
         (integrably): ``inf`` is returned there, with a warning, never NaN.
         """
+        self._closed_form()
         r = np.asarray(r, dtype=float)
-        if self.kind == "additive":
+        if self.noise == "additive":
             return 2.0 * np.pi * r * self.areal_density(r)
         a, b = self._ab()
         with np.errstate(divide="ignore"):
@@ -124,8 +153,9 @@ class NoisyLimitCycle:
 
     def areal_density(self, r):
         """Steady density per dq1 dq2 at radius r (rotationally symmetric)."""
+        self._closed_form()
         r = np.asarray(r, dtype=float)
-        if self.kind == "multiplicative":
+        if self.noise == "multiplicative":
             a, b = self._ab()
             with np.errstate(divide="ignore", invalid="ignore"):
                 p = self.radial_density(np.where(r == 0, 1.0, r)) / (2.0 * np.pi * r)
@@ -138,13 +168,15 @@ class NoisyLimitCycle:
     @property
     def normalisation(self):
         """Additive: ``N_st`` of Eq. N07b (areal density at the origin), overflow-safe."""
-        if self.kind != "additive":
+        self._closed_form()
+        if self.noise != "additive":
             raise ValueError("normalisation N_st (Eq. N07b) is the additive model's")
         d, z = self.D_r, self.ke / (2.0 * np.sqrt(self.D_r * self.kn))
         return 1.0 / (np.pi * np.sqrt(np.pi * d / self.kn) * erfcx(z))
 
     def paper_normalisation_n25b(self):
         """The paper's Eq. N25b as printed (for the errata; not a normalisation)."""
+        self._closed_form()
         a, b = self._ab()
         return np.sqrt(2) / np.pi * np.sqrt(b) ** (a - 1) / np.exp(gammaln(a / 2))
 
@@ -156,9 +188,10 @@ class NoisyLimitCycle:
         singular at the origin instead.  Additive: ``sqrt(|ke| / kn)`` for
         ke < 0 (areal), 0 otherwise.
         """
+        self._closed_form()
         if measure not in ("radial", "areal"):
             raise ValueError(f"measure must be 'radial' or 'areal', got {measure!r}")
-        if self.kind == "additive":
+        if self.noise == "additive":
             if measure == "areal":
                 return float(np.sqrt(max(-self.ke, 0.0) / self.kn))
             # maximise r exp(-U/D): kn r^4 + ke r^2 - D = 0
@@ -174,9 +207,10 @@ class NoisyLimitCycle:
     # -- moments and fluxes ----------------------------------------------------------
     def moment(self, n):
         """``<r^n>`` in the steady state (0 for the delta at the origin)."""
+        self._closed_form()
         if self.collapses_to_origin:
             return 0.0
-        if self.kind == "multiplicative":
+        if self.noise == "multiplicative":
             a, b = self._ab()
             return float(np.exp(gammaln((a + n) / 2) - gammaln(a / 2)) / b ** (n / 2))
         if n % 2:
@@ -189,6 +223,7 @@ class NoisyLimitCycle:
 
     def _mean_poly(self, coeffs):
         """``<sum_k c_k r^(2k)>``."""
+        self._closed_form()
         return sum(c * self.moment(2 * k) for k, c in enumerate(coeffs))
 
     @property
@@ -213,8 +248,9 @@ class NoisyLimitCycle:
     @property
     def entropy_production(self):
         """``<v D^-1 v>`` with ``v = r f_theta e_theta`` (Eqs. E03-E05)."""
+        self._closed_form()
         ko, kno = self.ko, self.kno
-        if self.kind == "multiplicative":
+        if self.noise == "multiplicative":
             if self.collapses_to_origin:
                 return ko**2 / self.D_theta
             return self._mean_poly([ko**2, 2 * ko * kno, kno**2]) / self.D_theta
@@ -222,6 +258,7 @@ class NoisyLimitCycle:
 
     def current(self, q1, q2):
         """Steady probability current ``j = r f_theta P e_theta`` (areal P), components."""
+        self._closed_form()
         q1, q2 = np.asarray(q1, float), np.asarray(q2, float)
         r = np.hypot(q1, q2)
         with np.errstate(invalid="ignore"):

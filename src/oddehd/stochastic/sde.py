@@ -1,6 +1,6 @@
 """Stratonovich SDE engine for the noisy limit cycle, with on-the-fly estimators.
 
-Three models of the (q1, q2) dynamics ``q_dot = -K_hat(q) q + noise``:
+Three noise models of the (q1, q2) dynamics ``q_dot = -K_hat(q) q + noise``:
 
 ``"multiplicative"``
     noise on ke and ko (Ma et al.), integrated in ``u = ln r`` and ``theta``,
@@ -33,7 +33,7 @@ import numba as nb
 import numpy as np
 import xarray as xr
 
-MODELS = {"multiplicative": 0, "literal": 1, "additive": 2}
+NOISE_CODES = {"multiplicative": 0, "literal": 1, "additive": 2}
 N_CHUNKS = 64
 LANES = 8
 #: Steps between two checks of the stop flag (a few microseconds of work).
@@ -136,16 +136,16 @@ def _literal_noise(q1, q2, s_r, s_t, z1, z2):
 
 
 @nb.njit(inline="always")
-def _step_cartesian(model, q1, q2, ke, ko, kn, kno, s_r, s_t, w1, w2, dt):
+def _step_cartesian(noise, q1, q2, ke, ko, kn, kno, s_r, s_t, w1, w2, dt):
     """One stochastic Heun step in Cartesian coordinates (Stratonovich)."""
     f1, f2 = _drift(q1, q2, ke, ko, kn, kno)
-    if model == 1:
+    if noise == 1:
         g1, g2 = _literal_noise(q1, q2, s_r, s_t, w1, w2)
     else:
         g1, g2 = s_r * w1, s_r * w2
     p1, p2 = q1 + f1 * dt + g1, q2 + f2 * dt + g2
     h1, h2 = _drift(p1, p2, ke, ko, kn, kno)
-    if model == 1:
+    if noise == 1:
         e1, e2 = _literal_noise(p1, p2, s_r, s_t, w1, w2)
     else:
         e1, e2 = g1, g2
@@ -186,7 +186,7 @@ def normal_draws(seed, index, n):
 
 
 @nb.njit(cache=True, fastmath=True, nogil=True)
-def _run_chunk(chunk, model, ke, ko, kn, kno, d_r, d_t, q0, n_traj, n_burn, n_steps, dt, seed,
+def _run_chunk(chunk, noise, ke, ko, kn, kno, d_r, d_t, q0, n_traj, n_burn, n_steps, dt, seed,
                sample_every, r_max, q_max, inc, mom, n_samples, hist_r, hist_q, cur1, cur2,
                stop):
     """Chunk ``chunk``'s trajectories, accumulated into row ``chunk`` of the outputs;
@@ -208,7 +208,7 @@ def _run_chunk(chunk, model, ke, ko, kn, kno, d_r, d_t, q0, n_traj, n_burn, n_st
         area, work = np.zeros(n_l), np.zeros(n_l)
         for lane in range(n_l):
             st[lane] = _seed_state(seed, first + lane * n_chunks)
-            if model == 0:
+            if noise == 0:
                 x1[lane], x2[lane], x3[lane] = np.log(q0), 0.0, q0
             else:
                 x1[lane], x2[lane] = q0, 0.0
@@ -221,7 +221,7 @@ def _run_chunk(chunk, model, ke, ko, kn, kno, d_r, d_t, q0, n_traj, n_burn, n_st
                 w1[lane], w2[lane] = z1 * sq, z2 * sq
             for lane in range(n_l):  # not y1[:] = x1: its shape check adds 2 s of compiling
                 y1[lane], y2[lane], y3[lane] = x1[lane], x2[lane], x3[lane]
-            if model == 0:
+            if noise == 0:
                 for lane in range(n_l):
                     x1[lane], x2[lane], x3[lane] = _step_polar(
                         y1[lane], y2[lane], y3[lane], ke, ko, kn, kno, s_r, s_t, w1[lane],
@@ -229,12 +229,12 @@ def _run_chunk(chunk, model, ke, ko, kn, kno, d_r, d_t, q0, n_traj, n_burn, n_st
             else:
                 for lane in range(n_l):
                     x1[lane], x2[lane] = _step_cartesian(
-                        model, y1[lane], y2[lane], ke, ko, kn, kno, s_r, s_t, w1[lane],
+                        noise, y1[lane], y2[lane], ke, ko, kn, kno, s_r, s_t, w1[lane],
                         w2[lane], dt)
             if k < n_burn:
                 continue
             # Stratonovich increments (midpoint rule) of the area and the work.
-            if model == 0:
+            if noise == 0:
                 for lane in range(n_l):
                     ra, rb, dth = y3[lane], x3[lane], x2[lane] - y2[lane]
                     rm = 0.5 * (ra + rb)
@@ -250,7 +250,7 @@ def _run_chunk(chunk, model, ke, ko, kn, kno, d_r, d_t, q0, n_traj, n_burn, n_st
             if (k - n_burn) % sample_every:
                 continue
             for lane in range(n_l):
-                if model == 0:
+                if noise == 0:
                     ra, th, rb, thn = y3[lane], y2[lane], x3[lane], x2[lane]
                     q1, q2 = ra * np.cos(th), ra * np.sin(th)
                     n1, n2 = rb * np.cos(thn), rb * np.sin(thn)
@@ -283,7 +283,7 @@ def _run_chunk(chunk, model, ke, ko, kn, kno, d_r, d_t, q0, n_traj, n_burn, n_st
 
 
 @nb.njit(cache=True, fastmath=True, nogil=True)
-def _trajectory(i, model, ke, ko, kn, kno, d_r, d_t, q0, n_burn, dt, seed, sample_every, out,
+def _trajectory(i, noise, ke, ko, kn, kno, d_r, d_t, q0, n_burn, dt, seed, sample_every, out,
                 stop):
     """Trajectory ``i``, sampled into ``out[i]`` (early return once ``stop[0]`` is set)."""
     n_samples = out.shape[1]
@@ -297,16 +297,16 @@ def _trajectory(i, model, ke, ko, kn, kno, d_r, d_t, q0, n_burn, dt, seed, sampl
             return
         j = k - n_burn
         if j >= 0 and j % sample_every == 0:
-            if model == 0:
+            if noise == 0:
                 q1, q2 = r * np.cos(th), r * np.sin(th)
             out[i, j // sample_every, 0] = q1
             out[i, j // sample_every, 1] = q2
         state, z1, z2 = _normal_pair(state)
         w1, w2 = z1 * sq, z2 * sq
-        if model == 0:
+        if noise == 0:
             u, th, r = _step_polar(u, th, r, ke, ko, kn, kno, s_r, s_t, w1, w2, dt)
         else:
-            q1, q2 = _step_cartesian(model, q1, q2, ke, ko, kn, kno, s_r, s_t, w1, w2, dt)
+            q1, q2 = _step_cartesian(noise, q1, q2, ke, ko, kn, kno, s_r, s_t, w1, w2, dt)
 
 
 def _in_threads(kernel, n_tasks, *args):
@@ -341,17 +341,27 @@ def _in_threads(kernel, n_tasks, *args):
             raise
 
 
-def _check(model, D_r, D_theta, dt, n_traj, min_traj):
-    if model not in MODELS:
-        raise ValueError(f"model must be one of {sorted(MODELS)}, got {model!r}")
-    if not (D_r > 0 and D_theta > 0 and dt > 0 and n_traj >= min_traj):
-        raise ValueError(f"need D_r, D_theta, dt > 0 and n_traj >= {min_traj}")
-    if model == "additive" and D_r != D_theta:
-        raise ValueError("additive noise has one strength: D_r must equal D_theta")
+def _check_run(dt, n_traj, min_traj):
+    if not (dt > 0 and n_traj >= min_traj):
+        raise ValueError(f"need dt > 0 and n_traj >= {min_traj}, got dt={dt!r}, "
+                         f"n_traj={n_traj!r}")
 
 
-def trajectories(model, ke, ko, kn, kno, D_r, D_theta, *, n_samples, sample_interval,
-                 n_traj=1, steps_per_sample=20, t_burn=20.0, seed=0, q0=None):
+def _arguments(limit_cycle):
+    """The kernel's noise code and constants of a noisy limit cycle."""
+    lc = limit_cycle
+    return (NOISE_CODES[lc.noise], float(lc.ke), float(lc.ko), float(lc.kn), float(lc.kno),
+            float(lc.D_r), float(lc.D_theta))
+
+
+def _start_radius(limit_cycle, q0):
+    if q0 is not None:
+        return float(q0)
+    return float(np.sqrt(-limit_cycle.ke / limit_cycle.kn)) if limit_cycle.ke < 0 else 0.5
+
+
+def trajectories(limit_cycle, *, n_samples, sample_interval, n_traj=1, steps_per_sample=20,
+                 t_burn=20.0, seed=0, q0=None):
     """Sampled trajectories ``q(t)`` of the noisy limit cycle (for inference tests).
 
     The same Heun scheme and random streams as :func:`simulate`, integrated with
@@ -359,9 +369,8 @@ def trajectories(model, ke, ko, kn, kno, D_r, D_theta, *, n_samples, sample_inte
 
     Parameters
     ----------
-    model : {"multiplicative", "literal", "additive"}
-    ke, ko, kn, kno, D_r, D_theta : float
-        As :func:`simulate` (rates in the inverse unit of ``sample_interval``).
+    limit_cycle : oddehd.stochastic.noise.NoisyLimitCycle
+        The normal form and its noise (rates in the inverse unit of ``sample_interval``).
     n_samples : int
         Samples per trajectory, ``sample_interval`` apart, after ``t_burn``.
     n_traj : int
@@ -374,34 +383,36 @@ def trajectories(model, ke, ko, kn, kno, D_r, D_theta, *, n_samples, sample_inte
     xarray.DataArray
         ``q`` on (``trajectory``, ``time``, ``mode``).
     """
-    _check(model, D_r, D_theta, sample_interval, n_traj, 1)
-    if q0 is None:
-        q0 = np.sqrt(-ke / kn) if ke < 0 else 0.5
+    _check_run(sample_interval, n_traj, 1)
     dt = sample_interval / int(steps_per_sample)
     out = np.empty((int(n_traj), int(n_samples), 2))
-    _in_threads(_trajectory, int(n_traj), MODELS[model], float(ke), float(ko), float(kn),
-                float(kno), float(D_r), float(D_theta), float(q0), int(round(t_burn / dt)),
-                float(dt), int(seed), int(steps_per_sample), out)
+    _in_threads(_trajectory, int(n_traj), *_arguments(limit_cycle),
+                _start_radius(limit_cycle, q0), int(round(t_burn / dt)), float(dt), int(seed),
+                int(steps_per_sample), out)
     return xr.DataArray(
         out, dims=("trajectory", "time", "mode"), name="q",
         coords={"time": ("time", np.arange(int(n_samples)) * float(sample_interval)),
                 "mode": ("mode", [1, 2])},
-        attrs={"long_name": "apparent shape coordinates", "units": "1", "model": model,
-               "ke": ke, "ko": ko, "kn": kn, "kno": kno, "D_r": D_r, "D_theta": D_theta,
-               "seed": seed},
+        attrs={"long_name": "apparent shape coordinates", "units": "1"} | _attrs(limit_cycle)
+        | {"seed": seed},
     )
 
 
-def simulate(model, ke, ko, kn, kno, D_r, D_theta, *, n_traj=2048, t_burn=20.0, t_run=200.0,
+def _attrs(limit_cycle):
+    lc = limit_cycle
+    return {"noise": lc.noise, "ke": lc.ke, "ko": lc.ko, "kn": lc.kn, "kno": lc.kno,
+            "D_r": lc.D_r, "D_theta": lc.D_theta}
+
+
+def simulate(limit_cycle, *, n_traj=2048, t_burn=20.0, t_run=200.0,
              dt=1e-3, seed=0, q0=None, sample_every=10, r_max=3.0, n_r=60, q_max=2.5, n_q=40):
     """Simulate the noisy limit cycle and estimate its steady-state statistics.
 
     Parameters
     ----------
-    model : {"multiplicative", "literal", "additive"}
-    ke, ko, kn, kno : float
-    D_r, D_theta : float
-        Noise strengths (``"additive"`` uses ``D_r`` as ``D``).
+    limit_cycle : oddehd.stochastic.noise.NoisyLimitCycle
+        The normal form and its noise model (any of
+        :data:`oddehd.stochastic.noise.NOISE_MODELS`) with its strengths.
     n_traj : int
         Independent trajectories (reduced in 64 chunks).
     t_burn, t_run : float
@@ -427,19 +438,16 @@ def simulate(model, ke, ko, kn, kno, D_r, D_theta, *, n_traj=2048, t_burn=20.0, 
         force), each with ``<name>_stderr``; ``radial_density`` (per dr) on
         ``r``, ``areal_density`` and current ``j1, j2`` on (``q1``, ``q2``).
     """
-    _check(model, D_r, D_theta, dt, n_traj, N_CHUNKS)
-    if q0 is None:
-        q0 = np.sqrt(-ke / kn) if ke < 0 else 0.5
+    _check_run(dt, n_traj, N_CHUNKS)
     n_burn, n_steps = int(round(t_burn / dt)), int(round(t_run / dt))
     inc = np.zeros((N_CHUNKS, 2))  # area and work increments, every step
     mom = np.zeros((N_CHUNKS, 5))  # r2, r4, J_from_r, f_theta2, r2_f_theta2, sampled
     n_samples = np.zeros(N_CHUNKS)
     hist_r = np.zeros((N_CHUNKS, int(n_r)))
     hist_q, cur1, cur2 = (np.zeros((N_CHUNKS, int(n_q), int(n_q))) for _ in range(3))
-    _in_threads(_run_chunk, N_CHUNKS, MODELS[model], float(ke), float(ko), float(kn), float(kno),
-                float(D_r), float(D_theta), float(q0), int(n_traj), n_burn, n_steps, float(dt),
-                int(seed), int(sample_every), float(r_max), float(q_max),
-                inc, mom, n_samples, hist_r, hist_q, cur1, cur2)
+    _in_threads(_run_chunk, N_CHUNKS, *_arguments(limit_cycle), _start_radius(limit_cycle, q0),
+                int(n_traj), n_burn, n_steps, float(dt), int(seed), int(sample_every),
+                float(r_max), float(q_max), inc, mom, n_samples, hist_r, hist_q, cur1, cur2)
     n_traj_chunk = np.bincount(np.arange(n_traj) % N_CHUNKS, minlength=N_CHUNKS)
     chunk_values = np.column_stack([
         mom / n_samples[:, None],
@@ -474,7 +482,6 @@ def simulate(model, ke, ko, kn, kno, D_r, D_theta, *, n_traj=2048, t_burn=20.0, 
         "q1": ("q1", q_centres, {"long_name": "apparent coordinate q1 (bin centre)", "units": "1"}),
         "q2": ("q2", q_centres, {"long_name": "apparent coordinate q2 (bin centre)", "units": "1"}),
     }
-    attrs = dict(model=model, ke=ke, ko=ko, kn=kn, kno=kno, D_r=D_r, D_theta=D_theta,
-                 n_traj=n_traj, t_burn=t_burn, t_run=t_run, dt=dt, seed=seed,
-                 sample_every=sample_every)
+    attrs = _attrs(limit_cycle) | dict(n_traj=n_traj, t_burn=t_burn, t_run=t_run, dt=dt,
+                                       seed=seed, sample_every=sample_every)
     return xr.Dataset(data, coords=coords, attrs=attrs)
