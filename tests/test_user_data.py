@@ -8,6 +8,8 @@ from oddehd.data.loaders import load_waveform
 from oddehd.data.shape_basis import basis_dataset
 from oddehd.data.centreline import data_waveform
 from oddehd.figures.models import modulus_dataset
+from oddehd.filament.hydrodynamics import Filament
+from oddehd.stochastic.normal_form import NormalForm
 
 
 def test_documented_user_route(tmp_path):
@@ -21,13 +23,9 @@ def test_documented_user_route(tmp_path):
     sigma = data_waveform(data, n_links=40, smoothing_degree=5)
     basis = basis_dataset(sigma, scale_to_data_orbit=True)
     assert basis.attrs["phase_frequency"] == pytest.approx(10.0, rel=0.02)
-    modulus = modulus_dataset(
-        basis,
-        filament={"n_links": 40, "sperm_number": 3.0, "drag_ratio": 0.5},
-        clamped=False,
-        elasticity={"ke": -1, "ko": 1, "kn": 1, "kno": 0, "kd": 0.1},
-        modulus={"radii": [1.0], "n_phase": 16, "nu_hat_max_over_2pi": 4, "n_nu_hat": 81},
-    )
+    modulus = modulus_dataset(basis, Filament(40, sperm_number=3.0, drag_ratio=0.5),
+                              NormalForm(ke=-1, ko=1, kn=1, kno=0, kd=0.1), radii=[1.0],
+                              n_phase=16, nu_hat=2 * np.pi * np.linspace(-4, 4, 81))
     # A wave of 1.5 wavelengths: the non-reciprocal part peaks near nu_hat / 2 pi = 1.5.
     k = modulus.nu_hat / (2 * np.pi)
     peak = float(abs(k[modulus.modulus_imag.isel(r=0).argmax("nu_hat")]))

@@ -32,7 +32,10 @@ from .data.loaders import WaveformError, WaveformWarning, load_waveform
 from .stochastic.trajectory import check_time
 from .data.shape_basis import basis_dataset
 from .data.centreline import data_waveform
+from .figures.config import nu_hat_grid
 from .figures.models import modulus_dataset
+from .filament.hydrodynamics import Filament
+from .stochastic.normal_form import NormalForm
 from .provenance import code_digests, git_commit, with_provenance
 
 #: Below this fraction of the shape variance in the two leading PCA modes the beat is
@@ -159,10 +162,9 @@ def modulus_from_file(path, *, n_links=80, sperm_number=3.0, drag_ratio=0.5, cla
     basis = waveform_basis(path, n_links=n_links, frame_rate=frame_rate, cell=cell,
                            smoothing_degree=smoothing_degree, plane_angle=plane_angle)
     ds = modulus_dataset(
-        basis, {"n_links": n_links, "sperm_number": sperm_number, "drag_ratio": drag_ratio},
-        clamped, {"ke": -1.0, "ko": 1.0, "kn": 1.0, "kno": 0.0, "kd": kd},
-        {"radii": [1.0], "n_phase": n_phase, "nu_hat_max_over_2pi": nu_hat_max_over_2pi,
-         "n_nu_hat": n_nu_hat}, progress=progress,
+        basis, Filament(n_links, sperm_number, drag_ratio),
+        NormalForm(ke=-1.0, ko=1.0, kn=1.0, kno=0.0, kd=kd), radii=[1.0], n_phase=n_phase,
+        nu_hat=nu_hat_grid(nu_hat_max_over_2pi, n_nu_hat), clamped=clamped, progress=progress,
     )
     ds.attrs |= basis.attrs
     return ds

@@ -8,6 +8,7 @@ from snakemake.logging import logger
 from snakemake.utils import validate
 
 from oddehd.config_checks import check_config
+from oddehd.figures.config import FILAMENT_KEYS
 from oddehd.provenance import code_digests, read_digest_memo, write_digest_memo
 
 # Refuse a bad config before any job runs; fills in the schema's defaults.  Then what
@@ -146,10 +147,7 @@ def section(model):
 def filament_params(model, hydrodynamics=None):
     """Filament parameters of a model (optionally with another hydrodynamic model),
     passed explicitly to the scripts."""
-    params = {
-        key: section(model)[key]
-        for key in ("n_links", "sperm_number", "drag_ratio", "hydrodynamics")
-    }
+    params = {key: section(model)[key] for key in FILAMENT_KEYS}
     if hydrodynamics is not None:
         params["hydrodynamics"] = HYDRO[hydrodynamics]
     return params

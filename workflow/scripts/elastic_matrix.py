@@ -1,7 +1,8 @@
 """Fig. 3 data: intrinsic elastic matrix of the sinusoidal model at a small n_links."""
 
 from oddehd.io import write_netcdf
-from oddehd.figures.models import filament_of, travelling_wave_basis
+from oddehd.figures.config import filament_of
+from oddehd.figures.models import travelling_wave_basis
 from oddehd.figures.verification import elastic_matrix_dataset
 from oddehd.script import run
 

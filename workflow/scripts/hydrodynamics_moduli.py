@@ -3,6 +3,7 @@
 import xarray as xr
 
 from oddehd.io import read_netcdf, write_netcdf
+from oddehd.figures.config import modulus_arguments
 from oddehd.figures.models import modulus_dataset, modulus_peaks
 from oddehd.script import run
 
@@ -10,8 +11,9 @@ from oddehd.script import run
 def main(input, output, params, stamp):
     basis = read_netcdf(input["basis"])
     names = list(params["filaments"])
-    moduli = [modulus_dataset(basis, params["filaments"][name], params["clamped"],
-                              params["elasticity"], params["modulus"]) for name in names]
+    moduli = [modulus_dataset(basis, **modulus_arguments(
+        params["filaments"][name], params["clamped"], params["elasticity"], params["modulus"]))
+        for name in names]
     ds = xr.concat([m.drop_vars("K") for m in moduli], dim="hydrodynamics",
                    combine_attrs="override")
     ds = ds.assign_coords(hydrodynamics=("hydrodynamics", names,

@@ -1,12 +1,14 @@
 """Odd-bending modulus averaged over circles in the (q1, q2) plane."""
 
+from oddehd.figures.config import modulus_arguments
 from oddehd.figures.models import modulus_dataset
 from oddehd.script import derive, run
 
 
 def main(input, output, params, stamp):
-    derive(input["basis"], output["modulus"], modulus_dataset, params, "odd-bending modulus",
-           stamp)
+    derive(input["basis"], output["modulus"],
+           lambda basis, **section: modulus_dataset(basis, **modulus_arguments(**section)),
+           params, "odd-bending modulus", stamp)
 
 
 if __name__ == "__main__":

@@ -1,11 +1,14 @@
 """Free swimming of the filament along its limit cycle over whole beats."""
 
+from oddehd.figures.config import swimming_arguments
 from oddehd.figures.models import swimming_dataset
 from oddehd.script import derive, run
 
 
 def main(input, output, params, stamp):
-    derive(input["basis"], output["swimming"], swimming_dataset, params, "free swimming", stamp)
+    derive(input["basis"], output["swimming"],
+           lambda basis, **section: swimming_dataset(basis, **swimming_arguments(**section)),
+           params, "free swimming", stamp)
 
 
 if __name__ == "__main__":

@@ -1,7 +1,9 @@
-"""From parameter mappings (one config section) to the data behind a figure.
+"""The data behind the model figures (Figs 6-8, 14, the sweeps): the modulus on circles,
+swimming, peaks, sweep points.
 
-These functions assemble the physics modules; they do no I/O, so that users
-can call them on their own waveforms.
+The functions take typed objects (``Filament``, ``NormalForm``); config sections become
+those in :mod:`oddehd.figures.config`.  They do no I/O, so that users can call them on
+their own waveforms.
 """
 
 from __future__ import annotations
@@ -10,84 +12,48 @@ import numpy as np
 import xarray as xr
 
 from ..filament.elasticity import modulus_on_circles
-from ..filament.hydrodynamics import Filament
-from ..stochastic.normal_form import NormalForm
 from ..data.shape_basis import basis_dataset
 from ..filament.swimming import CircleGait, rotate, swim
 from ..data.waveforms import travelling_wave
+from .config import filament_of, modulus_arguments
 
 
-#: Keys of a model section that define its filament (:func:`build_filament`).
-FILAMENT_KEYS = ("n_links", "sperm_number", "drag_ratio", "hydrodynamics")
-
-
-def filament_of(section):
-    """The filament mapping of a model section (its :data:`FILAMENT_KEYS`)."""
-    return {k: section[k] for k in FILAMENT_KEYS if k in section}
-
-
-def build_filament(filament, elasticity):
-    """:class:`Filament` in the paper's units (``xi_perp = Sp**4 |ke| / |ko|``).
-
-    ``filament`` holds ``n_links``, ``sperm_number``, ``drag_ratio`` and optionally
-    ``hydrodynamics``: a mapping with ``model`` (``"rft"`` or ``"stokeslets"``),
-    ``head_radius``, ``filament_radius``, ``points_per_link``, ``head_points``
-    (absent: the paper's RFT without a head).
-    """
-    hydro = dict(filament.get("hydrodynamics") or {})
-    options = {key: cast(hydro[name]) for key, name, cast in (
-        ("hydrodynamics", "model", str), ("head_radius", "head_radius", float),
-        ("filament_radius", "filament_radius", float),
-        ("points_per_link", "points_per_link", int), ("head_points", "head_points", int))
-        if name in hydro}
-    # The filament's sperm number is in the units of |ke| and 1/|ko| = 1: rescaled so
-    # that xi_perp = Sp**4 |ke| / |ko| (a factor 1 for every figure of the paper).
-    units = abs(float(elasticity["ke"]) / float(elasticity["ko"]))
-    return Filament(
-        n_links=int(filament["n_links"]),
-        sperm_number=float(filament["sperm_number"]) * units**0.25,
-        drag_ratio=float(filament["drag_ratio"]),
-        **options,
-    )
-
-
-def nu_hat_grid(nu_hat_max_over_2pi, n_nu_hat):
-    """Symmetric grid of ``nu_hat`` (radians per length), ``n_nu_hat`` points."""
-    return 2.0 * np.pi * np.linspace(-nu_hat_max_over_2pi, nu_hat_max_over_2pi, n_nu_hat)
-
-
-def modulus_dataset(basis, filament, clamped, elasticity, modulus, progress=None):
-    """Odd-bending modulus on the configured circles for one model.
+def modulus_dataset(basis, filament, normal_form, radii, n_phase, nu_hat, clamped=False,
+                    progress=None):
+    """Odd-bending modulus on circles of the (q1, q2) plane for one model.
 
     Parameters
     ----------
     basis : xarray.Dataset
         Shape basis (:func:`oddehd.data.shape_basis.pca_basis`).
-    filament : mapping
-        ``n_links, sperm_number, drag_ratio`` (:class:`oddehd.filament.hydrodynamics.Filament`).
+    filament : oddehd.filament.hydrodynamics.Filament
+    normal_form : oddehd.stochastic.normal_form.NormalForm
+        With a limit cycle (``ke < 0 < kn``).
+    radii : sequence of float
+        Radii of the circles in units of the limit-cycle radius.
+    n_phase : int
+        Phase samples on each circle.
+    nu_hat : array_like
+        Wavenumbers (radians per flagellum length).
     clamped : bool
         Clamped base instead of a free swimmer.
-    elasticity : mapping
-        ``ke, ko, kn, kno, kd``.
-    modulus : mapping
-        ``radii`` (in units of the limit-cycle radius), ``n_phase``,
-        ``nu_hat_max_over_2pi``, ``n_nu_hat``.
     progress : callable, optional
         ``progress(done, total)`` after each phase sample.
 
     Returns
     -------
     xarray.Dataset
+        :func:`oddehd.filament.elasticity.modulus_on_circles`, with the attribute
+        ``limit_cycle_radius``.
     """
-    normal_form = NormalForm.from_mapping(elasticity)
     r_lc = normal_form.limit_cycle_radius
     ds = modulus_on_circles(
-        build_filament(filament, elasticity),
+        filament,
         basis,
         normal_form,
-        radii=[r_lc * float(r) for r in modulus["radii"]],
-        n_phase=int(modulus["n_phase"]),
-        nu_hat=nu_hat_grid(modulus["nu_hat_max_over_2pi"], modulus["n_nu_hat"]),
+        radii=[r_lc * float(r) for r in radii],
+        n_phase=int(n_phase),
+        nu_hat=nu_hat,
         clamped=bool(clamped),
         progress=progress,
     )
@@ -95,28 +61,36 @@ def modulus_dataset(basis, filament, clamped, elasticity, modulus, progress=None
     return ds
 
 
-def swimming_dataset(basis, filament, clamped, elasticity, swimming):
+def swimming_dataset(basis, filament, normal_form, n_beats, n_steps, n_snapshots,
+                     initial_angle=None, clamped=False):
     """Free swimming along the limit cycle, base starting at (0, 0).
 
-    ``swimming`` holds ``n_beats``, ``n_steps`` (per beat), ``n_snapshots`` and
-    ``initial_angle``, the initial angle of the first link; ``None`` chooses it
-    so that the net displacement points along -x (the swimmer moves to the
-    left, as drawn in the paper), or 0 for a clamped base.  The dynamics
-    commute with rotations, so this choice only rotates the whole trajectory.
+    Parameters
+    ----------
+    basis : xarray.Dataset
+    filament : oddehd.filament.hydrodynamics.Filament
+    normal_form : oddehd.stochastic.normal_form.NormalForm
+    n_beats, n_steps, n_snapshots : int
+        Beats, RK4 steps per beat, centreline snapshots.
+    initial_angle : float, optional
+        Initial angle of the first link; ``None`` chooses it so that the net
+        displacement points along -x (the swimmer moves to the left, as drawn in the
+        paper), or 0 for a clamped base.  The dynamics commute with rotations, so this
+        choice only rotates the whole trajectory.
+    clamped : bool
     """
-    filament = build_filament(filament, elasticity)
-    gait = CircleGait.limit_cycle(basis, NormalForm.from_mapping(elasticity))
-    n_beats = int(swimming["n_beats"])
+    gait = CircleGait.limit_cycle(basis, normal_form)
+    n_beats = int(n_beats)
 
     ds = swim(
         filament,
         gait,
         t_end=n_beats * gait.period,
-        n_steps=n_beats * int(swimming["n_steps"]),
-        n_snapshots=int(swimming["n_snapshots"]),
+        n_steps=n_beats * int(n_steps),
+        n_snapshots=int(n_snapshots),
         clamped=bool(clamped),
     )
-    angle = swimming.get("initial_angle")
+    angle = initial_angle
     if angle is None:
         dx, dy = float(ds.x[-1] - ds.x[0]), float(ds.y[-1] - ds.y[0])
         angle = float(np.pi - np.arctan2(dy, dx)) if dx or dy else 0.0
@@ -181,8 +155,8 @@ def sweep_point_dataset(model, sperm_number, wavenumber_over_2pi, n_links,
     point["waveform"] = dict(model["waveform"]) | {
         "wavenumber_over_2pi": float(wavenumber_over_2pi)}
     basis = travelling_wave_basis(point)
-    ds = modulus_dataset(basis, filament_of(point), point["clamped"], point["elasticity"],
-                         point["modulus"])
+    ds = modulus_dataset(basis, **modulus_arguments(filament_of(point), point["clamped"],
+                                                    point["elasticity"], point["modulus"]))
     ds = ds.drop_vars("K").merge(modulus_peaks(ds))
     return ds.expand_dims(sperm_number=[float(sperm_number)],
                           wavenumber_over_2pi=[float(wavenumber_over_2pi)],

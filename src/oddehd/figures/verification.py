@@ -11,7 +11,8 @@ import xarray as xr
 
 from ..filament.gauge import curvature, mean_body_velocity
 from ..data.shape_basis import basis_dataset
-from .models import build_filament, filament_of, modulus_dataset, nu_hat_grid
+from .config import build_filament, filament_of, modulus_arguments, nu_hat_grid
+from .models import modulus_dataset
 from ..stochastic.normal_form import NormalForm
 from ..filament.swimming import CircleGait, swim
 from ..data.waveforms import travelling_wave
@@ -90,9 +91,10 @@ def convergence_dataset(model, n_links_values, n_phase_values, nu_hat_max_over_2
         sigma = travelling_wave(n, nu, kappa1 / n, mean=kappa0 / n).to_dataset()
         basis = basis_dataset(sigma, scale_to_data_orbit=True)
         fil = dict(model) | {"n_links": n}
-        ds = modulus_dataset(basis, filament_of(fil), model["clamped"], unit_cycle,
-                             {"radii": [1.0], "n_phase": n_phase,
-                              "nu_hat_max_over_2pi": nu_hat_max_over_2pi, "n_nu_hat": n_nu_hat})
+        ds = modulus_dataset(basis, **modulus_arguments(
+            filament_of(fil), model["clamped"], unit_cycle,
+            {"radii": [1.0], "n_phase": n_phase, "nu_hat_max_over_2pi": nu_hat_max_over_2pi,
+             "n_nu_hat": n_nu_hat}))
         return ds.isel(r=0)
 
     by_n = [modulus(int(n), int(model["modulus"]["n_phase"])) for n in n_links_values]
@@ -164,9 +166,10 @@ def elastic_matrix_dataset(basis, filament, clamped, elasticity, n_phase, nu_hat
     ``K``, its symmetric and antisymmetric parts on (``s``, ``s_prime``), and
     ``|FFT2(K)|`` on (``nu_s``, ``nu_s_prime``) (fftshifted, radians per length).
     """
-    ds = modulus_dataset(basis, filament, clamped, elasticity,
-                         {"radii": [1.0], "n_phase": n_phase,
-                          "nu_hat_max_over_2pi": nu_hat_max_over_2pi, "n_nu_hat": n_nu_hat})
+    ds = modulus_dataset(basis, **modulus_arguments(
+        filament, clamped, elasticity,
+        {"radii": [1.0], "n_phase": n_phase, "nu_hat_max_over_2pi": nu_hat_max_over_2pi,
+         "n_nu_hat": n_nu_hat}))
     k = ds.K.isel(r=0).values
     n = k.shape[0]
     freq = 2 * np.pi * np.fft.fftshift(np.fft.fftfreq(n, d=float(ds.s[1] - ds.s[0])))
