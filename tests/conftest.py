@@ -2,11 +2,7 @@
 
 import pytest
 
-from workflow_helpers import (  # noqa: F401
-    ROOT, SMALL, build_copy, copy_workflow, edit_config, snakemake)
-
-#: The public human sperm data shipped with the repository (data/human_sperm/README.md).
-HUMAN_SPERM_DATA = ROOT / "data" / "human_sperm" / "head_fixed_frame_smoothed.mat"
+from helpers.workflow import build_copy
 
 
 @pytest.fixture(scope="session")
@@ -28,13 +24,11 @@ SESSION_BUILDS = ("built_workflow", "small_workflow")
 
 
 def pytest_collection_modifyitems(items):
-    """Keep the tests of one expensive fixture on one worker: a session build's tests
-    in its group, a module-scoped fixture's tests in their module's group."""
+    """Keep the tests of one session build on one worker (its xdist group), so that each
+    is built once.  (Modules whose tests share a module-scoped fixture mark themselves
+    with their own group.)"""
     for item in items:
         builds = [name for name in SESSION_BUILDS if name in item.fixturenames]
         assert len(builds) <= 1, f"{item.nodeid} reads two session builds"
-        defs = item._fixtureinfo.name2fixturedefs.values()
         if builds:
             item.add_marker(pytest.mark.xdist_group(builds[0]))
-        elif any(d[-1].scope == "module" for d in defs):
-            item.add_marker(pytest.mark.xdist_group(item.module.__name__))

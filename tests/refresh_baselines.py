@@ -16,8 +16,8 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).parent))
 
-from figure_data import BASELINE, FIGURES, extract  # noqa: E402
-from workflow_helpers import build_copy  # noqa: E402
+from helpers.figure_data import BASELINE, FIGURES, extract  # noqa: E402
+from helpers.workflow import build_copy  # noqa: E402
 
 
 def main():

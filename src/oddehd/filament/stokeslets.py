@@ -11,7 +11,7 @@ factorised by Cholesky).  The bodies here are mirror-symmetric about the plane
 z = 0 of the motion (a planar filament, spheres centred in the plane), so the forces
 on points in the plane have no z component: those rows are dropped.
 
-Regularisation, validated in ``tests/test_stokeslets.py`` (numbers in
+Regularisation, validated in ``tests/unit/filament/test_stokeslets.py`` (numbers in
 docs/hydrodynamics.md):
 
 - a line of blobs of radius ``eps = a`` (:data:`LINE_BLOB_PER_RADIUS`) has the drag of

@@ -9,6 +9,9 @@ from oddehd.stochastic import sde
 from oddehd.stochastic.sde import simulate, trajectories
 from oddehd.stochastic.normal_form import NormalForm
 
+#: The tests of a module-scoped fixture run on one worker (it is computed once).
+pytestmark = pytest.mark.xdist_group("test_sde")
+
 P = dict(ke=-2.0, ko=1.0, kn=1.25, kno=0.8)  # kn != |ke|, so that paper typos would show
 RUN = dict(n_traj=2048, t_burn=5.0, t_run=50.0, dt=1e-3, seed=11)
 

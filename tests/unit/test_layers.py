@@ -4,11 +4,11 @@ library"), and the names a user needs come from ``oddehd`` itself."""
 import ast
 import subprocess
 import sys
-from pathlib import Path
 
 import pytest
+from helpers.workflow import ROOT
 
-PACKAGE = Path(__file__).resolve().parents[1] / "src" / "oddehd"
+PACKAGE = ROOT / "src" / "oddehd"
 #: What each part of the package may import (besides itself and ``oddehd._lazy``).
 ALLOWED = {
     "filament": set(),

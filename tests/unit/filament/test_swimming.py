@@ -9,6 +9,9 @@ from oddehd.data.shape_basis import pca_basis
 from oddehd.filament.swimming import CircleGait, LineGait, swim
 from oddehd.data.waveforms import travelling_wave
 
+#: The tests of a module-scoped fixture run on one worker (it is computed once).
+pytestmark = pytest.mark.xdist_group("test_swimming")
+
 
 @pytest.fixture(scope="module")
 def setup():

@@ -9,7 +9,7 @@ import time
 
 import pytest
 
-from conftest import copy_workflow, edit_config
+from helpers.workflow import ROOT, copy_workflow, edit_config
 
 #: Seconds within which an interrupted run must have ended (the goal is 2 s).
 PROMPT = 3.0
@@ -69,9 +69,8 @@ def test_a_signal_stops_a_workflow_script_with_one_line(tmp_path, sig):
     """A workflow script run alone (oddehd.script.run): status 128 + the signal, one line
     on standard error and in the log, no output and no temporary file."""
     import json
-    from pathlib import Path
 
-    script = Path(__file__).parents[1] / "workflow" / "scripts" / "noise_statistics.py"
+    script = ROOT / "workflow" / "scripts" / "noise_statistics.py"
     params = {"noise": "multiplicative", "elasticity": {"ke": -1, "ko": 1, "kn": 1, "kno": 1},
               "D_r": 0.3, "D_theta": 0.3, "sweep": [0.3],
               "simulation": ENDLESS | {"t_burn": 1.0, "seed": 1, "sample_every": 10},
@@ -95,7 +94,7 @@ def test_a_signal_stops_a_workflow_script_with_one_line(tmp_path, sig):
 def test_a_signal_stops_the_command_line(tmp_path, sig):
     """``oddehd modulus`` with 1e8 phase samples: the estimated time is announced before
     the work starts, and Ctrl-C or SIGTERM then stops it in one line, writing nothing."""
-    from test_cli import beat
+    from helpers.cli import beat
 
     source = beat(tmp_path / "w.nc")
     out = tmp_path / "out.nc"

@@ -10,11 +10,15 @@ their standard error for the coverage check to be honest (docs/noise_inference.m
 import numpy as np
 import pytest
 import xarray as xr
+from helpers.workflow import ROOT
 
 from oddehd.stochastic.inference import ELASTIC, NORMAL_FORM_TERMS, areal_velocity, fit_normal_form
 from oddehd.stochastic.noise import NoisyLimitCycle
 from oddehd.stochastic.sde import trajectories
 from oddehd.stochastic.normal_form import NormalForm
+
+#: The tests of a module-scoped fixture run on one worker (it is computed once).
+pytestmark = pytest.mark.xdist_group("test_inference")
 
 TRUTH = {"ke": -1.0, "ko": 1.0, "kn": 1.0, "kno": 0.5}
 NOISE = {"additive": {"D": 0.2}, "multiplicative": {"D_r": 0.1, "D_theta": 0.2}}
@@ -263,7 +267,7 @@ def test_a_record_with_strong_tracking_noise_gives_no_traceback(tmp_path):
 
 
 def test_the_command_names_the_input_and_the_step_of_an_sfi_failure(monkeypatch, tmp_path):
-    from test_cli import oddehd_cli, trajectory_file
+    from helpers.cli import oddehd_cli, trajectory_file
 
     def fail(self, *args, **kwargs):
         raise RuntimeError("XLA ran out of memory")
@@ -283,7 +287,7 @@ def test_without_the_inference_extra_the_command_names_it(monkeypatch, tmp_path)
     extra to install (the core install was also checked by hand in a clean venv)."""
     import sys
 
-    from test_cli import oddehd_cli, trajectory_file
+    from helpers.cli import oddehd_cli, trajectory_file
 
     monkeypatch.setitem(sys.modules, "SFI", None)  # import SFI raises ImportError
     source = trajectory_file(tmp_path / "q.nc", n=200)
@@ -296,9 +300,8 @@ def test_without_the_inference_extra_the_command_names_it(monkeypatch, tmp_path)
 
 def test_the_core_dependencies_leave_out_sfi_and_jax():
     import tomllib
-    from pathlib import Path
 
-    project = tomllib.loads((Path(__file__).parents[1] / "pyproject.toml").read_text())["project"]
+    project = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
     core = " ".join(project["dependencies"]).lower()
     assert "jax" not in core and "stochasticforceinference" not in core
     assert any(d.startswith("StochasticForceInference") for d in

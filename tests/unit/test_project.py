@@ -10,8 +10,8 @@ import tomllib
 
 import yaml
 
-from config_readme import SCHEMA, render
-from conftest import ROOT
+from helpers.config_readme import SCHEMA, render
+from helpers.workflow import ROOT
 
 
 def pyproject():
@@ -63,7 +63,7 @@ def test_hosted_ci_runs_the_projects_ci_with_the_declared_python():
 
 
 def test_config_readme_is_generated_from_the_schema():
-    """Regenerate with: python tests/config_readme.py > config/README.md"""
+    """Regenerate with: python tests/helpers/config_readme.py > config/README.md"""
     assert (ROOT / "config" / "README.md").read_text() == render(
         yaml.safe_load(SCHEMA.read_text()))
     config = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())

@@ -8,31 +8,13 @@ import stat
 import subprocess
 import sys
 from pathlib import Path
-from types import SimpleNamespace
 
 import numpy as np
 import pytest
 import xarray as xr
 
+from helpers.cli import beat, oddehd_cli, trajectory_file
 from oddehd.cli import main
-from oddehd.stochastic.noise import NoisyLimitCycle
-from oddehd.stochastic.normal_form import NormalForm
-
-
-def oddehd_cli(*args, umask=None):
-    """Run ``oddehd ARGS`` in this process: its exit status, standard output and error."""
-    out, err = io.StringIO(), io.StringIO()
-    previous = os.umask(umask) if umask is not None else None
-    try:
-        with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
-            try:
-                status = main([str(a) for a in args])
-            except SystemExit as exit_:  # --help, --version, argument errors
-                status = exit_.code
-    finally:
-        if previous is not None:
-            os.umask(previous)
-    return SimpleNamespace(returncode=status, stdout=out.getvalue(), stderr=err.getvalue())
 
 
 def test_the_installed_command_runs():
@@ -44,17 +26,6 @@ def test_the_installed_command_runs():
                           "x.nc"], capture_output=True, text=True, timeout=120)
     assert bad.returncode == 2 and bad.stderr.strip() == (
         "oddehd: error: missing.nc: no such file")
-
-
-def beat(path, n_frames=60, cycles=3.0, nan=False, dims=("time", "s")):
-    t = np.arange(n_frames) / 100.0
-    s = np.linspace(0, 1, 50)
-    psi = 0.5 * np.sin(2 * np.pi * (1.5 * s[None] - cycles * 100 / n_frames * t[:, None]))
-    if nan:
-        psi[3, 4] = np.nan
-    xr.Dataset({"tangent_angle": (dims, psi)},
-               coords={dims[0]: (dims[0], t, {"units": "s"}), dims[1]: s}).to_netcdf(path)
-    return path
 
 
 def test_help_documents_every_option():
@@ -229,28 +200,9 @@ def test_tangent_angle_arclength_outside_the_unit_interval_is_refused(tmp_path):
     assert "arclength s runs over [0, 3]" in proc.stderr and "within [0, 1]" in proc.stderr
 
 
-def trajectory_file(path, n=3200, **change):
-    """A NetCDF q(t) of the noisy normal form (ke=-1, ko=1, kn=1, kno=0.5), 64 samples
-    per period, with one defect applied by ``change``."""
-    from oddehd.stochastic.sde import trajectories
-
-    period = 2 * np.pi / 1.5
-    limit_cycle = NoisyLimitCycle(NormalForm(-1.0, 1.0, 1.0, 0.5), "multiplicative", 0.1, 0.1)
-    q = trajectories(limit_cycle, n_samples=n, sample_interval=period / 64,
-                     seed=2).isel(trajectory=0)
-    ds = xr.Dataset({"q": q.assign_coords(time=q.time.assign_attrs(units="s"))})
-    for name, fn in change.items():
-        ds = fn(ds)
-    ds.to_netcdf(path)
-    return path
-
-
 def test_noise_of_a_trajectory(tmp_path):
     """In-process (SFI's compiled kernels are then shared with the other tests)."""
-    import contextlib
-    import io
 
-    from oddehd.cli import main
 
     out, png = tmp_path / "fit.nc", tmp_path / "fit.png"
     err = io.StringIO()

@@ -15,6 +15,9 @@ from oddehd.data.shape_basis import pca_basis
 from oddehd.filament.swimming import CircleGait
 from oddehd.data.waveforms import travelling_wave
 
+#: The tests of a module-scoped fixture run on one worker (it is computed once).
+pytestmark = pytest.mark.xdist_group("test_elasticity")
+
 RNG = np.random.default_rng(7)
 NU_HAT = 2 * np.pi * np.linspace(-4, 4, 161)
 

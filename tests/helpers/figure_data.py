@@ -26,7 +26,7 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-BASELINE = Path(__file__).parent / "baseline"
+BASELINE = Path(__file__).resolve().parents[1] / "baseline"
 #: Relative tolerance of a deterministic value, and the absolute one as a fraction of its
 #: family's scale.
 RTOL, FAMILY_ATOL = 1e-7, 1e-9

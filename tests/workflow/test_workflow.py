@@ -12,8 +12,8 @@ import pytest
 import xarray as xr
 import yaml
 
-from conftest import HUMAN_SPERM_DATA, ROOT, SMALL, copy_workflow, edit_config, snakemake
-from workflow_helpers import NO_PLOTS, PLOT_RULES, clone_built
+from helpers.workflow import HUMAN_SPERM_DATA, ROOT, SMALL, copy_workflow, edit_config, snakemake
+from helpers.workflow import NO_PLOTS, PLOT_RULES, clone_built
 
 pytestmark = pytest.mark.workflow
 

@@ -1,4 +1,4 @@
-"""The comparison rule of the figure baselines (tests/figure_data.py) on the committed
+"""The comparison rule of the figure baselines (tests/helpers/figure_data.py) on the committed
 baselines themselves: rounding passes, a change of one part in a million does not.
 
 Rounding is noise of 1e-12 of a family's scale (between CPUs and BLAS kernels the
@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from figure_data import (BASELINE, FAMILY_ATOL, FIGURES, RTOL, Exact, compare, family_scales,
+from helpers.figure_data import (BASELINE, FAMILY_ATOL, FIGURES, RTOL, Exact, compare, family_scales,
                          tolerances)
 
 #: Noise that rounding may put on a deterministic value, as a fraction of its family's scale.

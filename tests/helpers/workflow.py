@@ -11,7 +11,9 @@ from pathlib import Path
 
 import yaml
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
+#: The public human sperm data shipped with the repository (data/human_sperm/README.md).
+HUMAN_SPERM_DATA = ROOT / "data" / "human_sperm" / "head_fixed_frame_smoothed.mat"
 
 
 #: What a clone holds that the workflow reads (not results).
@@ -31,10 +33,10 @@ def copy_workflow(dest, package=False):
 
 
 #: Snakemake runs are forked from a server that has imported Snakemake (see
-#: snakemake_preload.py): the run is ``python -m snakemake`` with its arguments, working
+#: helpers/snakemake_preload.py): the run is ``python -m snakemake`` with its arguments, working
 #: directory and environment, without the start-up.
 _FORKS = multiprocessing.get_context("forkserver")
-_FORKS.set_forkserver_preload(["snakemake_preload"])
+_FORKS.set_forkserver_preload(["helpers.snakemake_preload"])
 
 
 def _snakemake_main(workdir, command, env, stdout, stderr):

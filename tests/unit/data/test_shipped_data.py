@@ -5,7 +5,7 @@ import json
 
 import yaml
 
-from conftest import HUMAN_SPERM_DATA, ROOT
+from helpers.workflow import HUMAN_SPERM_DATA, ROOT
 from oddehd.data.loaders import load_waveform
 
 FOLDER = HUMAN_SPERM_DATA.parent

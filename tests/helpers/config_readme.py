@@ -1,14 +1,14 @@
 """config/README.md, generated from the schema's descriptions (so that it cannot drift).
 
-    python tests/config_readme.py > config/README.md
+    python tests/helpers/config_readme.py > config/README.md
 
-``tests/test_project.py`` checks that the committed file is what this prints.
+``tests/unit/test_project.py`` checks that the committed file is what this prints.
 """
 
 import json
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.json"
 
 
@@ -63,7 +63,7 @@ def render(schema):
            "against `workflow/schemas/config.schema.json` before any job runs (a wrong "
            "type, an out-of-range value or an unknown key stops the run, naming the "
            "key), and missing keys take the defaults below.  This page is generated "
-           "from the schema (`python tests/config_readme.py > config/README.md`).", "",
+           "from the schema (`python tests/helpers/config_readme.py > config/README.md`).", "",
            " ".join(schema.get("description", "").split()), ""]
     for section, node in schema["properties"].items():
         node = _resolve(node, defs)

@@ -9,9 +9,9 @@ import pytest
 import xarray as xr
 from matplotlib.testing.compare import compare_images
 
-from conftest import edit_config, snakemake
-from workflow_helpers import clone_built
-from figure_data import BASELINE, FIGURES, compare, extract
+from helpers.workflow import edit_config, snakemake
+from helpers.workflow import clone_built
+from helpers.figure_data import BASELINE, FIGURES, compare, extract
 
 pytestmark = pytest.mark.workflow
 #: RMS tolerance (0-255 grey levels) of the image comparison; fonts are matplotlib's own.

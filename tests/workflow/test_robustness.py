@@ -10,8 +10,8 @@ import time
 import pytest
 import xarray as xr
 
-from conftest import SMALL, copy_workflow, edit_config, snakemake
-from workflow_helpers import clone_built
+from helpers.workflow import SMALL, copy_workflow, edit_config, snakemake
+from helpers.workflow import clone_built
 
 pytestmark = pytest.mark.workflow
 
