@@ -184,7 +184,7 @@ def test_a_library_change_reruns_exactly_the_jobs_that_run_it(built_workflow, tm
     assert "Nothing to be done" in snakemake(workdir, "--dry-run").stdout
     # Comments and docstrings do not count.
     path = workdir / "src" / "oddehd" / "filament" / "hydrodynamics.py"
-    path.write_text(path.read_text().replace('"""Hydrodynamics', '"""Hydrodynamics (edited)', 1)
+    path.write_text(path.read_text().replace('"""The planar', '"""(edited) The planar', 1)
                     .replace("    def shape_mobility(", "    # a comment\n    def shape_mobility("))
     assert "(edited)" in path.read_text()
     assert "Nothing to be done" in snakemake(workdir, "--dry-run").stdout
@@ -197,13 +197,15 @@ def test_a_library_change_reruns_exactly_the_jobs_that_run_it(built_workflow, tm
     edit_module(workdir, "figures/plotting", "\n_CHANGED = 1\n")
     assert planned_jobs(workdir) == PLOTS
     restore_module(workdir, "figures/plotting")
-    edit_module(workdir, "filament/hydrodynamics", "\n_CHANGED = 1\n")
-    # The jobs that solve the filament's hydrodynamics, not the waveforms and bases (they
-    # need its geometry only), nor the normal-form trajectory, the noise or its fit.
+    # The RFT code (and the Filament): the jobs that solve the filament's hydrodynamics,
+    # not the waveforms and bases (they need its geometry only), nor the normal-form
+    # trajectory, the noise or its fit.
     expected = {rule: n for rule, n in everything.items() if rule in HYDRODYNAMIC_RULES}
-    assert planned_jobs(workdir) == expected
     assert expected["modulus"] == 4 and expected["sweep_point"] == 8
-    restore_module(workdir, "filament/hydrodynamics")
+    for module in ("filament/resistance", "filament/hydrodynamics"):
+        edit_module(workdir, module, "\n_CHANGED = 1\n")
+        assert planned_jobs(workdir) == expected, module
+        restore_module(workdir, module)
     edit_module(workdir, "filament/kinematics", "\n_CHANGED = 1\n")
     # The geometry: everything built on the filament, the waveforms and bases included.
     not_filament = {"limit_cycle_trajectory", "plot_fig5", "noise_statistics", "plot_noise"}
