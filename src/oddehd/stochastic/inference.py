@@ -47,7 +47,8 @@ import xarray as xr
 
 from .trajectory import check_trajectory
 
-NOISE_MODELS = ("additive", "multiplicative")
+#: The noise models a fit can infer (the literal A02 tensor is simulated only).
+FITTED_NOISE_MODELS = ("additive", "multiplicative")
 ESTIMATORS = ("linear", "parametric")
 #: Normal-form parameters, in the order of SFI's coefficients c1..c4.
 ELASTIC = ("ke", "ko", "kn", "kno")
@@ -302,49 +303,10 @@ def _closed_forms(values, cov, model, strengths, strength_var):
     return central, np.sqrt(np.einsum("pi,pq,qi->i", grad, p_cov, grad))
 
 
-def fit_normal_form(q, noise=NOISE_MODELS, estimator=ESTIMATORS, select_model=True):
-    """Fit the stochastic normal form to a trajectory in the (q1, q2) plane.
-
-    Parameters
-    ----------
-    q : xarray.DataArray
-        Apparent coordinates on (``time``, ``mode``), uniformly sampled; the first
-        two modes are used.  Rates come out in the inverse unit of ``time``.
-    noise : str or sequence of {"additive", "multiplicative"}
-        Noise models to fit.
-    estimator : str or sequence of {"linear", "parametric"}
-        SFI estimator families.
-    select_model : bool
-        Also sparsify a general cubic drift with PASTIS (recommended estimator).
-
-    Returns
-    -------
-    xarray.Dataset
-        ``ke, ko, kn, kno`` on (``noise``, ``estimator``); ``D`` (additive) and
-        ``D_r, D_theta`` (multiplicative) on ``estimator``; each with
-        ``<name>_stderr``.  ``J`` (the data's areal velocity) and
-        ``entropy_production_sfi`` (SFI's estimate from the linear normal-form fit,
-        debiased, with the constant average diffusion), with standard errors;
-        ``pastis_kept`` on ``term`` and ``n_terms_beyond_normal_form``.
-        Attributes: ``samples_per_period``, ``recommended_estimator``.
-    """
-    noise = (noise,) if isinstance(noise, str) else tuple(noise)
-    estimator = (estimator,) if isinstance(estimator, str) else tuple(estimator)
-    for name, values, allowed in (("noise", noise, NOISE_MODELS),
-                                  ("estimator", estimator, ESTIMATORS)):
-        bad = [v for v in values if v not in allowed]
-        if bad or not values:
-            raise ValueError(f"{name} must be among {allowed}, got {values}")
-    x, dt = check_trajectory(q)
-    _sfi()  # the extra is installed, or one line says which to install
-    units = q["time"].attrs.get("units", "1")
-    rate_units = "s-1" if units == "s" else ("1" if units == "1" else f"({units})-1")
-    bases = _bases()
-    J, J_err = areal_velocity(x, dt)
-    phase_step = np.mean(np.diff(np.unwrap(np.arctan2(x[:, 1], x[:, 0]))))
-    samples_per_period = 2 * np.pi / max(abs(phase_step), 1e-300)
-    recommended = "parametric" if samples_per_period < COARSE_SAMPLES_PER_PERIOD else "linear"
-
+def _estimates(x, dt, noise, estimator, bases):
+    """Every fit of one trajectory: the elastic constants, the closed forms at them and
+    the noise strengths on (noise, estimator), with standard errors, and SFI's entropy
+    production (from the linear fit)."""
     shape = (len(noise), len(estimator))
     elastic = {k: np.full(shape, np.nan) for k in ELASTIC}
     elastic_err = {k: np.full(shape, np.nan) for k in ELASTIC}
@@ -369,6 +331,12 @@ def fit_normal_form(q, noise=NOISE_MODELS, estimator=ESTIMATORS, select_model=Tr
                 strengths.setdefault(name, (np.full(len(estimator), np.nan),
                                             np.full(len(estimator), np.nan)))
                 strengths[name][0][j], strengths[name][1][j] = d[k], np.sqrt(d_var[k])
+    return elastic, elastic_err, forms, forms_err, strengths, entropy
+
+
+def _variables(elastic, elastic_err, forms, forms_err, strengths, entropy, rate_units, J,
+               J_err):
+    """The fit's variables (Dataset entries) with their CF attributes."""
 
     def rate(long_name):
         return {"long_name": long_name, "units": rate_units}
@@ -401,6 +369,56 @@ def fit_normal_form(q, noise=NOISE_MODELS, estimator=ESTIMATORS, select_model=Tr
             "debiased), k_B per unit time"))
         data["entropy_production_sfi_stderr"] = ((), entropy["Sdot_error"],
                                                  rate("standard error of the SFI estimate"))
+    return data
+
+
+def fit_normal_form(q, noise=FITTED_NOISE_MODELS, estimator=ESTIMATORS, select_model=True):
+    """Fit the stochastic normal form to a trajectory in the (q1, q2) plane.
+
+    Parameters
+    ----------
+    q : xarray.DataArray
+        Apparent coordinates on (``time``, ``mode``), uniformly sampled; the first
+        two modes are used.  Rates come out in the inverse unit of ``time``.
+    noise : str or sequence of {"additive", "multiplicative"}
+        Noise models to fit.
+    estimator : str or sequence of {"linear", "parametric"}
+        SFI estimator families.
+    select_model : bool
+        Also sparsify a general cubic drift with PASTIS (recommended estimator).
+
+    Returns
+    -------
+    xarray.Dataset
+        ``ke, ko, kn, kno`` on (``noise``, ``estimator``); ``D`` (additive) and
+        ``D_r, D_theta`` (multiplicative) on ``estimator``; each with
+        ``<name>_stderr``.  ``J`` (the data's areal velocity) and
+        ``entropy_production_sfi`` (SFI's estimate from the linear normal-form fit,
+        debiased, with the constant average diffusion), with standard errors;
+        ``pastis_kept`` on ``term`` and ``n_terms_beyond_normal_form``.
+        Attributes: ``samples_per_period``, ``recommended_estimator``.
+    """
+    noise = (noise,) if isinstance(noise, str) else tuple(noise)
+    estimator = (estimator,) if isinstance(estimator, str) else tuple(estimator)
+    for name, values, allowed in (("noise", noise, FITTED_NOISE_MODELS),
+                                  ("estimator", estimator, ESTIMATORS)):
+        bad = [v for v in values if v not in allowed]
+        if bad or not values:
+            raise ValueError(f"{name} must be among {allowed}, got {values}")
+    x, dt = check_trajectory(q)
+    _sfi()  # the extra is installed, or one line says which to install
+    units = q["time"].attrs.get("units", "1")
+    rate_units = "s-1" if units == "s" else ("1" if units == "1" else f"({units})-1")
+    bases = _bases()
+    J, J_err = areal_velocity(x, dt)
+    phase_step = np.mean(np.diff(np.unwrap(np.arctan2(x[:, 1], x[:, 0]))))
+    samples_per_period = 2 * np.pi / max(abs(phase_step), 1e-300)
+    recommended = "parametric" if samples_per_period < COARSE_SAMPLES_PER_PERIOD else "linear"
+
+    elastic, elastic_err, forms, forms_err, strengths, entropy = _estimates(
+        x, dt, noise, estimator, bases)
+    data = _variables(elastic, elastic_err, forms, forms_err, strengths, entropy, rate_units,
+                      J, J_err)
     coords = {"noise": ("noise", list(noise), {"long_name": "noise model"}),
               "estimator": ("estimator", list(estimator),
                             {"long_name": "SFI estimator family"})}
