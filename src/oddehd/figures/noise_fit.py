@@ -62,16 +62,16 @@ def noise_fit_dataset(q, noise=("additive", "multiplicative"),
     sim = np.full((n_noise, r.size), np.nan)
     drift = np.full((2, n_noise) + g1.shape, np.nan)
     radius = np.full(n_noise, np.nan)
-    for i, model in enumerate(ds.noise.values):
-        p = {k: float(ds[k].sel(noise=model, estimator=best)) for k in ("ke", "ko", "kn", "kno")}
-        d_r, d_t = ((float(ds.D.sel(estimator=best)),) * 2 if model == "additive" else
+    for i, each in enumerate(ds.noise.values):
+        p = {k: float(ds[k].sel(noise=each, estimator=best)) for k in ("ke", "ko", "kn", "kno")}
+        d_r, d_t = ((float(ds.D.sel(estimator=best)),) * 2 if each == "additive" else
                     (float(ds.D_r.sel(estimator=best)), float(ds.D_theta.sel(estimator=best))))
         normal_form = NormalForm.from_mapping(p)
         drift[:, i] = normal_form.planar_drift(g1, g2)
         if not normal_form.has_limit_cycle or not (d_r > 0 and d_t > 0):
             continue
         radius[i] = np.sqrt(-p["ke"] / p["kn"])
-        limit_cycle = NoisyLimitCycle(normal_form, model, d_r, d_t)
+        limit_cycle = NoisyLimitCycle(normal_form, each, d_r, d_t)
         theory[i] = limit_cycle.radial_density(r)
         period = 2 * np.pi / abs(p["ko"] + p["kno"] * radius[i] ** 2)
         dt = period / int(simulation["steps_per_period"])

@@ -67,29 +67,30 @@ def noise_dataset(noise, elasticity, D_r, D_theta, sweep, simulation, histogram)
                                            {"long_name": "its standard error", "units": "1"})
     ds = ds.rename({f"{n}_stderr_sim": f"{n}_sim_stderr" for n in sim.data_vars
                     if not n.endswith("_stderr") and f"{n}_stderr" in sim.data_vars})
-    models = [noise] + (["literal"] if noise == "multiplicative" else [])
-    ds = ds.merge(_noise_sweep(models, normal_form, sweep, sim_kw))
+    simulated = [noise] + (["literal"] if noise == "multiplicative" else [])
+    ds = ds.merge(_noise_sweep(simulated, normal_form, sweep, sim_kw))
     ds.attrs = {"noise": noise}
     return ds
 
 
-def _noise_sweep(models, normal_form, sweep, sim_kw):
-    """J and entropy production against the noise strength, theory and simulation."""
+def _noise_sweep(simulated, normal_form, sweep, sim_kw):
+    """J and entropy production against the noise strength, theory (for the first of the
+    ``simulated`` noise models) and simulation (each of them)."""
     kw = dict(sim_kw) | {"n_traj": max(64, int(sim_kw["n_traj"]) // 8)}
-    noise = models[0]
+    noise = simulated[0]
     out = {}
     d = np.asarray(sweep, dtype=float)
     th = [NoisyLimitCycle(normal_form, noise, x, x) for x in d]
     out["J_theory_sweep"] = ("D", [t.areal_velocity for t in th])
     out["entropy_production_theory_sweep"] = ("D", [t.entropy_production for t in th])
-    for model in models:
-        sims = [simulate(NoisyLimitCycle(normal_form, model, x, x), **kw) for x in d]
-        ep = "f_theta2" if model != "additive" else "r2_f_theta2"
-        out[f"J_sim_sweep_{model}"] = ("D", [float(s.J) for s in sims])
-        out[f"J_sim_sweep_{model}_stderr"] = ("D", [float(s.J_stderr) for s in sims])
-        out[f"entropy_production_sim_sweep_{model}"] = ("D", [float(s[ep]) / x
+    for each in simulated:
+        sims = [simulate(NoisyLimitCycle(normal_form, each, x, x), **kw) for x in d]
+        ep = "f_theta2" if each != "additive" else "r2_f_theta2"
+        out[f"J_sim_sweep_{each}"] = ("D", [float(s.J) for s in sims])
+        out[f"J_sim_sweep_{each}_stderr"] = ("D", [float(s.J_stderr) for s in sims])
+        out[f"entropy_production_sim_sweep_{each}"] = ("D", [float(s[ep]) / x
                                                               for s, x in zip(sims, d)])
-        out[f"entropy_production_sim_sweep_{model}_stderr"] = (
+        out[f"entropy_production_sim_sweep_{each}_stderr"] = (
             "D", [float(s[f"{ep}_stderr"]) / x for s, x in zip(sims, d)])
     # Closed forms on a fine grid too, for smooth curves.
     fine = np.geomspace(d.min(), d.max(), 60)

@@ -141,12 +141,12 @@ def plot_fig10(multiplicative, additive):
               (additive, "additive", "additive", "tab:red", "s")]
     for ax, quantity, label in ((axes[0], "J", "$J$"),
                                 (axes[1], "entropy_production", "$\\dot e_p$")):
-        for ds, model, name, colour, marker in series:
-            if model != "literal":
+        for ds, noise, name, colour, marker in series:
+            if noise != "literal":
                 ax.plot(ds.D_fine, ds[f"{quantity}_theory_fine"], "-", color=colour,
                         label=f"{name} (theory)")
-            ax.errorbar(ds.D, ds[f"{quantity}_sim_sweep_{model}"],
-                        yerr=ds[f"{quantity}_sim_sweep_{model}_stderr"], fmt=marker,
+            ax.errorbar(ds.D, ds[f"{quantity}_sim_sweep_{noise}"],
+                        yerr=ds[f"{quantity}_sim_sweep_{noise}_stderr"], fmt=marker,
                         color=colour, ms=4, mfc="none", capsize=2, label=f"{name} (SDE)")
         ax.set_xlabel("noise strength $D$")
         ax.set_ylabel(label)

@@ -214,7 +214,7 @@ def _drift_fit(x, dt, estimator, basis):
 def _fit(x, dt, estimator, noise, bases):
     """One SFI fit of the normal-form drift, and of the diffusion of each noise model.
 
-    Returns the drift coefficients, ``{model: (drift covariance, strengths,
+    Returns the drift coefficients, ``{noise model: (drift covariance, strengths,
     variances)}`` and, for the linear estimator, SFI's entropy production.
     """
     normal_form, _, diffusion = bases
@@ -228,16 +228,16 @@ def _fit(x, dt, estimator, noise, bases):
     if estimator == "linear":
         with _step("SFI's entropy production"):
             entropy = _entropy_production(inf)
-    for k, model in enumerate(noise):
-        with _step(f"SFI's {estimator} diffusion fit ({model} noise)"):
+    for k, each in enumerate(noise):
+        with _step(f"SFI's {estimator} diffusion fit ({each} noise)"):
             if estimator == "linear":  # SFI fits diffusion once per object
                 fit = inf if k == 0 else _collection(x, dt)
                 if k:
                     fit.compute_diffusion_constant()
-                d, var = _diffusion(fit, diffusion[model], linear=True)
-                fits[model] = (_sandwich(inf, fit, normal_form, x, dt), d, var)
+                d, var = _diffusion(fit, diffusion[each], linear=True)
+                fits[each] = (_sandwich(inf, fit, normal_form, x, dt), d, var)
             else:  # each refit replaces the previous diffusion
-                fits[model] = (cov, *_diffusion(inf, diffusion[model], linear=False))
+                fits[each] = (cov, *_diffusion(inf, diffusion[each], linear=False))
     return c, fits, entropy
 
 
@@ -274,7 +274,7 @@ def areal_velocity(x, dt, n_blocks=16):
     return float(area.mean()), float(blocks.std(ddof=1) / np.sqrt(n_blocks))
 
 
-def _closed_forms(values, cov, model, strengths, strength_var):
+def _closed_forms(values, cov, noise, strengths, strength_var):
     """Entropy production and areal velocity of the normal form (oddehd.stochastic.noise) at the
     inferred parameters, with standard errors by the delta method; NaN where the
     parameters have no steady limit cycle (ke >= 0 or kn <= 0)."""
@@ -287,9 +287,9 @@ def _closed_forms(values, cov, model, strengths, strength_var):
     p_cov[4:, 4:] = np.diag(strength_var)
 
     def forms(p):
-        d = tuple(p[4:]) * (2 if model == "additive" else 1)
+        d = tuple(p[4:]) * (2 if noise == "additive" else 1)
         try:
-            nlc = NoisyLimitCycle(NormalForm(*p[:4]), model, d[0], d[1])
+            nlc = NoisyLimitCycle(NormalForm(*p[:4]), noise, d[0], d[1])
             return np.array([nlc.entropy_production, nlc.areal_velocity])
         except ValueError:
             return np.full(2, np.nan)
@@ -319,15 +319,15 @@ def _estimates(x, dt, noise, estimator, bases):
         c, fits, ep = _fit(x, dt, est, noise, bases)
         if ep is not None:
             entropy = ep
-        for i, model in enumerate(noise):
-            cov_c, d, d_var = fits[model]
-            values, cov = _elastic_from_drift(c, cov_c, model, d, d_var)
+        for i, each in enumerate(noise):
+            cov_c, d, d_var = fits[each]
+            values, cov = _elastic_from_drift(c, cov_c, each, d, d_var)
             for k, name in enumerate(ELASTIC):
                 elastic[name][i, j], elastic_err[name][i, j] = values[k], np.sqrt(cov[k, k])
-            for k, (value, err) in enumerate(zip(*_closed_forms(values, cov, model, d, d_var))):
+            for k, (value, err) in enumerate(zip(*_closed_forms(values, cov, each, d, d_var))):
                 name = list(forms)[k]
                 forms[name][i, j], forms_err[name][i, j] = value, err
-            for k, name in enumerate(NOISE_PARAMETERS[model]):
+            for k, name in enumerate(NOISE_PARAMETERS[each]):
                 strengths.setdefault(name, (np.full(len(estimator), np.nan),
                                             np.full(len(estimator), np.nan)))
                 strengths[name][0][j], strengths[name][1][j] = d[k], np.sqrt(d_var[k])
