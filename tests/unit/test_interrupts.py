@@ -79,7 +79,7 @@ def test_a_signal_stops_a_workflow_script_with_one_line(tmp_path, sig):
     proc = _start([sys.executable, str(script), "--output", f"noise={out}",
                    "--params", json.dumps(params), "--log", str(log)])
     _wait_for(lambda: log.exists() and "inputs" in log.read_text(), "the script's start")
-    time.sleep(1.5)
+    time.sleep(1.0)  # into the simulation
     elapsed, _, err = _stop(proc, sig)
     name = signal.Signals(sig).name
     assert elapsed < PROMPT, elapsed
@@ -102,7 +102,7 @@ def test_a_signal_stops_the_command_line(tmp_path, sig):
                    "--n-phase", "100000000", "--quiet"])
     first = proc.stderr.readline()
     assert first.startswith("oddehd: warning: --n-links 20 with --n-phase 100000000: about")
-    time.sleep(2.0)
+    time.sleep(0.5)  # into the phase samples
     elapsed, _, err = _stop(proc, sig)
     assert elapsed < PROMPT, elapsed
     assert proc.returncode == 128 + sig

@@ -7,6 +7,8 @@ relative order (2 pi / samples per period)^2 (1 % at 64), which must stay below
 their standard error for the coverage check to be honest (docs/noise_inference.md).
 """
 
+import functools
+
 import numpy as np
 import pytest
 import xarray as xr
@@ -45,24 +47,36 @@ def z_scores(fit, model, estimator="linear"):
     return out
 
 
+def _fits(model, n_traj):
+    """Linear fits of the first ``n_traj`` fine-sampled trajectories of seed 11 (trajectory
+    i is the same in every call: one random stream per trajectory)."""
+    q = simulated(model, n_traj=n_traj, seed=11)
+    return [fit_normal_form(q.isel(trajectory=i), noise=model, estimator="linear",
+                            select_model=False) for i in range(n_traj)]
+
+
+@pytest.fixture(scope="module", params=["additive", "multiplicative"])
+def one_seed(request):
+    """The fit of one trajectory of each noise model (the quick tier's seed)."""
+    return request.param, _fits(request.param, 1)[0]
+
+
 @pytest.fixture(scope="module", params=["additive", "multiplicative"])
 def seeds(request):
     """The fits of N_SEEDS independent fine-sampled trajectories of one noise model."""
-    model = request.param
-    q = simulated(model, n_traj=N_SEEDS, seed=11)
-    return model, [fit_normal_form(q.isel(trajectory=i), noise=model, estimator="linear",
-                                   select_model=False) for i in range(N_SEEDS)]
+    return request.param, _fits(request.param, N_SEEDS)
 
 
-def test_every_parameter_within_three_standard_errors(seeds):
-    model, fits = seeds
-    z = z_scores(fits[0], model)
+def test_every_parameter_within_three_standard_errors(one_seed):
+    model, fit = one_seed
+    z = z_scores(fit, model)
     assert max(abs(v) for v in z.values()) < 3, z
-    assert fits[0].attrs["recommended_estimator"] == "linear"
+    assert fit.attrs["recommended_estimator"] == "linear"
     # The phase speed ko + kno r^2 is a little above 1.5 (<r^2> > 1 with noise).
-    assert fits[0].attrs["samples_per_period"] == pytest.approx(SAMPLES_PER_PERIOD, rel=0.1)
+    assert fit.attrs["samples_per_period"] == pytest.approx(SAMPLES_PER_PERIOD, rel=0.1)
 
 
+@pytest.mark.validation
 def test_standard_errors_are_honest(seeds):
     """About 95 % of the 2-sigma intervals contain the truth, and the z-scores have unit
     spread, over N_SEEDS seeds and every parameter (pooled)."""
@@ -116,39 +130,46 @@ def realized(x, model):
     return r2_f2 / mean_d
 
 
-@pytest.fixture(scope="module")
-def long_records():
-    """Fits of 1000-period records: additive at 64 and 128 samples per period, and
-    multiplicative at 128."""
-    out = {}
-    for model, samples in (("additive", 64), ("additive", 128), ("multiplicative", 128)):
-        q = simulated(model, seed=21, samples_per_period=samples, n_periods=1000)
-        q = q.isel(trajectory=0)
-        out[model, samples] = (q.values, fit_normal_form(q, noise=model, estimator="linear",
-                                                         select_model=False))
-    return out
+@functools.cache
+def long_record(model, samples):
+    """The samples and the fit of a 1000-period record of one noise model."""
+    q = simulated(model, seed=21, samples_per_period=samples, n_periods=1000).isel(trajectory=0)
+    return q.values, fit_normal_form(q, noise=model, estimator="linear", select_model=False)
 
 
-def test_entropy_production_of_the_normal_form(long_records):
+#: The long records of the convergence study: additive at 64 and 128 samples per period,
+#: and multiplicative at 128.
+LONG_RECORDS = (("additive", 64), ("additive", 128), ("multiplicative", 128))
+
+
+@pytest.mark.parametrize("record", [
+    LONG_RECORDS[1],
+    pytest.param(LONG_RECORDS[0], marks=pytest.mark.validation),
+    pytest.param(LONG_RECORDS[2], marks=pytest.mark.validation),
+], ids=lambda r: f"{r[0]}-{r[1]}")
+def test_entropy_production_of_the_normal_form(record):
     """The closed form at the inferred parameters agrees with the truth within its
-    (delta-method) standard error, for both noise models."""
-    for (model, samples), (_, fit) in long_records.items():
-        d = NOISE[model]
-        truth = NoisyLimitCycle(NormalForm(*TRUTH.values()), model, d.get("D", d.get("D_r")),
-                                D_theta=d.get("D", d.get("D_theta"))).entropy_production
-        sel = dict(noise=model, estimator="linear")
-        value = float(fit.entropy_production_normal_form.sel(**sel))
-        err = float(fit.entropy_production_normal_form_stderr.sel(**sel))
-        assert abs(value - truth) < 3 * err, (model, samples, value, err, truth)
-        assert err < 0.05 * truth
+    (delta-method) standard error, for both noise models (one record in the quick tier)."""
+    model, samples = record
+    _, fit = long_record(model, samples)
+    d = NOISE[model]
+    truth = NoisyLimitCycle(NormalForm(*TRUTH.values()), model, d.get("D", d.get("D_r")),
+                            D_theta=d.get("D", d.get("D_theta"))).entropy_production
+    sel = dict(noise=model, estimator="linear")
+    value = float(fit.entropy_production_normal_form.sel(**sel))
+    err = float(fit.entropy_production_normal_form_stderr.sel(**sel))
+    assert abs(value - truth) < 3 * err, (model, samples, value, err, truth)
+    assert err < 0.05 * truth
 
 
-def test_sfi_entropy_production_converges_at_first_order(long_records):
+@pytest.mark.validation
+def test_sfi_entropy_production_converges_at_first_order():
     """SFI's estimate (Stratonovich velocity moments projected on the normal-form basis,
     contracted with the mean diffusion) is biased low, and the bias falls at least as
     fast as the sampling interval (to 3 % at 128 samples per period).  For multiplicative noise it is the
     constant-diffusion quantity <r^2 f_theta^2> / D_mean, not the closed form
     <f_theta^2> / D_theta."""
+    long_records = {key: long_record(*key) for key in LONG_RECORDS}
     bias = {}
     for key, (x, fit) in long_records.items():
         bias[key] = float(fit.entropy_production_sfi) / realized(x, key[0]) - 1
@@ -161,10 +182,13 @@ def test_sfi_entropy_production_converges_at_first_order(long_records):
     assert abs(float(fit.entropy_production_sfi) / closed.entropy_production - 1) > 0.15
 
 
-def test_coarse_sampling_parametric_beats_linear():
+@pytest.mark.parametrize("n_periods", [
+    100, pytest.param(400, marks=pytest.mark.validation)])
+def test_coarse_sampling_parametric_beats_linear(n_periods):
     """At the human sperm record's sampling (8.8 frames per beat) the linear estimator's
-    Euler secant underestimates the phase speed; the parametric one (RK4 flow) does not."""
-    q = simulated("multiplicative", seed=4, samples_per_period=8.8, n_periods=400)
+    Euler secant underestimates the phase speed; the parametric one (RK4 flow) does not
+    (a record of 100 beats in the quick tier, 400 in the validation tier)."""
+    q = simulated("multiplicative", seed=4, samples_per_period=8.8, n_periods=n_periods)
     fit = fit_normal_form(q.isel(trajectory=0), noise="multiplicative", select_model=False)
     assert fit.attrs["recommended_estimator"] == "parametric"
     omega = (fit.ko + fit.kno * np.sqrt(np.abs(fit.ke / fit.kn)) ** 2).sel(
