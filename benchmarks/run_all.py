@@ -8,8 +8,8 @@
 4. a fit of the stochastic normal form to 10^5 samples (bench_inference);
 5. the Stokeslet shape mobility against one Cholesky solve of its mobility (bench_stokeslets);
 6. wall time of `snakemake reproduce_all --cores 2` in a fresh clone of this
-   repository (a first build: goal <= 1.2 x a warm rebuild, which should take <= 45 s) and the median of five no-op reruns (goal < 1.5 s), with
-   the time of each job from Snakemake's `benchmark:` files (logs/benchmarks/),
+   repository (a first build: goal <= 1.2 x a warm rebuild, which should take <= 45 s)
+   and the median of five no-op reruns (goal < 1.5 s), with the time of each job from Snakemake's `benchmark:` files (logs/benchmarks/),
    largest first;
 7. wall time of the test suite, `python -m pytest` (goal <= 180 s), and of its quick
    tier, `python -m pytest -m "not workflow and not validation"` (goal <= 30 s).
