@@ -261,7 +261,7 @@ def areal_velocity(x, dt, n_blocks=16):
     estimator ``(q1 dq2 - q2 dq1) / 2`` would lose the factor
     ``sin(dtheta) / dtheta`` (8 % at 8.8 samples per beat); both converge to the
     Stratonovich integral as ``dt -> 0``.  Standard error from ``n_blocks``
-    consecutive blocks.
+    consecutive blocks (at most one per step).
 
     Returns
     -------
@@ -270,6 +270,7 @@ def areal_velocity(x, dt, n_blocks=16):
     r = np.hypot(x[:, 0], x[:, 1])
     dtheta = np.diff(np.unwrap(np.arctan2(x[:, 1], x[:, 0])))
     area = 0.5 * r[:-1] * r[1:] * dtheta / dt
+    n_blocks = min(n_blocks, area.size)  # a short record: blocks of one step, none empty
     blocks = np.array([b.mean() for b in np.array_split(area, n_blocks)])
     return float(area.mean()), float(blocks.std(ddof=1) / np.sqrt(n_blocks))
 

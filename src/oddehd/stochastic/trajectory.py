@@ -98,4 +98,6 @@ def check_trajectory(q, source="q"):
     check_real(q.values, "variable 'q'", source)
     time = check_time(q["time"].values, source, q["time"].attrs.get("units", ""), uniform=True)
     x = q.transpose("time", "mode").isel(mode=[0, 1]).values.astype(float)
+    if not np.ptp(x, axis=0).max() > 0:
+        fail(source, "q does not change in time: no beat to fit")
     return x, float(np.diff(time).mean())

@@ -215,6 +215,7 @@ def test_areal_velocity_of_sampled_circles_is_exact():
     (lambda q: q.isel(mode=[0]), "two modes"),
     (lambda q: q.where(q.time != q.time[5]), "NaN"),
     (lambda q: q.rename(mode="m"), "dims"),
+    (lambda q: q * 0 + 0.3, "does not change in time"),
 ])
 def test_bad_trajectories_are_refused(change, message):
     q = xr.DataArray(np.ones((40, 3)), dims=("time", "mode"),
@@ -330,3 +331,16 @@ def test_the_core_dependencies_leave_out_sfi_and_jax():
     assert "jax" not in core and "stochasticforceinference" not in core
     assert any(d.startswith("StochasticForceInference") for d in
                project["optional-dependencies"]["inference"])
+
+
+def test_the_areal_velocity_of_the_shortest_record_has_an_error_bar():
+    """MIN_SAMPLES samples give 15 steps: blocks of one step each, none empty (16 blocks
+    of 15 steps gave a NaN error bar and numpy's empty-slice warning)."""
+    import warnings
+
+    t = np.arange(16) / 8.0
+    x = np.stack([np.cos(2 * np.pi * t), np.sin(2 * np.pi * t)], axis=1) * (1 + 0.1 * t)[:, None]
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        j, err = areal_velocity(x, 1 / 8.0)
+    assert np.isfinite(j) and np.isfinite(err) and err > 0
