@@ -22,25 +22,20 @@ from ._lazy import lazy_exports
 
 __version__ = "0.1.0"
 
-_EXPORTS = {
-    "Filament": "filament.hydrodynamics",
-    "modulus_on_circles": "filament.elasticity",
-    "intrinsic_elasticity": "filament.elasticity",
-    "odd_elastic_modulus": "filament.elasticity",
-    "swim": "filament.swimming",
-    "CircleGait": "filament.swimming",
-    "NormalForm": "stochastic.normal_form",
-    "NoisyLimitCycle": "stochastic.noise",
-    "simulate": "stochastic.sde",
-    "trajectories": "stochastic.sde",
-    "fit_normal_form": "stochastic.inference",
-    "load_waveform": "data.loaders",
-    "WaveformError": "data.loaders",
-    "data_waveform": "data.centreline",
-    "travelling_wave": "data.waveforms",
-    "pca_basis": "data.shape_basis",
-    "basis_dataset": "data.shape_basis",
-    "microscopy_record": "data.synthetic",
+#: Each module and the public names it defines (imported on first use).
+_MODULES = {
+    "filament.hydrodynamics": "Filament",
+    "filament.elasticity": "modulus_on_circles intrinsic_elasticity odd_elastic_modulus",
+    "filament.swimming": "swim CircleGait",
+    "stochastic.normal_form": "NormalForm",
+    "stochastic.noise": "NoisyLimitCycle",
+    "stochastic.sde": "simulate trajectories",
+    "stochastic.inference": "fit_normal_form",
+    "data.loaders": "load_waveform WaveformError",
+    "data.centreline": "data_waveform",
+    "data.waveforms": "travelling_wave",
+    "data.shape_basis": "pca_basis basis_dataset",
+    "data.synthetic": "microscopy_record",
 }
-__all__ = ["__version__", *_EXPORTS]
-__getattr__, __dir__ = lazy_exports(__name__, _EXPORTS)
+_NAMES, __getattr__, __dir__ = lazy_exports(__name__, _MODULES)
+__all__ = ["__version__", *_NAMES]

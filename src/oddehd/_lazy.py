@@ -1,6 +1,6 @@
 """Lazy exports of a package's names (PEP 562).
 
-A package's ``__init__`` maps each public name to the module that defines it, and the
+A package's ``__init__`` lists, for each module, the public names it defines, and the
 module is imported on first use: ``from oddehd import Filament`` imports the filament
 mechanics only, and a workflow job's code digests (:mod:`oddehd.provenance`, which
 follows ``import`` statements) cover the modules it uses, not a whole subpackage.
@@ -11,9 +11,11 @@ from __future__ import annotations
 import importlib
 
 
-def lazy_exports(package, exports):
-    """``(__getattr__, __dir__)`` for ``package`` whose ``exports`` map a public name to
-    the module (relative to ``package``) that defines it."""
+def lazy_exports(package, modules):
+    """``(__all__, __getattr__, __dir__)`` for ``package``, whose ``modules`` map each
+    module (relative to ``package``) to the public names it defines, separated by
+    spaces."""
+    exports = {name: module for module, names in modules.items() for name in names.split()}
 
     def __getattr__(name):
         module = exports.get(name)
@@ -24,4 +26,4 @@ def lazy_exports(package, exports):
     def __dir__():
         return sorted(exports)
 
-    return __getattr__, __dir__
+    return list(exports), __getattr__, __dir__

@@ -60,10 +60,6 @@ class Cost:
         """Two steps of one job: the larger memory, the summed time."""
         return Cost(self.what, max(self.memory, other.memory), self.seconds + other.seconds)
 
-    def times(self, n):
-        """``n`` repetitions of the work in one job (same memory)."""
-        return Cost(self.what, self.memory, self.seconds * n)
-
 
 def filament_cost(what, n_links, samples=1, hydrodynamics=None, n_nu_hat=0):
     """Cost of ``samples`` shapes' elastic matrices (or mobilities) of one filament.

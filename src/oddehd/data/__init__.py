@@ -6,29 +6,15 @@ kinematics and the SDE, never the figures.
 
 from .._lazy import lazy_exports
 
-_EXPORTS = {
-    "load_waveform": "loaders",
-    "load_trajectory": "loaders",
-    "validate_waveform": "loaders",
-    "WaveformError": "loaders",
-    "MissingVariableError": "loaders",
-    "WaveformWarning": "loaders",
-    "relative_angles": "centreline",
-    "sigma_from_tangent": "centreline",
-    "project_to_plane": "centreline",
-    "best_projection_angle": "centreline",
-    "dresdner_katz": "centreline",
-    "data_waveform": "centreline",
-    "dresdner_katz_waveform": "centreline",
-    "travelling_wave": "waveforms",
-    "shape_dataarray": "waveforms",
-    "pca_basis": "shape_basis",
-    "project": "shape_basis",
-    "circle_shapes": "shape_basis",
-    "phase_frequency": "shape_basis",
-    "scale_to_mean_orbit": "shape_basis",
-    "basis_dataset": "shape_basis",
-    "microscopy_record": "synthetic",
+#: Each module and the public names it defines (imported on first use).
+_MODULES = {
+    "loaders": ("load_waveform load_trajectory validate_waveform WaveformError "
+                "MissingVariableError WaveformWarning"),
+    "centreline": ("relative_angles sigma_from_tangent project_to_plane best_projection_angle "
+                   "dresdner_katz data_waveform dresdner_katz_waveform"),
+    "waveforms": "travelling_wave shape_dataarray",
+    "shape_basis": ("pca_basis project circle_shapes phase_frequency scale_to_mean_orbit "
+                    "basis_dataset"),
+    "synthetic": "microscopy_record",
 }
-__all__ = list(_EXPORTS)
-__getattr__, __dir__ = lazy_exports(__name__, _EXPORTS)
+__all__, __getattr__, __dir__ = lazy_exports(__name__, _MODULES)

@@ -4,39 +4,18 @@ section), and the plots (a Dataset in, a Figure out).  The top layer of the libr
 
 from .._lazy import lazy_exports
 
-_EXPORTS = {
-    "modulus_dataset": "models",
-    "modulus_arguments": "config",
-    "swimming_arguments": "config",
-    "swimming_dataset": "models",
-    "sweep_point_dataset": "models",
-    "modulus_peaks": "models",
-    "build_filament": "config",
-    "travelling_wave_basis": "models",
-    "nu_hat_grid": "config",
-    "filament_of": "config",
-    "FILAMENT_KEYS": "config",
-    "swimming_formula_dataset": "verification",
-    "convergence_dataset": "verification",
-    "convergence_measures": "verification",
-    "elastic_matrix_dataset": "verification",
-    "ROUNDING_FLOOR": "verification",
-    "noise_dataset": "noise_statistics",
-    "noise_fit_dataset": "noise_fit",
-    "trajectory_dataset": "limit_cycle",
-    "plot_model_figure": "plotting",
-    "plot_modulus": "plotting",
-    "plot_waveforms": "plotting",
-    "plot_fig2": "plotting",
-    "plot_fig3": "plotting",
-    "plot_fig5": "plotting",
-    "plot_fig9": "plotting",
-    "plot_fig10": "plotting",
-    "plot_fig11": "plotting",
-    "plot_fig12": "plotting",
-    "plot_fig13": "plotting",
-    "plot_fig14": "plotting",
-    "plot_sweep": "plotting",
+#: Each module and the public names it defines (imported on first use).
+_MODULES = {
+    "models": ("modulus_dataset swimming_dataset sweep_point_dataset modulus_peaks "
+               "travelling_wave_basis"),
+    "config": ("modulus_arguments swimming_arguments build_filament nu_hat_grid filament_of "
+               "FILAMENT_KEYS"),
+    "verification": ("swimming_formula_dataset convergence_dataset convergence_measures "
+                     "elastic_matrix_dataset ROUNDING_FLOOR"),
+    "noise_statistics": "noise_dataset",
+    "noise_fit": "noise_fit_dataset",
+    "limit_cycle": "trajectory_dataset",
+    "plotting": ("plot_model_figure plot_modulus plot_waveforms plot_fig2 plot_fig3 plot_fig5 "
+                 "plot_fig9 plot_fig10 plot_fig11 plot_fig12 plot_fig13 plot_fig14 plot_sweep"),
 }
-__all__ = list(_EXPORTS)
-__getattr__, __dir__ = lazy_exports(__name__, _EXPORTS)
+__all__, __getattr__, __dir__ = lazy_exports(__name__, _MODULES)

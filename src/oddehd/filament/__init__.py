@@ -6,38 +6,16 @@ models of Sec. IV.  Imports nothing else of oddehd.
 
 from .._lazy import lazy_exports
 
-_EXPORTS = {
-    "link_angles": "kinematics",
-    "centreline": "kinematics",
-    "joint_positions": "kinematics",
-    "segments_cross": "kinematics",
-    "Filament": "hydrodynamics",
-    "viscosity": "hydrodynamics",
-    "spd_inverse": "hydrodynamics",
-    "coordinate_twists": "kinematics",
-    "RFT": "resistance",
-    "Stokeslets": "resistance",
-    "RESISTANCE_MODELS": "resistance",
-    "regularized_stokeslet": "stokeslets",
-    "sphere_surface": "stokeslets",
-    "rigid_resistance": "stokeslets",
-    "spheroid_drag": "stokeslets",
-    "cylinder_drag": "stokeslets",
-    "GeometryWarning": "elasticity",
-    "intrinsic_elasticity": "elasticity",
-    "odd_elastic_modulus": "elasticity",
-    "modulus_on_circles": "elasticity",
-    "CircleGait": "swimming",
-    "LineGait": "swimming",
-    "swim": "swimming",
-    "rotate": "swimming",
-    "connection": "gauge",
-    "curvature": "gauge",
-    "mean_body_velocity": "gauge",
-    "inverse_elasticity": "solvable",
-    "chain_elasticity": "solvable",
-    "integrate_chain": "solvable",
-    "filament_kernel": "solvable",
+#: Each module and the public names it defines (imported on first use).
+_MODULES = {
+    "kinematics": "link_angles centreline joint_positions segments_cross coordinate_twists",
+    "hydrodynamics": "Filament viscosity spd_inverse",
+    "resistance": "RFT Stokeslets RESISTANCE_MODELS",
+    "stokeslets": ("regularized_stokeslet sphere_surface rigid_resistance spheroid_drag "
+                   "cylinder_drag"),
+    "elasticity": "GeometryWarning intrinsic_elasticity odd_elastic_modulus modulus_on_circles",
+    "swimming": "CircleGait LineGait swim rotate",
+    "gauge": "connection curvature mean_body_velocity",
+    "solvable": "inverse_elasticity chain_elasticity integrate_chain filament_kernel",
 }
-__all__ = list(_EXPORTS)
-__getattr__, __dir__ = lazy_exports(__name__, _EXPORTS)
+__all__, __getattr__, __dir__ = lazy_exports(__name__, _MODULES)

@@ -29,8 +29,6 @@ from .resistance import RESISTANCE_MODELS
 
 #: Number of rigid-body coordinates (x1, y1, theta1) of a planar filament.
 N_RIGID = 3
-#: Hydrodynamic models of :class:`Filament`, by name.
-HYDRODYNAMICS = tuple(RESISTANCE_MODELS)
 
 
 def viscosity(xi_perp, filament_radius, length=1.0):
@@ -124,8 +122,8 @@ class Filament:
         for name in ("sperm_number", "drag_ratio", "filament_radius"):
             if not getattr(self, name) > 0:
                 raise ValueError(f"{name} must be positive, got {getattr(self, name)!r}")
-        if self.hydrodynamics not in HYDRODYNAMICS:
-            raise ValueError(f"hydrodynamics must be one of {HYDRODYNAMICS}, "
+        if self.hydrodynamics not in RESISTANCE_MODELS:
+            raise ValueError(f"hydrodynamics must be one of {tuple(RESISTANCE_MODELS)}, "
                              f"got {self.hydrodynamics!r}")
         if not self.head_radius >= 0:
             raise ValueError(f"head_radius must be non-negative, got {self.head_radius!r}")

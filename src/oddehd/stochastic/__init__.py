@@ -6,24 +6,13 @@ nothing else of oddehd.
 
 from .._lazy import lazy_exports
 
-_EXPORTS = {
-    "NormalForm": "normal_form",
-    "integrate_normal_form": "normal_form",
-    "NoisyLimitCycle": "noise",
-    "NOISE_MODELS": "noise",
-    "check_noise": "noise",
-    "small_noise_areal_velocity": "noise",
-    "literal_tensor_radial_drift": "noise",
-    "simulate": "sde",
-    "trajectories": "sde",
-    "normal_draws": "sde",
-    "WaveformError": "trajectory",
-    "check_trajectory": "trajectory",
-    "check_time": "trajectory",
-    "fit_normal_form": "inference",
-    "areal_velocity": "inference",
-    "InferenceError": "inference",
-    "InferenceWarning": "inference",
+#: Each module and the public names it defines (imported on first use).
+_MODULES = {
+    "normal_form": "NormalForm integrate_normal_form",
+    "noise": ("NoisyLimitCycle NOISE_MODELS check_noise small_noise_areal_velocity "
+              "literal_tensor_radial_drift"),
+    "sde": "simulate trajectories normal_draws",
+    "trajectory": "WaveformError check_trajectory check_time",
+    "inference": "fit_normal_form areal_velocity InferenceError InferenceWarning",
 }
-__all__ = list(_EXPORTS)
-__getattr__, __dir__ = lazy_exports(__name__, _EXPORTS)
+__all__, __getattr__, __dir__ = lazy_exports(__name__, _MODULES)
