@@ -151,15 +151,18 @@ verification:
   swimming_formula: {radii: [0.025, 0.05, 0.1, 0.2, 0.4], n_steps: 200}
   convergence: {n_links: [20, 40, 80, 160], n_phase: [4, 8, 16, 32, 64], nu_hat_max_over_2pi: 4.0, n_nu_hat: 161}
 
-# Parameter sweeps: one NetCDF per wavenumber, n_links and hydrodynamic model (computed
-# at Sp = 1; the sperm numbers follow by the exact Sp^4 law), then one combined Dataset
-# per model and the summary figure figures/sweep_sinusoidal.{pdf,png}.
+# Parameter sweeps: every point of the product of the wavenumbers, n_links and hydrodynamic
+# models is computed once (at Sp = 1; the sperm numbers follow by the exact Sp^4 law), in
+# blocks of points_per_job points per job; then one combined Dataset per model and the
+# summary figure figures/sweep_sinusoidal.{pdf,png} (peaks against the wavenumber).
 sweeps:
+  points_per_job: 50
+  elastic_matrices: false
   sinusoidal:
     sperm_number: [2.0, 3.0, 4.0]
-    wavenumber_over_2pi: [1.0, 1.5]
+    wavenumber_over_2pi: [0.5, 0.75, 1.0, 1.25, 1.5, 1.75, 2.0, 2.25, 2.5]
     n_links: [40]
-    hydrodynamics: [rft]
+    hydrodynamics: [rft, rft_head]
   chlamydomonas:
     sperm_number: [1.0, 2.0]
     wavenumber_over_2pi: [1.0]

@@ -37,5 +37,6 @@ verification:
   swimming_formula: {radii: [0.1, 0.2], n_steps: 40}
   convergence: {n_links: [8, 12], n_phase: [2, 4], n_nu_hat: 21}
 sweeps:
-  sinusoidal: {sperm_number: [3.0], wavenumber_over_2pi: [1.5], n_links: [12]}
+  points_per_job: 3
+  sinusoidal: {sperm_number: [3.0], wavenumber_over_2pi: [1.0, 1.5], n_links: [12], hydrodynamics: [rft, stokeslets_head]}
   chlamydomonas: {sperm_number: [1.0, 2.0], wavenumber_over_2pi: [1.0], n_links: [12]}

@@ -19,7 +19,7 @@ set-resources:
     runtime: 30
   convergence:
     mem_mb: 4000
-  sweep_point:
+  sweep_block:
     mem_mb: 1000
     runtime: 10
 set-threads:

@@ -16,6 +16,8 @@ __all__ = ["non_finite_keys", "config_costs", "check_config"]
 
 #: Model sections (each with a filament, a modulus and a swimming run).
 MODEL_SECTIONS = ("sinusoidal", "chlamydomonas", "human_sperm")
+#: Model sections with a parameter sweep (sections of ``sweeps``).
+SWEEP_MODELS = ("sinusoidal", "chlamydomonas")
 
 
 def non_finite_keys(value, key=""):
@@ -74,12 +76,23 @@ def config_costs(config):
         job += [filament_cost(what, sec["n_links"], p, h, conv["n_nu_hat"])
                 for p in conv["n_phase"]]
         costs.append(sum(job[1:], job[0]))
-    for name, grid in config["sweeps"].items():
-        sec = config[name]
+    sweeps = config["sweeps"]
+    for name in SWEEP_MODELS:
+        grid, sec = sweeps[name], config[name]
+        # A job computes a block of points, one after the other: a block of the
+        # heaviest of them bounds its time.
+        size = min(sweeps["points_per_job"], math.prod(
+            len(grid[k]) for k in ("wavenumber_over_2pi", "n_links", "hydrodynamics")))
         for n in grid["n_links"]:
             for h in grid["hydrodynamics"]:
-                costs.append(_modulus(f"sweeps.{name} (n_links = {n}, {h})",
-                                      sec | {"n_links": n}, hydro.get(h, {}), sec["modulus"]))
+                point = _modulus(f"sweeps.{name} (a block of n_links = {n}, {h})",
+                                 sec | {"n_links": n}, hydro.get(h, {}), sec["modulus"])
+                costs.append(sum([point] * (size - 1), point))
+        # The combined file in memory: the modulus of every point (and its K on request).
+        per_point = [len(sec["modulus"]["radii"]) * (2 * sec["modulus"]["n_nu_hat"] + (
+            (n - 1) ** 2 if sweeps["elastic_matrices"] else 0)) for n in grid["n_links"]]
+        costs.append(_array(f"sweeps.{name} (the combined file)", len(
+            grid["wavenumber_over_2pi"]) * len(grid["hydrodynamics"]) * sum(per_point)))
     noise = config["noise"]
     sim, hist = noise["simulation"], noise["histogram"]
     steps = sim["n_traj"] * (sim["t_burn"] + sim["t_run"]) / sim["dt"]

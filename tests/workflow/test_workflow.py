@@ -171,7 +171,7 @@ def restore_module(workdir, module):
 
 #: Jobs that use the filament's hydrodynamics (a Filament), not only its geometry.
 HYDRODYNAMIC_RULES = {"modulus", "swimming", "convergence", "elastic_matrix", "swimming_formula",
-                      "hydrodynamics_moduli", "sweep_point", "sweep_combine", "plot_model_figure",
+                      "hydrodynamics_moduli", "sweep_block", "sweep_combine", "plot_model_figure",
                       "plot_verification", "plot_fig14", "plot_sweep", "modulus_from_data",
                       "plot_fig15", "reproduce_all"}
 
@@ -204,7 +204,8 @@ def test_a_library_change_reruns_exactly_the_jobs_that_run_it(built_workflow, tm
     # not the waveforms and bases (they need its geometry only), nor the normal-form
     # trajectory, the noise or its fit.
     expected = {rule: n for rule, n in everything.items() if rule in HYDRODYNAMIC_RULES}
-    assert expected["modulus"] == 4 and expected["sweep_point"] == 3  # one per waveform
+    # Four model moduli; the sweeps' 18 + 1 points in one block each (points_per_job 50).
+    assert expected["modulus"] == 4 and expected["sweep_block"] == 2
     for module in ("filament/resistance", "filament/hydrodynamics"):
         edit_module(workdir, module, "\n_CHANGED = 1\n")
         assert planned_jobs(workdir) == expected, module
@@ -240,6 +241,12 @@ def test_figure_targets_build_only_what_they_need(tmp_path):
     (lambda c: c["sinusoidal"].update(n_links=100000),
      "sinusoidal.modulus (n_links = 100000) needs about 1.17 TiB of memory"),
     (lambda c: c["noise"]["histogram"].update(n_q=100000), "noise.simulation"),
+    (lambda c: c["sweeps"].update(points_per_job=0), "points_per_job"),
+    # 10^4 points of 2 x 10^5 wavenumbers nu_hat: the combined file alone, 96 GB.
+    (lambda c: (c["sweeps"]["sinusoidal"].update(
+        wavenumber_over_2pi=[1.0 + i / 1e4 for i in range(5000)]),
+        c["sinusoidal"]["modulus"].update(n_nu_hat=200001)),
+     "sweeps.sinusoidal (the combined file) needs about"),
 ])
 def test_bad_config_refused_before_any_job(tmp_path, change, key):
     workdir = copy_workflow(tmp_path)
@@ -465,44 +472,61 @@ def test_report_has_a_clean_caption_for_every_figure(built_workflow):
 
 
 def test_sweep_through_the_generic_cluster_executor(small_workflow, tmp_path):
-    """The sweep via profiles/local-cluster (one local process per job) equals a local run
-    (its results: the sweep's figure is a local rule)."""
+    """The sweep via profiles/local-cluster (one local process per job), one point per job,
+    equals a local run in blocks of 3 points (its results: the sweep's figure is a local
+    rule)."""
     workdir = copy_workflow(tmp_path)
+    test_config = workdir / "config" / "test" / "config.yaml"
+    settings = yaml.safe_load(test_config.read_text())
+    assert settings["sweeps"]["points_per_job"] == 3
+    settings["sweeps"]["points_per_job"] = 1
+    test_config.write_text(yaml.safe_dump(settings, sort_keys=False))
     sweeps = [f"results/sweeps/{model}.nc" for model in ("sinusoidal", "chlamydomonas")]
     proc = subprocess.run(
         [sys.executable, "-m", "snakemake", "--profile", "profiles/local-cluster", *sweeps,
          *SMALL], cwd=workdir, capture_output=True, text=True, timeout=600,
     )
     assert proc.returncode == 0, proc.stdout + proc.stderr
-    assert list((workdir / ".snakemake" / "local-cluster").glob("*.status"))
+    assert len(list((workdir / ".snakemake" / "local-cluster").glob("*.status"))) == 4 + 1 + 2
+    assert len(list((small_workflow / "results" / "sweeps" / "sinusoidal").glob("*.nc"))) == 2
     for model in ("sinusoidal", "chlamydomonas"):
         a = open_result(workdir, f"sweeps/{model}.nc")
         b = open_result(small_workflow, f"sweeps/{model}.nc")
-        xr.testing.assert_identical(a.drop_attrs(), b.drop_attrs())
+        xr.testing.assert_identical(a.drop_attrs(deep=False), b.drop_attrs(deep=False))
+    assert dict(a.sizes) == {"wavenumber_over_2pi": 1, "n_links": 1, "hydrodynamics": 1,
+                             "r": 1, "sperm_number": 2, "nu_hat": 321}
 
 
 def test_sweep_data(built_workflow):
-    """Points combined on a grid; at a prescribed waveform the modulus scales as Sp^4
-    (Q^-1 is proportional to xi_perp) and the peak positions do not move with Sp."""
-    ds = open_result(built_workflow, "sweeps/sinusoidal.nc").sel(hydrodynamics="rft")
-    assert (ds.sizes["sperm_number"], ds.sizes["wavenumber_over_2pi"]) == (3, 2)
-    sp = ds.sperm_number.values
-    h = ds.odd_height.isel(n_links=0)
-    ratio = h / h.isel(sperm_number=0)  # NaN where a circle is left out (below)
-    np.testing.assert_allclose(ratio, (sp[:, None, None] / sp[0]) ** 4
-                               * (ratio.values / ratio.values), rtol=1e-9)
-    assert int(np.isfinite(ratio).sum()) == ratio.size - len(sp)
-    pos = ds.odd_position.isel(n_links=0)
-    np.testing.assert_array_equal(pos, pos.isel(sperm_number=[0] * len(sp)).values)
+    """Points combined on a grid; at a prescribed waveform the peak heights scale as Sp^4
+    (Q^-1 is proportional to xi_perp), the fields are kept once (divided by Sp^4), the
+    positions do not depend on Sp; self-crossing circles are NaN, their count kept."""
+    sweep = open_result(built_workflow, "sweeps/sinusoidal.nc")
+    assert dict(sweep.sizes) == {"sperm_number": 3, "wavenumber_over_2pi": 9, "n_links": 1,
+                                 "hydrodynamics": 2, "r": 3, "nu_hat": 321}
+    assert "K_over_sp4" not in sweep and "sperm_number" not in sweep.odd_position.dims
+    ds = sweep.sel(hydrodynamics="rft", n_links=40)
+    sp = ds.sperm_number
+    for name in ("odd_height", "even_height"):
+        reduced = ds[name] / sp ** 4  # the same at every Sp, NaN where left out
+        np.testing.assert_allclose(reduced, reduced.isel(sperm_number=[0, 0, 0]), rtol=1e-12)
+    # The peak heights are those of the stored modulus (divided by Sp^4).
+    positive = ds.modulus_imag_over_sp4.sel(nu_hat=ds.nu_hat > 0)
+    np.testing.assert_allclose(positive.max("nu_hat"), ds.odd_height.isel(sperm_number=0)
+                               / float(sp[0]) ** 4, rtol=1e-12)
     # nu/2pi = 1.0 at r = 1.5 crosses itself in 46 of 64 phase samples: below the 0.9
-    # of min_phase_fraction its modulus is NaN, the count kept; the other points are not.
+    # of min_phase_fraction its modulus is NaN, the count kept; exactly the circles
+    # below the fraction are NaN.
     bad = ds.sel(wavenumber_over_2pi=1.0, r=1.5)
-    assert np.all(bad.n_excluded_phase_samples == 46) and np.all(np.isnan(bad.odd_height))
-    kept = ds.odd_height.where(ds.n_excluded_phase_samples < 0.1 * 64)
-    assert int(np.isfinite(kept).sum()) == ds.odd_height.size - bad.odd_height.size
+    assert int(bad.n_excluded_phase_samples) == 46 and np.all(np.isnan(bad.odd_height))
+    left_out = sweep.n_excluded_phase_samples > 0.1 * 64
+    assert int(left_out.sum()) >= 5
+    np.testing.assert_array_equal(np.isnan(sweep.odd_position), left_out)
+    np.testing.assert_array_equal(np.isnan(sweep.modulus_imag_over_sp4).all("nu_hat"),
+                                  left_out)
     # nu/2pi = 1.5 on the limit cycle: the odd peak near the wave's wavenumber.
-    assert float(ds.odd_position.sel(wavenumber_over_2pi=1.5, r=1.0).isel(
-        n_links=0, sperm_number=0)) == pytest.approx(1.5, abs=0.3)
+    assert float(ds.odd_position.sel(wavenumber_over_2pi=1.5, r=1.0)) == pytest.approx(
+        1.5, abs=0.3)
 
 
 def test_noise_fit_of_the_human_sperm_data(built_workflow):

@@ -1,4 +1,6 @@
+import functools
 import hashlib
+import itertools
 import re
 import warnings
 from pathlib import Path
@@ -64,6 +66,9 @@ def checked_data(section, name):
 
 HUMAN_SPERM_DATA = checked_data(config["human_sperm"], "human_sperm")
 
+# Models whose PCA input is a generated travelling wave (each has a sweep).
+TRAVELLING_WAVE_MODELS = ["sinusoidal", "chlamydomonas"]
+
 # Named hydrodynamic models; every reference to one must name an entry.
 HYDRO = config["hydrodynamics"]
 for where, names in [
@@ -73,8 +78,8 @@ for where, names in [
     ],
     ("fig14.models", config["fig14"]["models"]),
     *[
-        (f"sweeps.{m}.hydrodynamics", g["hydrodynamics"])
-        for m, g in config["sweeps"].items()
+        (f"sweeps.{m}.hydrodynamics", config["sweeps"][m]["hydrodynamics"])
+        for m in TRAVELLING_WAVE_MODELS
     ],
 ]:
     for name in names:
@@ -84,8 +89,6 @@ for where, names in [
                 f"(defined: {sorted(HYDRO)})"
             )
 
-# Models whose PCA input is a generated travelling wave.
-TRAVELLING_WAVE_MODELS = ["sinusoidal", "chlamydomonas"]
 # Human sperm: the model waveform always, the measured data when a path is set.
 HUMAN_SPERM_SOURCES = ["model"] + (["data"] if HUMAN_SPERM_DATA else [])
 MODELS = TRAVELLING_WAVE_MODELS + [f"human_sperm/{s}" for s in HUMAN_SPERM_SOURCES]
@@ -177,17 +180,37 @@ def fig14_modulus(model):
     }
 
 
-def sweep_points(model):
-    """Files of every point of a model's sweep (the sperm numbers are derived from one
-    computation: oddehd.figures.models.at_sperm_numbers)."""
-    grid = config["sweeps"][model]
-    return expand(
-        "results/sweeps/{model}/nu{nu}_n{n}_h{h}.nc",
-        model=model,
-        nu=grid["wavenumber_over_2pi"],
-        n=grid["n_links"],
-        h=grid["hydrodynamics"],
+@functools.cache
+def sweep_blocks(model):
+    """A model's sweep points (wavenumber_over_2pi, n_links, hydrodynamics), the product
+    of its lists in their order, in blocks of sweeps.points_per_job (one job each).  The
+    sperm numbers are not points: they follow from one computation
+    (oddehd.figures.models.at_sperm_numbers)."""
+    grid, size = config["sweeps"][model], config["sweeps"]["points_per_job"]
+    points = list(
+        itertools.product(
+            grid["wavenumber_over_2pi"], grid["n_links"], grid["hydrodynamics"]
+        )
     )
+    return [points[i : i + size] for i in range(0, len(points), size)]
+
+
+def sweep_block(model, b):
+    """The points of block ``b`` of a model's sweep."""
+    blocks = sweep_blocks(model)
+    if int(b) >= len(blocks):
+        raise WorkflowError(
+            f"results/sweeps/{model}/block{b}.nc: the sweep has blocks 0 to "
+            f"{len(blocks) - 1} (sweeps.points_per_job = "
+            f"{config['sweeps']['points_per_job']})"
+        )
+    return blocks[int(b)]
+
+
+def sweep_block_files(model):
+    return [
+        f"results/sweeps/{model}/block{b}.nc" for b in range(len(sweep_blocks(model)))
+    ]
 
 
 def sweep_base(model):

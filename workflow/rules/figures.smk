@@ -245,10 +245,7 @@ rule plot_sweep:
     params:
         code=code("plot_sweep"),
         dpi=config["plotting"]["dpi"],
-        title=(
-            "sinusoidal model, modulus peaks (first of sweeps.sinusoidal.n_links "
-            "and .hydrodynamics)"
-        ),
+        title="sinusoidal model: the modulus peaks against the wavenumber",
     message:
         "sweep summary: sinusoidal"
     script:

@@ -1,35 +1,34 @@
-rule sweep_point:
+rule sweep_block:
     output:
-        point="results/sweeps/{model}/nu{nu}_n{n}_h{h}.nc",
+        block="results/sweeps/{model}/block{b}.nc",
     log:
-        "logs/sweeps/{model}/nu{nu}_n{n}_h{h}.log",
+        "logs/sweeps/{model}/block{b}.log",
     benchmark:
-        "logs/benchmarks/sweeps/{model}/nu{nu}_n{n}_h{h}.tsv"
+        "logs/benchmarks/sweeps/{model}/block{b}.tsv"
     wildcard_constraints:
         model="|".join(TRAVELLING_WAVE_MODELS),
-        nu=r"[0-9.]+",
-        n=r"[0-9]+",
-        h="|".join(HYDRO),
+        b=r"[0-9]+",
     conda:
         "../envs/oddehd.yaml"
     resources:
         mem_mb=1000,
-        runtime=10,
+        # A cluster job per block: about a second a point at the heaviest settings.
+        runtime=lambda w: 10 + len(sweep_block(w.model, w.b)) // 30,
     params:
-        code=code("sweep_point"),
+        code=code("sweep_block"),
         model=lambda w: sweep_base(w.model),
-        wavenumber_over_2pi=lambda w: float(w.nu),
-        n_links=lambda w: int(w.n),
-        hydrodynamics=lambda w: [w.h, HYDRO[w.h]],
+        points=lambda w: sweep_block(w.model, w.b),
+        hydrodynamics=lambda w: {h: HYDRO[h] for _, _, h in sweep_block(w.model, w.b)},
+        elastic_matrix=config["sweeps"]["elastic_matrices"],
     message:
-        "sweep {wildcards.model}: nu/2pi={wildcards.nu}, n={wildcards.n}, {wildcards.h}"
+        "sweep {wildcards.model}: block {wildcards.b} of points"
     script:
-        "../scripts/sweep_point.py"
+        "../scripts/sweep_block.py"
 
 
 rule sweep_combine:
     input:
-        points=lambda w: sweep_points(w.model),
+        blocks=lambda w: sweep_block_files(w.model),
     output:
         sweep="results/sweeps/{model}.nc",
     log:
@@ -44,6 +43,6 @@ rule sweep_combine:
         code=code("sweep_combine"),
         sperm_numbers=lambda w: config["sweeps"][w.model]["sperm_number"],
     message:
-        "sweep {wildcards.model}: combine the points (the sperm numbers by Sp^4)"
+        "sweep {wildcards.model}: combine the blocks (the sperm numbers by Sp^4)"
     script:
         "../scripts/sweep_combine.py"

@@ -1,22 +1,25 @@
-"""Combine the points of a sweep into one Dataset on (sperm_number, wavenumber, n_links,
+"""Combine the blocks of a sweep into one Dataset on (wavenumber, n_links,
 hydrodynamics); the sperm numbers follow from one computation by the exact Sp^4 law."""
 
-import xarray as xr
+import json
 
-from oddehd.figures.models import at_sperm_numbers
+from oddehd.figures.models import at_sperm_numbers, sweep_grid
 from oddehd.io import read_netcdf, write_netcdf
 from oddehd.script import run
 
 
 def main(input, output, params, stamp):
-    points = [read_netcdf(path) for path in sorted(input["points"])]
-    reference = {p.attrs["computed_at_sperm_number"] for p in points}
-    ds = xr.combine_by_coords([p.drop_attrs() for p in points], combine_attrs="drop")
-    ds.attrs["computed_at_sperm_number"] = reference.pop()
-    ds = at_sperm_numbers(ds, params["sperm_numbers"])
-    points_params = [p.attrs["parameters"] for p in points]
-    write_netcdf(stamp(ds, "parameter sweep", params={"points": points_params}),
-                 output["sweep"])
+    blocks = [read_netcdf(path) for path in input["blocks"]]
+    # Every block shares the model section; its points are the grid's coordinates.
+    models = {json.dumps(json.loads(b.attrs["parameters"])["model"], sort_keys=True)
+              for b in blocks}
+    if len(models) != 1:
+        raise ValueError(f"the {len(blocks)} sweep blocks were computed from different "
+                         "model sections (rerun the sweep)")
+    # The attributes the blocks share are kept (the provenance is stamped anew).
+    ds = at_sperm_numbers(sweep_grid(blocks), params["sperm_numbers"])
+    recorded = params | {"model": json.loads(models.pop()), "blocks": len(blocks)}
+    write_netcdf(stamp(ds, "parameter sweep", params=recorded), output["sweep"])
 
 
 if __name__ == "__main__":

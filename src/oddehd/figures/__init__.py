@@ -6,8 +6,9 @@ from .._lazy import lazy_exports
 
 #: Each module and the public names it defines (imported on first use).
 _MODULES = {
-    "models": ("modulus_dataset swimming_dataset sweep_point_dataset at_sperm_numbers "
-               "modulus_peaks travelling_wave_basis REFERENCE_SPERM_NUMBER"),
+    "models": ("modulus_dataset swimming_dataset sweep_point_dataset sweep_block_dataset "
+               "sweep_grid at_sperm_numbers modulus_peaks travelling_wave_basis "
+               "REFERENCE_SPERM_NUMBER SWEEP_AXES"),
     "config": ("modulus_arguments swimming_arguments build_filament nu_hat_grid filament_of "
                "FILAMENT_KEYS"),
     "verification": ("swimming_formula_dataset convergence_dataset convergence_measures "

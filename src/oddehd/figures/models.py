@@ -8,10 +8,12 @@ their own waveforms.
 
 from __future__ import annotations
 
+import warnings
+
 import numpy as np
 import xarray as xr
 
-from ..filament.elasticity import MIN_PHASE_FRACTION, modulus_on_circles
+from ..filament.elasticity import MIN_PHASE_FRACTION, GeometryWarning, modulus_on_circles
 from ..data.shape_basis import basis_dataset
 from ..filament.swimming import CircleGait, rotate, swim
 from ..data.waveforms import travelling_wave
@@ -149,12 +151,14 @@ def modulus_peaks(modulus):
 
 #: The sperm number at which a sweep's point is computed; the others follow from it.
 REFERENCE_SPERM_NUMBER = 1.0
-#: Variables of a sweep point proportional to the modulus (scaled by (Sp / Sp_ref)^4).
-MODULUS_VARIABLES = ("modulus_real", "modulus_imag", "odd_height", "even_height")
+#: Variables of a sweep point proportional to the modulus, hence to Sp^4: the peak
+#: heights (put on the sperm-number axis) and the fields kept once, divided by Sp^4.
+HEIGHT_VARIABLES = ("odd_height", "even_height")
+FIELD_VARIABLES = ("modulus_real", "modulus_imag", "K")
 
 
 def sweep_point_dataset(model, wavenumber_over_2pi, n_links, hydrodynamics=("rft", {}),
-                        sperm_number=REFERENCE_SPERM_NUMBER):
+                        sperm_number=REFERENCE_SPERM_NUMBER, elastic_matrix=False):
     """Modulus and its peaks for one point of a parameter sweep of a travelling-wave model.
 
     ``model`` is the config section (its own values of the swept parameters, if
@@ -164,6 +168,14 @@ def sweep_point_dataset(model, wavenumber_over_2pi, n_links, hydrodynamics=("rft
     modulus, is proportional to ``xi_perp = Sp^4`` for every hydrodynamic model (RFT,
     Stokeslets and a head: each drag is linear in the viscosity), so a point is
     computed once, at ``sperm_number``, and :func:`at_sperm_numbers` gives the others.
+
+    Returns
+    -------
+    xarray.Dataset
+        The modulus on ``(r, nu_hat)`` and its peaks on ``r``, with the scalar
+        coordinates ``wavenumber_over_2pi``, ``n_links`` and ``hydrodynamics``; the
+        elastic matrices ``K`` on ``(r, s, s_prime)`` only with ``elastic_matrix``
+        (they are ``n_links^2`` numbers per circle).
     """
     name, hydro = hydrodynamics
     point = dict(model) | {"sperm_number": float(sperm_number), "n_links": int(n_links),
@@ -173,15 +185,97 @@ def sweep_point_dataset(model, wavenumber_over_2pi, n_links, hydrodynamics=("rft
     basis = travelling_wave_basis(point)
     ds = modulus_dataset(basis, **modulus_arguments(filament_of(point), point["clamped"],
                                                     point["elasticity"], point["modulus"]))
-    ds = ds.drop_vars("K").merge(modulus_peaks(ds))
+    ds = ds.merge(modulus_peaks(ds))
+    if not elastic_matrix:
+        ds = ds.drop_vars(["K", "s", "s_prime"])
     ds.attrs["computed_at_sperm_number"] = float(sperm_number)
-    return ds.expand_dims(wavenumber_over_2pi=[float(wavenumber_over_2pi)],
-                          n_links=[int(n_links)], hydrodynamics=[str(name)])
+    return ds.assign_coords(wavenumber_over_2pi=float(wavenumber_over_2pi),
+                            n_links=int(n_links), hydrodynamics=str(name))
+
+
+#: Coordinates of a sweep point, in the order of the combined grid's dimensions.
+SWEEP_AXES = ("wavenumber_over_2pi", "n_links", "hydrodynamics")
+
+
+def sweep_block_dataset(model, points, hydrodynamics, elastic_matrix=False):
+    """A block of sweep points computed in one process, on a ``point`` dimension.
+
+    Parameters
+    ----------
+    model : mapping
+        The config section (:func:`sweep_point_dataset`).
+    points : sequence of (float, int, str)
+        ``(wavenumber_over_2pi, n_links, hydrodynamics name)`` of each point.
+    hydrodynamics : mapping
+        Hydrodynamic model name -> its parameters, for every name in ``points``.
+    elastic_matrix : bool
+        Keep the elastic matrices (:func:`sweep_point_dataset`).
+
+    Returns
+    -------
+    xarray.Dataset
+        Each point's variables on ``point``, its coordinates (:data:`SWEEP_AXES`) as
+        coordinates on ``point``.  The many per-phase-sample warnings of a point (a
+        self-crossing filament) are summed up in one warning per point and kind, naming
+        the point; its count is ``n_excluded_phase_samples``.
+    """
+    out = []
+    for nu, n, name in points:
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            out.append(sweep_point_dataset(model, nu, n, (name, hydrodynamics[name]),
+                                           elastic_matrix=elastic_matrix))
+        _summarise_warnings(caught, f"sweep point nu/2pi = {nu:g}, n_links = {n}, {name}")
+    ds = xr.concat([d.drop_vars(SWEEP_AXES) for d in out], dim="point", join="outer",
+                   combine_attrs="drop_conflicts")
+    return ds.assign_coords({axis: ("point", [d[axis].item() for d in out], out[0][axis].attrs)
+                             for axis in SWEEP_AXES})
+
+
+def _summarise_warnings(caught, where):
+    """Re-issue recorded warnings once per category and message (phase samples of one
+    kind counted), prefixed by ``where``."""
+    by_kind = {}
+    for w in caught:
+        text = str(w.message)
+        if issubclass(w.category, GeometryWarning):  # "r = 1.5, phase 0.491: why; ..."
+            circle, _, rest = text.partition(", phase ")
+            text = f"{circle}: phase samples left out ({rest.split(': ', 1)[-1].split(';')[0]})"
+        by_kind.setdefault((w.category, text), []).append(w)
+    for (category, text), found in by_kind.items():
+        count = f" ({len(found)} of them)" if len(found) > 1 else ""
+        warnings.warn(f"{where}: {text}{count}", category, stacklevel=3)
+
+
+def sweep_grid(blocks):
+    """Sweep blocks (:func:`sweep_block_dataset`) on the grid of :data:`SWEEP_AXES`.
+
+    One concatenation and one unstacking: linear in the number of points.  A point
+    missing from the product of the axes' values is NaN (an integer variable becomes
+    float there).
+
+    Raises
+    ------
+    ValueError
+        When a point appears twice.
+    """
+    ds = xr.concat(list(blocks), dim="point", coords="different", compat="equals",
+                   join="outer", combine_attrs="drop_conflicts")
+    index = ds.set_index(point=list(SWEEP_AXES)).indexes["point"]
+    if index.has_duplicates:
+        twice = index[index.duplicated()][0]
+        raise ValueError(f"sweep point {dict(zip(SWEEP_AXES, twice))} appears twice")
+    return ds.set_index(point=list(SWEEP_AXES)).unstack("point").transpose(*SWEEP_AXES, ...)
 
 
 def at_sperm_numbers(points, sperm_numbers):
     """Sweep points (:func:`sweep_point_dataset`) on a ``sperm_number`` axis, by the exact
-    law modulus ∝ Sp^4 (peak positions and excluded samples do not depend on Sp).
+    law modulus ∝ Sp^4.
+
+    The peak heights get a ``sperm_number`` dimension; the fields (the modulus, and
+    ``K`` if kept) are stored once, divided by Sp^4 (``modulus_real_over_sp4``, ...:
+    multiply by Sp^4 for a sperm number), so that the sperm-number axis costs no space;
+    peak positions and excluded samples do not depend on Sp.
 
     Parameters
     ----------
@@ -192,19 +286,22 @@ def at_sperm_numbers(points, sperm_numbers):
     Returns
     -------
     xarray.Dataset
-        With a leading ``sperm_number`` dimension.
     """
     reference = float(points.attrs["computed_at_sperm_number"])
     sp = xr.DataArray(np.asarray(sperm_numbers, dtype=float), dims="sperm_number",
                       attrs={"long_name": "sperm number", "units": "1"})
-    factor = (sp / reference) ** 4
-    out = points.expand_dims(sperm_number=sp.values).copy()
-    for name in MODULUS_VARIABLES:
-        out[name] = (points[name] * factor).transpose("sperm_number", *points[name].dims)
+    out = points.assign_coords(sperm_number=sp)
+    for name in HEIGHT_VARIABLES:
+        out[name] = (points[name] * (sp / reference) ** 4).transpose("sperm_number", ...)
         out[name].attrs = dict(points[name].attrs)
-    out = out.assign_coords(sperm_number=sp)
+    for name in [n for n in FIELD_VARIABLES if n in points.data_vars]:
+        reduced = points[name] / reference ** 4
+        reduced.attrs = points[name].attrs | {
+            "long_name": f"{points[name].attrs.get('long_name', name)} / Sp^4"}
+        out = out.drop_vars(name).assign({f"{name}_over_sp4": reduced})
     out.attrs = {k: v for k, v in points.attrs.items() if k != "computed_at_sperm_number"}
     out.attrs["sperm_number_rule"] = (
-        f"computed at Sp = {reference:g}; other sperm numbers by modulus ~ Sp^4 (exact at a "
-        "prescribed waveform)")
+        f"computed at Sp = {reference:g}; the peak heights at the other sperm numbers by "
+        "modulus ~ Sp^4 (exact at a prescribed waveform); the fields *_over_sp4 are "
+        "divided by Sp^4")
     return out

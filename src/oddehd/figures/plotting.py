@@ -252,40 +252,57 @@ def loglog_above_floor(ax, x, y, fmt, label, floor):
         ax.axhline(floor, color="0.6", lw=0.6, ls=":", gid="rounding_floor")
 
 
-def plot_sweep(sweep, title=""):
-    """Positions and heights of the odd and even modulus peaks against the sperm number.
+#: Panels of the sweep summary at most (one per n_links and hydrodynamic model).
+MAX_SWEEP_PANELS = 6
 
-    One colour per wavenumber, one line style per radius r (first n_links, first
-    hydrodynamic model); a grid point whose modulus is NaN (fewer than
-    ``min_phase_fraction`` of its phase samples inside the model) is a cross at the
-    panel's foot.
+
+def plot_sweep(sweep, title=""):
+    """Summary of a parameter sweep: where the modulus peaks, and how high, against the
+    input wavenumber.
+
+    Top row: the odd peak (solid, filled) and the even peak (dashed, open) positions
+    nu_hat / 2 pi against nu / 2 pi, one colour per radius r, with the line
+    nu_hat = nu; bottom row: the peak heights divided by Sp^4 (the same at every
+    sperm number, so one curve stands for the whole sperm-number axis).  One column
+    per n_links and hydrodynamic model (the first :data:`MAX_SWEEP_PANELS`).  A grid
+    point whose modulus is NaN (fewer than ``min_phase_fraction`` of its phase samples
+    inside the model) is a cross at the panel's foot, in its radius's colour.
     """
-    ds = sweep.isel(n_links=0, hydrodynamics=0)
-    fig, axes = subplots(2, 2, figsize=(7.6, 5.6), layout="constrained", sharex=True)
-    styles = ["-", "--", ":", "-."]
-    colours = matplotlib.colormaps["plasma"](np.linspace(0.0, 0.8, ds.sizes["wavenumber_over_2pi"]))
-    panels = (("odd_position", "odd peak $\\hat\\nu/2\\pi$"), ("odd_height", "odd peak height"),
-              ("even_position", "even peak $\\hat\\nu/2\\pi$"),
-              ("even_height", "even peak height (signed)"))
-    # A grid point left out (too few phase samples inside the model) is NaN: a cross at
-    # the panel's foot, in its line's colour.
-    left_out = np.isnan(ds.odd_height)
-    for ax, (name, label) in zip(axes.ravel(), panels):
-        for c, nu in zip(colours, ds.wavenumber_over_2pi.values):
-            for style, r in zip(styles, ds.r.values):
-                ax.plot(ds.sperm_number, ds[name].sel(wavenumber_over_2pi=nu, r=r), style,
-                        marker="o", ms=3, color=c, label=f"$\\nu/2\\pi$={nu:g}, r={r:g}")
-                out = left_out.sel(wavenumber_over_2pi=nu, r=r).values
+    combos = [(n, h) for n in sweep.n_links.values for h in sweep.hydrodynamics.values]
+    shown = combos[:MAX_SWEEP_PANELS]
+    fig, axes = subplots(2, len(shown), figsize=(1.0 + 3.3 * len(shown), 5.6),
+                         sharex=True, squeeze=False)
+    nu = sweep.wavenumber_over_2pi.values
+    sp4 = sweep.sperm_number ** 4
+    colours = matplotlib.colormaps["viridis"](np.linspace(0.0, 0.85, sweep.sizes["r"]))
+    for col, (n, h) in enumerate(shown):
+        ds = sweep.sel(n_links=n, hydrodynamics=h)
+        top, bottom = axes[0, col], axes[1, col]
+        top.plot(nu, nu, ":", color="0.6", lw=1, label="$\\hat\\nu = \\nu$")
+        for c, r in zip(colours, ds.r.values):
+            at = ds.sel(r=r)
+            top.plot(nu, at.odd_position, "-o", ms=3, color=c, label=f"odd, r={r:g}")
+            top.plot(nu, at.even_position, "--o", ms=3, mfc="none", color=c,
+                     label=f"even, r={r:g}")
+            bottom.plot(nu, (at.odd_height / sp4).isel(sperm_number=0), "-o", ms=3,
+                        color=c, label=f"odd, r={r:g}")
+            bottom.plot(nu, (at.even_height / sp4).isel(sperm_number=0), "--o", ms=3,
+                        mfc="none", color=c, label=f"even, r={r:g}")
+            out = np.isnan(at.odd_position.values)
+            for ax in (top, bottom):
                 if out.any():
-                    ax.plot(ds.sperm_number.values[out], np.full(out.sum(), 0.03), "x", ms=6,
-                            color=c, transform=ax.get_xaxis_transform(), clip_on=False,
-                            label=f"left out: $\\nu/2\\pi$={nu:g}, r={r:g}")
-        ax.set_ylabel(label)
-    for ax in axes[1]:
-        ax.set_xlabel("sperm number Sp")
+                    ax.plot(nu[out], np.full(out.sum(), 0.03), "x", ms=6, color=c,
+                            transform=ax.get_xaxis_transform(), clip_on=False,
+                            label=f"left out, r={r:g}")
+        top.set_title(f"n_links = {n}, {h}", fontsize="small")
+        bottom.axhline(0.0, color="0.7", lw=0.5)
+        bottom.set_xlabel("input wavenumber $\\nu/2\\pi$")
+    axes[0, 0].set_ylabel("peak position $\\hat\\nu/2\\pi$")
+    axes[1, 0].set_ylabel("peak height / Sp$^4$")
     axes[0, 0].legend(fontsize="xx-small")
-    if title:
-        fig.suptitle(title, fontsize="small")
+    note = f" (first {len(shown)} of {len(combos)} panels)" if len(shown) < len(combos) else ""
+    if title or note:
+        fig.suptitle(title + note, fontsize="small")
     return fig
 
 
