@@ -101,7 +101,7 @@ def kernel_cpu_per_point():
     return float(out.stdout)
 
 
-def _kernel(n_sample=20):
+def _kernel(n_sample=60):
     """CPU seconds per point of the kernel in one warm process, for a sample of the
     wavenumbers of the sweeps (first point not counted: imports and compilation)."""
     from oddehd.figures.models import sweep_point_dataset

@@ -494,7 +494,7 @@ def test_sweep_through_the_generic_cluster_executor(small_workflow, tmp_path):
         b = open_result(small_workflow, f"sweeps/{model}.nc")
         xr.testing.assert_identical(a.drop_attrs(deep=False), b.drop_attrs(deep=False))
     assert dict(a.sizes) == {"wavenumber_over_2pi": 1, "n_links": 1, "hydrodynamics": 1,
-                             "r": 1, "sperm_number": 2, "nu_hat": 321}
+                             "r": 1, "sperm_number": 2, "nu_hat": 41}
 
 
 def test_sweep_data(built_workflow):

@@ -265,7 +265,10 @@ def sweep_grid(blocks):
     if index.has_duplicates:
         twice = index[index.duplicated()][0]
         raise ValueError(f"sweep point {dict(zip(SWEEP_AXES, twice))} appears twice")
-    return ds.set_index(point=list(SWEEP_AXES)).unstack("point").transpose(*SWEEP_AXES, ...)
+    # Blocks read from files carry their on-disk encodings (a name 'rft' as 3 characters
+    # would cut 'stokeslets_head' to 'sto' on writing): the grid is written afresh.
+    grid = ds.set_index(point=list(SWEEP_AXES)).unstack("point").drop_encoding()
+    return grid.transpose(*SWEEP_AXES, ...)
 
 
 def at_sperm_numbers(points, sperm_numbers):

@@ -130,3 +130,19 @@ def test_the_summary_figure_has_a_column_per_setting_and_marks_the_points_left_o
                    if ln.get_marker() == "x"]
         assert len(crosses) == (2 if col == 2 else 0)
         assert all(list(ln.get_xdata()) == [1.0] for ln in crosses)
+
+
+def test_blocks_read_from_files_give_a_grid_that_writes_whole_names(one_point_per_block,
+                                                                    tmp_path):
+    """A block read from NetCDF carries its on-disk encoding ('rft' as 3 characters);
+    the grid's file must still hold 'head' whole, and equal the grid in memory."""
+    from oddehd.io import read_netcdf, write_netcdf
+
+    blocks = []
+    for i, block in enumerate(one_point_per_block):
+        write_netcdf(block, tmp_path / f"block{i}.nc")
+        blocks.append(read_netcdf(tmp_path / f"block{i}.nc"))
+    write_netcdf(sweep_grid(blocks), tmp_path / "grid.nc")
+    grid = read_netcdf(tmp_path / "grid.nc")
+    assert list(grid.hydrodynamics.values) == ["head", "rft"]
+    xr.testing.assert_allclose(grid, sweep_grid(one_point_per_block), rtol=0, atol=0)
