@@ -151,10 +151,11 @@ verification:
   swimming_formula: {radii: [0.025, 0.05, 0.1, 0.2, 0.4], n_steps: 200}
   convergence: {n_links: [20, 40, 80, 160], n_phase: [4, 8, 16, 32, 64], nu_hat_max_over_2pi: 4.0, n_nu_hat: 161}
 
-# Parameter sweeps: every point of the product of the wavenumbers, n_links and hydrodynamic
-# models is computed once (at Sp = 1; the sperm numbers follow by the exact Sp^4 law), in
-# blocks of points_per_job points per job; then one combined Dataset per model and the
-# summary figure figures/sweep_sinusoidal.{pdf,png} (peaks against the wavenumber).
+# Parameter sweeps: every point of the product of the wavenumbers, n_links, drag_ratio
+# (if given; else the section's) and hydrodynamic models is computed once (at Sp = 1; the
+# sperm numbers follow by the exact Sp^4 law), in blocks of points_per_job points per job;
+# then one combined Dataset per model and the summary figure
+# figures/sweep_sinusoidal.{pdf,png} (peaks against the wavenumber).
 sweeps:
   points_per_job: 50
   elastic_matrices: false

@@ -81,7 +81,8 @@ def config_costs(config):
         grid, sec = sweeps[name], config[name]
         # A job computes a block of points, one after the other: a block of the
         # heaviest of them bounds its time.
-        size = min(sweeps["points_per_job"], math.prod(
+        drag_ratios = len(grid.get("drag_ratio", [None]))
+        size = min(sweeps["points_per_job"], drag_ratios * math.prod(
             len(grid[k]) for k in ("wavenumber_over_2pi", "n_links", "hydrodynamics")))
         for n in grid["n_links"]:
             for h in grid["hydrodynamics"]:
@@ -92,7 +93,8 @@ def config_costs(config):
         per_point = [len(sec["modulus"]["radii"]) * (2 * sec["modulus"]["n_nu_hat"] + (
             (n - 1) ** 2 if sweeps["elastic_matrices"] else 0)) for n in grid["n_links"]]
         costs.append(_array(f"sweeps.{name} (the combined file)", len(
-            grid["wavenumber_over_2pi"]) * len(grid["hydrodynamics"]) * sum(per_point)))
+            grid["wavenumber_over_2pi"]) * len(grid["hydrodynamics"]) * drag_ratios
+            * sum(per_point)))
     noise = config["noise"]
     sim, hist = noise["simulation"], noise["histogram"]
     steps = sim["n_traj"] * (sim["t_burn"] + sim["t_run"]) / sim["dt"]

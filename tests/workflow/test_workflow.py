@@ -493,7 +493,8 @@ def test_sweep_through_the_generic_cluster_executor(small_workflow, tmp_path):
         a = open_result(workdir, f"sweeps/{model}.nc")
         b = open_result(small_workflow, f"sweeps/{model}.nc")
         xr.testing.assert_identical(a.drop_attrs(deep=False), b.drop_attrs(deep=False))
-    assert dict(a.sizes) == {"wavenumber_over_2pi": 1, "n_links": 1, "hydrodynamics": 1,
+    assert dict(a.sizes) == {"wavenumber_over_2pi": 1, "n_links": 1, "drag_ratio": 1,
+                             "hydrodynamics": 1,
                              "r": 1, "sperm_number": 2, "nu_hat": 41}
 
 
@@ -503,9 +504,10 @@ def test_sweep_data(built_workflow):
     positions do not depend on Sp; self-crossing circles are NaN, their count kept."""
     sweep = open_result(built_workflow, "sweeps/sinusoidal.nc")
     assert dict(sweep.sizes) == {"sperm_number": 3, "wavenumber_over_2pi": 9, "n_links": 1,
-                                 "hydrodynamics": 2, "r": 3, "nu_hat": 321}
+                                 "drag_ratio": 1, "hydrodynamics": 2, "r": 3,
+                                 "nu_hat": 321}
     assert "K_over_sp4" not in sweep and "sperm_number" not in sweep.odd_position.dims
-    ds = sweep.sel(hydrodynamics="rft", n_links=40)
+    ds = sweep.sel(hydrodynamics="rft", n_links=40, drag_ratio=0.5)
     sp = ds.sperm_number
     for name in ("odd_height", "even_height"):
         reduced = ds[name] / sp ** 4  # the same at every Sp, NaN where left out

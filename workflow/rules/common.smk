@@ -182,14 +182,18 @@ def fig14_modulus(model):
 
 @functools.cache
 def sweep_blocks(model):
-    """A model's sweep points (wavenumber_over_2pi, n_links, hydrodynamics), the product
-    of its lists in their order, in blocks of sweeps.points_per_job (one job each).  The
+    """A model's sweep points (wavenumber_over_2pi, n_links, drag_ratio, hydrodynamics),
+    the product of its lists in their order (no drag_ratio list: the section's), in
+    blocks of sweeps.points_per_job (one job each).  The
     sperm numbers are not points: they follow from one computation
     (oddehd.figures.models.at_sperm_numbers)."""
     grid, size = config["sweeps"][model], config["sweeps"]["points_per_job"]
     points = list(
         itertools.product(
-            grid["wavenumber_over_2pi"], grid["n_links"], grid["hydrodynamics"]
+            grid["wavenumber_over_2pi"],
+            grid["n_links"],
+            grid.get("drag_ratio", [config[model]["drag_ratio"]]),
+            grid["hydrodynamics"],
         )
     )
     return [points[i : i + size] for i in range(0, len(points), size)]
@@ -219,7 +223,7 @@ def sweep_base(model):
     base = {
         k: v
         for k, v in section(model).items()
-        if k not in ("sperm_number", "n_links", "hydrodynamics")
+        if k not in ("sperm_number", "n_links", "drag_ratio", "hydrodynamics")
     }
     base["waveform"] = {
         k: v for k, v in base["waveform"].items() if k != "wavenumber_over_2pi"

@@ -158,11 +158,13 @@ FIELD_VARIABLES = ("modulus_real", "modulus_imag", "K")
 
 
 def sweep_point_dataset(model, wavenumber_over_2pi, n_links, hydrodynamics=("rft", {}),
-                        sperm_number=REFERENCE_SPERM_NUMBER, elastic_matrix=False):
+                        sperm_number=REFERENCE_SPERM_NUMBER, elastic_matrix=False,
+                        drag_ratio=None):
     """Modulus and its peaks for one point of a parameter sweep of a travelling-wave model.
 
     ``model`` is the config section (its own values of the swept parameters, if
-    present, are replaced); ``hydrodynamics`` is ``(name, mapping)`` of the
+    present, are replaced; ``drag_ratio`` None keeps the section's); ``hydrodynamics``
+    is ``(name, mapping)`` of the
     hydrodynamic model (:func:`build_filament`).  The sperm number is not a sweep axis
     of the computation: at a prescribed waveform the shape resistance, hence the
     modulus, is proportional to ``xi_perp = Sp^4`` for every hydrodynamic model (RFT,
@@ -173,13 +175,14 @@ def sweep_point_dataset(model, wavenumber_over_2pi, n_links, hydrodynamics=("rft
     -------
     xarray.Dataset
         The modulus on ``(r, nu_hat)`` and its peaks on ``r``, with the scalar
-        coordinates ``wavenumber_over_2pi``, ``n_links`` and ``hydrodynamics``; the
+        coordinates of :data:`SWEEP_AXES`; the
         elastic matrices ``K`` on ``(r, s, s_prime)`` only with ``elastic_matrix``
         (they are ``n_links^2`` numbers per circle).
     """
     name, hydro = hydrodynamics
+    drag_ratio = float(model["drag_ratio"] if drag_ratio is None else drag_ratio)
     point = dict(model) | {"sperm_number": float(sperm_number), "n_links": int(n_links),
-                           "hydrodynamics": dict(hydro)}
+                           "hydrodynamics": dict(hydro), "drag_ratio": drag_ratio}
     point["waveform"] = dict(model["waveform"]) | {
         "wavenumber_over_2pi": float(wavenumber_over_2pi)}
     basis = travelling_wave_basis(point)
@@ -189,12 +192,18 @@ def sweep_point_dataset(model, wavenumber_over_2pi, n_links, hydrodynamics=("rft
     if not elastic_matrix:
         ds = ds.drop_vars(["K", "s", "s_prime"])
     ds.attrs["computed_at_sperm_number"] = float(sperm_number)
-    return ds.assign_coords(wavenumber_over_2pi=float(wavenumber_over_2pi),
-                            n_links=int(n_links), hydrodynamics=str(name))
+    attrs = {"wavenumber_over_2pi": {"long_name": "wavenumber of the waveform / 2 pi",
+                                     "units": "1"},
+             "n_links": {"long_name": "links of the filament", "units": "1"},
+             "drag_ratio": {"long_name": "drag ratio xi_par / xi_perp", "units": "1"},
+             "hydrodynamics": {"long_name": "hydrodynamic model (config name)"}}
+    values = {"wavenumber_over_2pi": float(wavenumber_over_2pi), "n_links": int(n_links),
+              "drag_ratio": drag_ratio, "hydrodynamics": str(name)}
+    return ds.assign_coords({k: ((), v, attrs[k]) for k, v in values.items()})
 
 
 #: Coordinates of a sweep point, in the order of the combined grid's dimensions.
-SWEEP_AXES = ("wavenumber_over_2pi", "n_links", "hydrodynamics")
+SWEEP_AXES = ("wavenumber_over_2pi", "n_links", "drag_ratio", "hydrodynamics")
 
 
 def sweep_block_dataset(model, points, hydrodynamics, elastic_matrix=False):
@@ -204,8 +213,9 @@ def sweep_block_dataset(model, points, hydrodynamics, elastic_matrix=False):
     ----------
     model : mapping
         The config section (:func:`sweep_point_dataset`).
-    points : sequence of (float, int, str)
-        ``(wavenumber_over_2pi, n_links, hydrodynamics name)`` of each point.
+    points : sequence of (float, int, float, str)
+        ``(wavenumber_over_2pi, n_links, drag_ratio, hydrodynamics name)`` of each
+        point (:data:`SWEEP_AXES`).
     hydrodynamics : mapping
         Hydrodynamic model name -> its parameters, for every name in ``points``.
     elastic_matrix : bool
@@ -220,12 +230,13 @@ def sweep_block_dataset(model, points, hydrodynamics, elastic_matrix=False):
         the point; its count is ``n_excluded_phase_samples``.
     """
     out = []
-    for nu, n, name in points:
+    for nu, n, drag, name in points:
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always")
             out.append(sweep_point_dataset(model, nu, n, (name, hydrodynamics[name]),
-                                           elastic_matrix=elastic_matrix))
-        _summarise_warnings(caught, f"sweep point nu/2pi = {nu:g}, n_links = {n}, {name}")
+                                           elastic_matrix=elastic_matrix, drag_ratio=drag))
+        _summarise_warnings(caught, f"sweep point nu/2pi = {nu:g}, n_links = {n}, "
+                                    f"drag ratio {drag:g}, {name}")
     ds = xr.concat([d.drop_vars(SWEEP_AXES) for d in out], dim="point", join="outer",
                    combine_attrs="drop_conflicts")
     return ds.assign_coords({axis: ("point", [d[axis].item() for d in out], out[0][axis].attrs)

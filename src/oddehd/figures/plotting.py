@@ -264,19 +264,20 @@ def plot_sweep(sweep, title=""):
     nu_hat / 2 pi against nu / 2 pi, one colour per radius r, with the line
     nu_hat = nu; bottom row: the peak heights divided by Sp^4 (the same at every
     sperm number, so one curve stands for the whole sperm-number axis).  One column
-    per n_links and hydrodynamic model (the first :data:`MAX_SWEEP_PANELS`).  A grid
+    per n_links, drag ratio and hydrodynamic model (the first :data:`MAX_SWEEP_PANELS`).  A grid
     point whose modulus is NaN (fewer than ``min_phase_fraction`` of its phase samples
     inside the model) is a cross at the panel's foot, in its radius's colour.
     """
-    combos = [(n, h) for n in sweep.n_links.values for h in sweep.hydrodynamics.values]
+    combos = [(n, g, h) for n in sweep.n_links.values for g in sweep.drag_ratio.values
+              for h in sweep.hydrodynamics.values]
     shown = combos[:MAX_SWEEP_PANELS]
     fig, axes = subplots(2, len(shown), figsize=(1.0 + 3.3 * len(shown), 5.6),
                          sharex=True, squeeze=False)
     nu = sweep.wavenumber_over_2pi.values
     sp4 = sweep.sperm_number ** 4
     colours = matplotlib.colormaps["viridis"](np.linspace(0.0, 0.85, sweep.sizes["r"]))
-    for col, (n, h) in enumerate(shown):
-        ds = sweep.sel(n_links=n, hydrodynamics=h)
+    for col, (n, g, h) in enumerate(shown):
+        ds = sweep.sel(n_links=n, drag_ratio=g, hydrodynamics=h)
         top, bottom = axes[0, col], axes[1, col]
         top.plot(nu, nu, ":", color="0.6", lw=1, label="$\\hat\\nu = \\nu$")
         for c, r in zip(colours, ds.r.values):
@@ -294,7 +295,8 @@ def plot_sweep(sweep, title=""):
                     ax.plot(nu[out], np.full(out.sum(), 0.03), "x", ms=6, color=c,
                             transform=ax.get_xaxis_transform(), clip_on=False,
                             label=f"left out, r={r:g}")
-        top.set_title(f"n_links = {n}, {h}", fontsize="small")
+        top.set_title(f"n_links = {n}, $\\xi_\\parallel/\\xi_\\perp$ = {g:g}, {h}",
+                      fontsize="small")
         bottom.axhline(0.0, color="0.7", lw=0.5)
         bottom.set_xlabel("input wavenumber $\\nu/2\\pi$")
     axes[0, 0].set_ylabel("peak position $\\hat\\nu/2\\pi$")

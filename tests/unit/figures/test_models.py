@@ -52,7 +52,7 @@ def test_a_sperm_number_derived_by_the_sp4_law_equals_its_direct_computation(mod
     assert "Sp^4" in derived.attrs["sperm_number_rule"]
 
 
-POINTS = [(nu, n, h) for nu in (1.5, 1.0) for n in (12, 16) for h in ("rft", "head")]
+POINTS = [(nu, n, 0.5, h) for nu in (1.5, 1.0) for n in (12, 16) for h in ("rft", "head")]
 HYDRO = {"rft": RFT, "head": RFT | {"head_radius": 0.05}}
 
 
@@ -72,12 +72,12 @@ def test_blocks_of_any_size_give_the_same_grid(one_point_per_block):
                   for i in range(0, len(POINTS), 3)]
     a, b = sweep_grid(one_point_per_block), sweep_grid(blocks[::-1])
     xr.testing.assert_identical(a, b)
-    assert dict(a.sizes) == {"wavenumber_over_2pi": 2, "n_links": 2, "hydrodynamics": 2,
-                                  "r": 3, "nu_hat": 41}
+    assert dict(a.sizes) == {"wavenumber_over_2pi": 2, "n_links": 2, "drag_ratio": 1,
+                             "hydrodynamics": 2, "r": 3, "nu_hat": 41}
     # Each grid point is the point computed alone.
-    nu, n, h = POINTS[5]
-    alone = sweep_point_dataset(small("sinusoidal"), nu, n, (h, HYDRO[h]))
-    cell = a.sel(wavenumber_over_2pi=nu, n_links=n, hydrodynamics=h)
+    nu, n, drag, h = POINTS[5]
+    alone = sweep_point_dataset(small("sinusoidal"), nu, n, (h, HYDRO[h]), drag_ratio=drag)
+    cell = a.sel(wavenumber_over_2pi=nu, n_links=n, drag_ratio=drag, hydrodynamics=h)
     for name in alone.data_vars:
         np.testing.assert_array_equal(cell[name], alone[name], err_msg=name)
 
@@ -86,7 +86,8 @@ def test_a_point_twice_is_refused_and_a_missing_one_is_nan(one_point_per_block):
     with pytest.raises(ValueError, match="appears twice"):
         sweep_grid(one_point_per_block + one_point_per_block[:1])
     grid = sweep_grid(one_point_per_block[1:])
-    missing = grid.sel(wavenumber_over_2pi=1.5, n_links=12, hydrodynamics="rft")
+    missing = grid.sel(wavenumber_over_2pi=1.5, n_links=12, drag_ratio=0.5,
+                       hydrodynamics="rft")
     assert np.all(np.isnan(missing.odd_height)) and grid.sizes["hydrodynamics"] == 2
 
 
@@ -96,13 +97,14 @@ def test_a_block_warns_once_per_point_and_kind():
     section = small("sinusoidal", n_phase=64)
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
-        ds = sweep_block_dataset(section, [(1.0, 40, "rft")], HYDRO)
+        ds = sweep_block_dataset(section, [(1.0, 40, 0.5, "rft")], HYDRO)
     geometry = [str(w.message) for w in caught if w.category is GeometryWarning]
     sparse = [str(w.message) for w in caught if w.category is SparseCircleWarning]
     excluded = int(ds.n_excluded_phase_samples.sel(r=1.5).item())
     assert excluded == 46
-    assert geometry == ["sweep point nu/2pi = 1, n_links = 40, rft: r = 1.5: phase samples "
-                        f"left out (the filament crosses itself) ({excluded} of them)"]
+    assert geometry == ["sweep point nu/2pi = 1, n_links = 40, drag ratio 0.5, rft: r = 1.5: "
+                        "phase samples left out (the filament crosses itself) "
+                        f"({excluded} of them)"]
     assert len(sparse) == 1 and sparse[0].startswith("sweep point nu/2pi = 1, n_links = 40")
 
 
@@ -114,17 +116,19 @@ def test_the_summary_figure_has_a_column_per_setting_and_marks_the_points_left_o
     from oddehd.figures.plotting import plot_sweep
 
     grid = sweep_grid(one_point_per_block)
-    grid["odd_position"][dict(wavenumber_over_2pi=0, n_links=1, hydrodynamics=0, r=2)] = np.nan
+    grid["odd_position"][dict(wavenumber_over_2pi=0, n_links=1, drag_ratio=0,
+                              hydrodynamics=0, r=2)] = np.nan
     sweep = at_sperm_numbers(grid.assign_attrs(computed_at_sperm_number=1.0), [2.0, 3.0])
     fig = plot_sweep(sweep, "title")
     axes = np.array(fig.axes).reshape(2, 4)
-    assert [ax.get_title() for ax in axes[0]] == [
-        "n_links = 12, head", "n_links = 12, rft", "n_links = 16, head", "n_links = 16, rft"]
+    assert [ax.get_title().split(", ")[::2] for ax in axes[0]] == [
+        ["n_links = 12", "head"], ["n_links = 12", "rft"], ["n_links = 16", "head"],
+        ["n_links = 16", "rft"]]
     line = axes[0, 0].get_lines()[0]
     np.testing.assert_array_equal(line.get_xdata(), line.get_ydata())
     reduced = axes[1, 0].get_lines()[0].get_ydata()  # odd height / Sp^4 at r = 0
-    np.testing.assert_allclose(reduced, grid.odd_height.isel(n_links=0, hydrodynamics=0,
-                                                            r=0), rtol=1e-12)
+    np.testing.assert_allclose(reduced, grid.odd_height.isel(
+        n_links=0, drag_ratio=0, hydrodynamics=0, r=0), rtol=1e-12)
     for col in range(4):
         crosses = [ln for ax in axes[:, col] for ln in ax.get_lines()
                    if ln.get_marker() == "x"]
@@ -146,3 +150,15 @@ def test_blocks_read_from_files_give_a_grid_that_writes_whole_names(one_point_pe
     grid = read_netcdf(tmp_path / "grid.nc")
     assert list(grid.hydrodynamics.values) == ["head", "rft"]
     xr.testing.assert_allclose(grid, sweep_grid(one_point_per_block), rtol=0, atol=0)
+
+
+def test_the_drag_ratio_axis_is_the_sections_drag_ratio():
+    """A point at drag ratio 0.8 is the section with drag_ratio 0.8 (and differs from 0.5:
+    the axis changes the physics); None keeps the section's."""
+    section = small("sinusoidal")
+    swept = sweep_point_dataset(section, 1.5, 12, ("rft", RFT), drag_ratio=0.8)
+    direct = sweep_point_dataset(section | {"drag_ratio": 0.8}, 1.5, 12, ("rft", RFT))
+    default = sweep_point_dataset(section, 1.5, 12, ("rft", RFT))
+    xr.testing.assert_identical(swept, direct)
+    assert float(default.drag_ratio) == section["drag_ratio"] == 0.5
+    assert not np.allclose(swept.modulus_imag, default.modulus_imag, rtol=1e-3)
