@@ -31,10 +31,13 @@ def main():
              t_run=0.01)  # compile
     print(f"numba threads: {numba.get_num_threads()}")
     print(f"{'model':>15} {'with estimators':>16} {'dynamics only':>14}  [trajectory-steps/s]")
+    rates = {}
     for model in ("multiplicative", "literal", "additive"):
         full = rate(model, 1.0, 40.0)
         bare = rate(model, 40.0, 0.002)
         print(f"{model:>15} {full:>16.2e} {bare:>14.2e}")
+        rates[model] = (full, bare)
+    return rates
 
 
 if __name__ == "__main__":

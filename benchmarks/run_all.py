@@ -9,16 +9,22 @@
 5. the Stokeslet shape mobility against one Cholesky solve of its mobility (bench_stokeslets);
 5b. ``oddehd modulus --from-data`` on the CC0 record, default bootstrap
    (bench_modulus_from_data; goal < 60 s warm);
-6. wall time of `snakemake reproduce_all --cores 2` in a fresh clone of this
-   repository (a first build: goal <= 1.2 x a warm rebuild, which should take <= 45 s)
-   and the median of five no-op reruns (goal < 1.5 s), with the time of each job from Snakemake's `benchmark:` files (logs/benchmarks/),
-   largest first;
+6. `snakemake reproduce_all --cores 2` in a fresh clone of this repository and a fresh
+   HOME, as on a new machine (numba, JAX and matplotlib caches empty; goal <= 1.2 x the
+   warm rebuild), then a warm rebuild (`--forceall`, goal <= 45 s wall) and the median of
+   five no-op reruns (goal <= 1.5 s), with the time of each job of the warm rebuild from
+   Snakemake's `benchmark:` files (logs/benchmarks/), largest first;
 7. wall time of the test suite, `python -m pytest` (goal <= 180 s), and of its quick
    tier, `python -m pytest -m "not workflow and not validation"` (goal <= 30 s).
+
+It ends with the table of the everyday loop (issue 26), dated, with the machine's CPU
+model, for the README.  The sweep's cost growth is benchmarks/bench_sweep.py (about 5
+minutes; not run here).
 """
 
 import argparse
 import os
+import resource
 import statistics
 import subprocess
 import sys
@@ -65,23 +71,41 @@ def job_times(workdir):
     return out
 
 
+def children_cpu():
+    usage = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return usage.ru_utime + usage.ru_stime
+
+
 def workflow_times():
-    """The clone's own package runs (PYTHONPATH): its committed code, with cold numba
-    caches, as after a fresh install, not this checkout's editable install."""
-    with tempfile.TemporaryDirectory() as tmp:
+    """A fresh clone whose own package runs (PYTHONPATH: its committed code, numba caches
+    empty) in a fresh HOME (JAX's persistent cache and matplotlib's font cache empty), as
+    on a new machine: the first build, then a warm rebuild (--forceall, the caches
+    filled), then five no-op reruns.  Returns {first, warm, warm_cpu, noop, jobs}."""
+    with tempfile.TemporaryDirectory() as tmp, tempfile.TemporaryDirectory() as home:
         subprocess.run(["git", "clone", "-q", str(ROOT), tmp], check=True)
-        env = dict(os.environ, PYTHONPATH=os.pathsep.join(
-            filter(None, [str(Path(tmp) / "src"), os.environ.get("PYTHONPATH")])))
+        env = {k: v for k, v in os.environ.items()
+               if k not in ("XDG_CACHE_HOME", "ODDEHD_JAX_CACHE", "MPLCONFIGDIR")}
+        env |= {"HOME": home, "PYTHONPATH": os.pathsep.join(
+            filter(None, [str(Path(tmp) / "src"), os.environ.get("PYTHONPATH")]))}
         cmd = [sys.executable, "-m", "snakemake", "reproduce_all", "--cores", "2", "--quiet"]
-        start = time.perf_counter()
-        subprocess.run(cmd, cwd=tmp, check=True, capture_output=True, env=env)
-        full = time.perf_counter() - start
-        noop = []
-        for _ in range(5):
-            start = time.perf_counter()
-            subprocess.run(cmd, cwd=tmp, check=True, capture_output=True, env=env)
-            noop.append(time.perf_counter() - start)
-        return full, statistics.median(noop), job_times(tmp)
+
+        def timed(*extra):
+            cpu, start = children_cpu(), time.perf_counter()
+            subprocess.run([*cmd, *extra], cwd=tmp, check=True, capture_output=True, env=env)
+            return time.perf_counter() - start, children_cpu() - cpu
+
+        first, _ = timed()
+        warm, warm_cpu = timed("--forceall")
+        noop = statistics.median(timed()[0] for _ in range(5))
+        return {"first": first, "warm": warm, "warm_cpu": warm_cpu, "noop": noop,
+                "jobs": job_times(tmp)}
+
+
+def cpu_model():
+    for line in Path("/proc/cpuinfo").read_text().splitlines():
+        if line.startswith("model name"):
+            return line.split(":", 1)[1].strip()
+    return "unknown CPU"
 
 
 def suite_times():
@@ -106,24 +130,37 @@ def main():
     print(f"\n== modulus: {1e3 * modulus_per_phase_sample():.3f} ms per phase sample "
           "(n_links = 80) ==")
     print("\n== SDE ==")
-    bench_sde.main()
+    rates = bench_sde.main()
     print("\n== noise inference (SFI) ==")
     bench_inference.main()
     print("\n== regularized Stokeslets ==")
     bench_stokeslets.main()
     print("\n== odd-bending modulus from data ==")
     bench_modulus_from_data.main()
+    rows = [("SDE, dynamics only, steps/s (multiplicative / literal / additive)",
+             " / ".join(f"{rates[m][1]:.2e}" for m in ("multiplicative", "literal", "additive")),
+             ">= 1.2e8 each")]
     if not args.skip_workflow:
-        full, noop, jobs = workflow_times()
-        print(f"\n== workflow: reproduce_all --cores 2 from a fresh clone {full:.1f} s "
-              f"(a first build; goal <= 1.2 x the warm rebuild); no-op rerun {noop:.2f} s (goal < 1.5 s) ==")
-        print(f"{len(jobs)} jobs, {sum(jobs.values()):.1f} s in all; the largest:")
+        wf = workflow_times()
+        jobs = wf["jobs"]
+        print(f"\n== workflow: {len(jobs)} jobs, {sum(jobs.values()):.1f} s of job time in "
+              "the warm rebuild; the largest:")
         for name, seconds in sorted(jobs.items(), key=lambda kv: -kv[1])[:12]:
             print(f"  {seconds:6.2f} s  {name.removesuffix('.tsv')}")
+        rows = [("first `snakemake --cores 2` on a new machine (fresh clone and HOME)",
+                 f"{wf['first']:.1f} s ({wf['first'] / wf['warm']:.2f} x the warm rebuild)",
+                 "<= 1.2 x the warm rebuild"),
+                ("warm `snakemake --cores 2 --forceall`",
+                 f"{wf['warm']:.1f} s wall, {wf['warm_cpu']:.0f} s CPU", "<= 45 s wall"),
+                ("no-op rerun (median of 5)", f"{wf['noop']:.2f} s", "<= 1.5 s")] + rows
     if not args.skip_tests:
-        print("\n== tests ==")
-        for (name, seconds), goal in zip(suite_times().items(), (180, 30)):
-            print(f"  {name}: {seconds:.0f} s (goal <= {goal} s)")
+        for (name, seconds), goal in zip(suite_times().items(), ("<= 180 s", "<= 30 s")):
+            rows.append((f"`{name}`", f"{seconds:.0f} s", goal))
+    print(f"\n== the everyday loop ({time.strftime('%Y-%m-%d')}, {os.cpu_count()} cores, "
+          f"{cpu_model()}) ==")
+    print("| what | measured | goal |\n|---|---|---|")
+    for row in rows:
+        print("| " + " | ".join(row) + " |")
 
 
 if __name__ == "__main__":

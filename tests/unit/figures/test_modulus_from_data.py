@@ -228,7 +228,8 @@ def test_a_record_too_short_for_the_bootstrap_says_so_and_leaves_its_band_out(tm
     rec = microscopy_record(frame_rate=90.0, n_frames=16, tracking_noise_um=0.1, seed=2)
     rec.drop_vars("q_true").to_netcdf(tmp_path / "short.nc")
     run = oddehd_cli("modulus", tmp_path / "short.nc", "--from-data", "--viscosity", "1e-3",
-                     "-o", tmp_path / "out.nc", "--n-links", 20, "--n-phase", 8, "--quiet")
+                     "-o", tmp_path / "out.nc", "--n-links", 20, "--n-phase", 8, "--estimator",
+                     "linear", "--noise", "additive", "--quiet")
     assert run.returncode == 0, run.stderr
     assert "oddehd: warning: the record (16 frames) holds fewer than 4 blocks" in run.stderr
     ds = xr.load_dataset(tmp_path / "out.nc")
