@@ -138,7 +138,8 @@ def main():
     print("\n== odd-bending modulus from data ==")
     bench_modulus_from_data.main()
     rows = [("SDE, dynamics only, steps/s (multiplicative / literal / additive)",
-             " / ".join(f"{rates[m][1]:.2e}" for m in ("multiplicative", "literal", "additive")),
+             " / ".join(f"{rates[m][1]:.2e}" for m in ("multiplicative", "literal", "additive"))
+             + f" (the random numbers alone: {rates['generator alone'][1]:.2e})",
              ">= 1.2e8 each")]
     if not args.skip_workflow:
         wf = workflow_times()
