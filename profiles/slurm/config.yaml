@@ -12,6 +12,8 @@ default-resources:
   runtime: 20
   # slurm_account: "my_account"
   # slurm_partition: "my_partition"
+# sweep_block asks for its runtime by its block's size (workflow/rules/sweeps.smk);
+# a runtime set here would override it.
 set-resources:
   noise_statistics:
     cpus_per_task: 2
@@ -19,8 +21,5 @@ set-resources:
     runtime: 30
   convergence:
     mem_mb: 4000
-  sweep_block:
-    mem_mb: 1000
-    runtime: 10
 set-threads:
   noise_statistics: 2

@@ -162,3 +162,17 @@ def test_the_drag_ratio_axis_is_the_sections_drag_ratio():
     xr.testing.assert_identical(swept, direct)
     assert float(default.drag_ratio) == section["drag_ratio"] == 0.5
     assert not np.allclose(swept.modulus_imag, default.modulus_imag, rtol=1e-3)
+
+
+def test_elastic_matrices_on_request_on_the_union_of_joints():
+    """With elastic_matrix, K is kept (divided by Sp^4); filaments of 12 and 16 links share
+    a grid of joint positions, each NaN exactly where it has no joint."""
+    section = small("sinusoidal")
+    blocks = [sweep_block_dataset(section, [(1.5, n, 0.5, "rft")], HYDRO, elastic_matrix=True)
+              for n in (12, 16)]
+    grid = at_sperm_numbers(sweep_grid(blocks), [2.0])
+    k = grid.K_over_sp4.isel(wavenumber_over_2pi=0, drag_ratio=0, hydrodynamics=0, r=1)
+    for n, block in zip((12, 16), blocks):
+        own = block.K.isel(point=0, r=1)
+        np.testing.assert_array_equal(k.sel(n_links=n, s=own.s, s_prime=own.s_prime), own)
+        assert int(np.isfinite(k.sel(n_links=n)).sum()) == (n - 1) ** 2
