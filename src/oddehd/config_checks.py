@@ -8,16 +8,28 @@ No heavy imports (the Snakefile loads it on every run, a no-op included).
 
 from __future__ import annotations
 
+import itertools
 import math
 
 from .budget import Cost, check, filament_cost, simulation_cost
 
-__all__ = ["non_finite_keys", "config_costs", "check_config"]
+__all__ = ["non_finite_keys", "config_costs", "check_config", "sweep_points"]
 
 #: Model sections (each with a filament, a modulus and a swimming run).
 MODEL_SECTIONS = ("sinusoidal", "chlamydomonas", "human_sperm")
 #: Model sections with a parameter sweep (sections of ``sweeps``).
 SWEEP_MODELS = ("sinusoidal", "chlamydomonas")
+
+
+def sweep_points(config, model):
+    """The points of a model's sweep: ``(wavenumber_over_2pi, n_links, drag_ratio,
+    hydrodynamics)``, the product of its lists in their order (no ``drag_ratio`` list:
+    the model section's).  The sperm numbers are not points: they follow from one
+    computation (:func:`oddehd.figures.models.at_sperm_numbers`)."""
+    grid = config["sweeps"][model]
+    return list(itertools.product(grid["wavenumber_over_2pi"], grid["n_links"],
+                                  grid.get("drag_ratio", [config[model]["drag_ratio"]]),
+                                  grid["hydrodynamics"]))
 
 
 def non_finite_keys(value, key=""):
@@ -81,9 +93,8 @@ def config_costs(config):
         grid, sec = sweeps[name], config[name]
         # A job computes a block of points, one after the other: a block of the
         # heaviest of them bounds its time.
-        drag_ratios = len(grid.get("drag_ratio", [None]))
-        size = min(sweeps["points_per_job"], drag_ratios * math.prod(
-            len(grid[k]) for k in ("wavenumber_over_2pi", "n_links", "hydrodynamics")))
+        n_points = len(sweep_points(config, name))
+        size = min(sweeps["points_per_job"], n_points)
         for n in grid["n_links"]:
             for h in grid["hydrodynamics"]:
                 point = _modulus(f"sweeps.{name} (a block of n_links = {n}, {h})",
@@ -92,9 +103,8 @@ def config_costs(config):
         # The combined file in memory: the modulus of every point (and its K on request).
         per_point = [len(sec["modulus"]["radii"]) * (2 * sec["modulus"]["n_nu_hat"] + (
             (n - 1) ** 2 if sweeps["elastic_matrices"] else 0)) for n in grid["n_links"]]
-        costs.append(_array(f"sweeps.{name} (the combined file)", len(
-            grid["wavenumber_over_2pi"]) * len(grid["hydrodynamics"]) * drag_ratios
-            * sum(per_point)))
+        costs.append(_array(f"sweeps.{name} (the combined file)",
+                            n_points // len(grid["n_links"]) * sum(per_point)))
     noise = config["noise"]
     sim, hist = noise["simulation"], noise["histogram"]
     steps = sim["n_traj"] * (sim["t_burn"] + sim["t_run"]) / sim["dt"]

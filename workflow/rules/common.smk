@@ -1,6 +1,5 @@
 import functools
 import hashlib
-import itertools
 import re
 import warnings
 from pathlib import Path
@@ -9,7 +8,7 @@ from snakemake.exceptions import WorkflowError
 from snakemake.logging import logger
 from snakemake.utils import validate
 
-from oddehd.config_checks import check_config
+from oddehd.config_checks import check_config, sweep_points
 from oddehd.figures.config import FILAMENT_KEYS
 from oddehd.provenance import code_digests, read_digest_memo, write_digest_memo
 
@@ -182,20 +181,9 @@ def fig14_modulus(model):
 
 @functools.cache
 def sweep_blocks(model):
-    """A model's sweep points (wavenumber_over_2pi, n_links, drag_ratio, hydrodynamics),
-    the product of its lists in their order (no drag_ratio list: the section's), in
-    blocks of sweeps.points_per_job (one job each).  The
-    sperm numbers are not points: they follow from one computation
-    (oddehd.figures.models.at_sperm_numbers)."""
-    grid, size = config["sweeps"][model], config["sweeps"]["points_per_job"]
-    points = list(
-        itertools.product(
-            grid["wavenumber_over_2pi"],
-            grid["n_links"],
-            grid.get("drag_ratio", [config[model]["drag_ratio"]]),
-            grid["hydrodynamics"],
-        )
-    )
+    """A model's sweep points (oddehd.config_checks.sweep_points) in blocks of
+    sweeps.points_per_job (one job each)."""
+    points, size = sweep_points(config, model), config["sweeps"]["points_per_job"]
     return [points[i : i + size] for i in range(0, len(points), size)]
 
 

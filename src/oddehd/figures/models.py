@@ -164,8 +164,7 @@ def sweep_point_dataset(model, wavenumber_over_2pi, n_links, hydrodynamics=("rft
 
     ``model`` is the config section (its own values of the swept parameters, if
     present, are replaced; ``drag_ratio`` None keeps the section's); ``hydrodynamics``
-    is ``(name, mapping)`` of the
-    hydrodynamic model (:func:`build_filament`).  The sperm number is not a sweep axis
+    is ``(name, mapping)`` of the hydrodynamic model (:func:`build_filament`).  The sperm number is not a sweep axis
     of the computation: at a prescribed waveform the shape resistance, hence the
     modulus, is proportional to ``xi_perp = Sp^4`` for every hydrodynamic model (RFT,
     Stokeslets and a head: each drag is linear in the viscosity), so a point is
@@ -175,9 +174,8 @@ def sweep_point_dataset(model, wavenumber_over_2pi, n_links, hydrodynamics=("rft
     -------
     xarray.Dataset
         The modulus on ``(r, nu_hat)`` and its peaks on ``r``, with the scalar
-        coordinates of :data:`SWEEP_AXES`; the
-        elastic matrices ``K`` on ``(r, s, s_prime)`` only with ``elastic_matrix``
-        (they are ``n_links^2`` numbers per circle).
+        coordinates of :data:`SWEEP_AXES`; the elastic matrices ``K`` on
+        ``(r, s, s_prime)`` only with ``elastic_matrix`` (``n_links^2`` numbers a circle).
     """
     name, hydro = hydrodynamics
     drag_ratio = float(model["drag_ratio"] if drag_ratio is None else drag_ratio)
@@ -272,14 +270,14 @@ def sweep_grid(blocks):
     """
     ds = xr.concat(list(blocks), dim="point", coords="different", compat="equals",
                    join="outer", combine_attrs="drop_conflicts")
-    index = ds.set_index(point=list(SWEEP_AXES)).indexes["point"]
+    ds = ds.set_index(point=list(SWEEP_AXES))
+    index = ds.indexes["point"]
     if index.has_duplicates:
         twice = index[index.duplicated()][0]
         raise ValueError(f"sweep point {dict(zip(SWEEP_AXES, twice))} appears twice")
     # Blocks read from files carry their on-disk encodings (a name 'rft' as 3 characters
     # would cut 'stokeslets_head' to 'sto' on writing): the grid is written afresh.
-    grid = ds.set_index(point=list(SWEEP_AXES)).unstack("point").drop_encoding()
-    return grid.transpose(*SWEEP_AXES, ...)
+    return ds.unstack("point").drop_encoding().transpose(*SWEEP_AXES, ...)
 
 
 def at_sperm_numbers(points, sperm_numbers):

@@ -252,7 +252,7 @@ def loglog_above_floor(ax, x, y, fmt, label, floor):
         ax.axhline(floor, color="0.6", lw=0.6, ls=":", gid="rounding_floor")
 
 
-#: Panels of the sweep summary at most (one per n_links and hydrodynamic model).
+#: Panels of the sweep summary at most (one per n_links, drag ratio and hydrodynamics).
 MAX_SWEEP_PANELS = 6
 
 
@@ -264,9 +264,10 @@ def plot_sweep(sweep, title=""):
     nu_hat / 2 pi against nu / 2 pi, one colour per radius r, with the line
     nu_hat = nu; bottom row: the peak heights divided by Sp^4 (the same at every
     sperm number, so one curve stands for the whole sperm-number axis).  One column
-    per n_links, drag ratio and hydrodynamic model (the first :data:`MAX_SWEEP_PANELS`).  A grid
-    point whose modulus is NaN (fewer than ``min_phase_fraction`` of its phase samples
-    inside the model) is a cross at the panel's foot, in its radius's colour.
+    per n_links, drag ratio and hydrodynamic model (the first
+    :data:`MAX_SWEEP_PANELS`).  A grid point whose modulus is NaN (fewer than
+    ``min_phase_fraction`` of its phase samples inside the model) is a cross at the
+    panel's foot, in its radius's colour.
     """
     combos = [(n, g, h) for n in sweep.n_links.values for g in sweep.drag_ratio.values
               for h in sweep.hydrodynamics.values]
