@@ -59,6 +59,7 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
+from . import _sfi_programs
 from .trajectory import check_trajectory
 
 #: The noise models a fit can infer (the literal A02 tensor is simulated only).
@@ -146,7 +147,9 @@ def _bases():
 
     diffusion = {"additive": identity_matrix_basis(2),
                  "multiplicative": make_basis(multiplicative, dim=2, rank=2, n_features=2)}
-    return normal_form, cubic, diffusion
+    shared = _sfi_programs.shared_basis
+    return (shared(normal_form), shared(cubic),
+            {name: shared(basis) for name, basis in diffusion.items()})
 
 
 def _elastic_from_drift(c, cov_c, noise, diff, diff_var):
@@ -503,6 +506,17 @@ def _variables(elastic, elastic_err, forms, forms_err, strengths, entropy, rate_
     return data
 
 
+def _reusing_programs(fit):
+    """``fit`` with SFI's compiled parametric programs shared between its fits and
+    those of earlier calls (:mod:`oddehd.stochastic._sfi_programs`)."""
+    @functools.wraps(fit)
+    def wrapper(*args, **kwargs):
+        with _sfi_programs.shared():
+            return fit(*args, **kwargs)
+    return wrapper
+
+
+@_reusing_programs
 def fit_normal_form(q, noise=FITTED_NOISE_MODELS, estimator=ESTIMATORS, select_model=True,
                     measurement_noise=None):
     """Fit the stochastic normal form to a trajectory in the (q1, q2) plane.
@@ -597,6 +611,7 @@ def fit_normal_form(q, noise=FITTED_NOISE_MODELS, estimator=ESTIMATORS, select_m
     return ds
 
 
+@_reusing_programs
 def fit_constants(x, dt, noise, estimator, strengths, measurement_noise=None):
     """The elastic constants (ke, ko, kn, kno) of a resample, its noise held fixed.
 
