@@ -36,6 +36,26 @@ def _tangent_angle(s, q, nu, amplitude, mean_curvature):
     return mean_curvature * s + amplitude / nu * (q1 * np.sin(nu * s) + q2 * (1 - np.cos(nu * s)))
 
 
+def _centrelines(q, nu, amplitude, mean_curvature, n_points, frames_per_block=64):
+    """Points (time, point, xy) of each frame's centreline of unit length: the
+    trapezoidal integral of the unit tangent on the fine grid, read at ``n_points``
+    equally spaced points.  Frames are independent: done in blocks that stay in the
+    cache (the whole record at once is 0.2 GB a temporary at 6500 frames)."""
+    s = np.linspace(0.0, 1.0, FINE_POINTS)
+    h = s[1] - s[0]
+    along = np.linspace(0.0, 1.0, n_points)
+    out = np.empty((q.shape[0], n_points, 2))
+    for start in range(0, q.shape[0], frames_per_block):
+        block = slice(start, start + frames_per_block)
+        psi = _tangent_angle(s, q[block], nu, amplitude, mean_curvature)
+        for k, f in enumerate((np.cos, np.sin)):
+            v = f(psi)
+            c = np.concatenate([np.zeros((v.shape[0], 1)),
+                                np.cumsum(0.5 * h * (v[:, 1:] + v[:, :-1]), axis=1)], axis=1)
+            out[block, :, k] = [np.interp(along, s, row) for row in c]
+    return out
+
+
 def microscopy_record(*, ke=-30.0, ko=80.0, kn=30.0, kno=-15.0, noise="additive", D=1.5,
                       D_r=None, D_theta=None, frame_rate=90.0, n_frames=279, length_um=46.0,
                       tracking_noise_um=0.2, n_points=41, wavenumber_over_2pi=1.0,
@@ -89,17 +109,7 @@ def microscopy_record(*, ke=-30.0, ko=80.0, kn=30.0, kno=-15.0, noise="additive"
                      steps_per_sample=int(steps_per_frame), t_burn=20.0 / abs(ke),
                      seed=seed).isel(trajectory=0).values
     nu = 2 * np.pi * wavenumber_over_2pi
-    amplitude = tangent_amplitude * nu
-    s = np.linspace(0.0, 1.0, FINE_POINTS)
-    psi = _tangent_angle(s, q, nu, amplitude, mean_curvature)
-    h = s[1] - s[0]
-    xy = []
-    for f in (np.cos, np.sin):  # trapezoidal integral of the unit tangent
-        v = f(psi)
-        xy.append(np.concatenate([np.zeros((v.shape[0], 1)),
-                                  np.cumsum(0.5 * h * (v[:, 1:] + v[:, :-1]), axis=1)], axis=1))
-    along = np.linspace(0.0, 1.0, int(n_points))
-    points = np.stack([np.stack([np.interp(along, s, c) for c in comp]) for comp in xy], -1)
+    points = _centrelines(q, nu, tangent_amplitude * nu, mean_curvature, int(n_points))
     rng = np.random.default_rng([int(seed), 1])  # a stream apart from the SDE's
     points = length_um * points + tracking_noise_um * rng.standard_normal(points.shape)
     um = {"units": "um", "long_name": "centreline coordinate"}
