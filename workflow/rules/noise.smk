@@ -41,6 +41,8 @@ rule noise_fit:
     conda:
         "../envs/oddehd.yaml"
     threads: 1
+    resources:
+        jax_jobs=1,
     params:
         code=code("noise_fit"),
         settings=config["human_sperm"]["noise_fit"],
@@ -63,6 +65,8 @@ rule modulus_from_data:
     conda:
         "../envs/oddehd.yaml"
     threads: 1
+    resources:
+        jax_jobs=1,
     params:
         code=code("modulus_from_data"),
         n_links=config["human_sperm"]["n_links"],

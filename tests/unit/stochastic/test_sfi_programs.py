@@ -6,15 +6,12 @@ import types
 
 import jax.monitoring
 import numpy as np
-import pytest
 
 from oddehd.stochastic import _sfi_programs
 from oddehd.stochastic.inference import _bases, fit_constants, fit_normal_form
 from oddehd.stochastic.noise import NoisyLimitCycle
 from oddehd.stochastic.normal_form import NormalForm
 from oddehd.stochastic.sde import trajectories
-
-pytestmark = pytest.mark.xdist_group("test_inference")  # the SFI tests' worker
 
 STRENGTHS = (0.1, 0.2)  # D_r, D_theta
 
