@@ -3,8 +3,3 @@
 # atomically, and jobs that were interrupted are rerun.
 rerun-incomplete: true
 printshellcmds: true
-# The two JAX jobs (noise_fit, modulus_from_data) compile many of the same XLA programs:
-# one at a time, the second finds them in JAX's persistent cache (on a new machine the
-# pair costs ~70 CPU-s instead of ~85).
-resources:
-  - jax_jobs=1

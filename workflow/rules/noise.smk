@@ -41,8 +41,6 @@ rule noise_fit:
     conda:
         "../envs/oddehd.yaml"
     threads: 1
-    resources:
-        jax_jobs=1,
     params:
         code=code("noise_fit"),
         settings=config["human_sperm"]["noise_fit"],
@@ -65,8 +63,6 @@ rule modulus_from_data:
     conda:
         "../envs/oddehd.yaml"
     threads: 1
-    resources:
-        jax_jobs=1,
     params:
         code=code("modulus_from_data"),
         n_links=config["human_sperm"]["n_links"],
