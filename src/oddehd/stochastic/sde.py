@@ -20,7 +20,10 @@ trajectory draws from its own splitmix64 stream seeded by ``(seed, index)``
 (normals by the ziggurat), and trajectories are reduced in fixed chunks, so
 results do not depend on the number of threads.  Within a chunk, ``LANES``
 trajectories advance in lockstep (1.5-2x the steps per second of one at a time,
-whose chain of exponentials is latency-bound).  Estimators are accumulated per
+whose chain of exponentials is latency-bound); the multiplicative lanes take their
+radii's exponentials from a polynomial that vectorises (np.exp does not: 1.3x the
+steps per second), within a few ulp of np.exp, and repeat the rare step beyond
+its range with np.exp.  Estimators are accumulated per
 chunk after a burn-in; their standard errors come from the spread of the chunk
 means (independent trajectories).
 """
@@ -157,18 +160,43 @@ def _step_cartesian(noise, q1, q2, ke, ko, kn, kno, s_r, s_t, w1, w2, dt):
     return q1 + 0.5 * (f1 + h1) * dt + 0.5 * (g1 + e1), q2 + 0.5 * (f2 + h2) * dt + 0.5 * (g2 + e2)
 
 
+#: Largest |argument| of the lanes' polynomial exponential (:func:`_exp_small`).
+EXP_SMALL = 0.5
+#: 1 / k for k = 1 .. 15: the Horner form of exp's Taylor polynomial to x^15.
+_INV_K = 1.0 / np.arange(1, 16)
+
+
 @nb.njit(inline="always")
-def _step_polar(u, th, r, ke, ko, kn, kno, s_r, s_t, w1, w2, dt):
+def _exp_small(x):
+    """exp(x) for |x| <= EXP_SMALL: its Taylor polynomial to x^15 in Horner form,
+    1 + x (1 + x/2 (1 + x/3 (...))), truncated 5e-19 relative at x = 0.5 and within
+    a few ulp of np.exp (tested); unlike np.exp it vectorises over the lanes."""
+    p = 1.0
+    for k in range(14, -1, -1):
+        p = 1.0 + x * p * _INV_K[k]
+    return p
+
+
+@nb.njit(inline="always")
+def _step_polar(u, th, r, ke, ko, kn, kno, s_r, s_t, w1, w2, dt, exact=True):
     """One stochastic Heun step of the multiplicative model in (u = ln r, theta), where
-    its noise is additive; returns (u, theta, r)."""
+    its noise is additive; returns (u, theta, r) and whether the step is exact.
+
+    ``exact=False`` (the lanes): the radii as ``r exp(du)`` with the polynomial
+    exponential, and False where a ``|du|`` exceeds its range (the caller then
+    repeats the step exactly)."""
     r2 = r * r
     fu, ft = -(ke + kn * r2), ko + kno * r2
     up = u + fu * dt + s_r * w1
-    rp = np.exp(up)
+    dp = up - u
+    rp = np.exp(up) if exact else r * _exp_small(dp)
     r2p = rp * rp
     un = u + 0.5 * (fu - (ke + kn * r2p)) * dt + s_r * w1
     thn = th + 0.5 * (ft + ko + kno * r2p) * dt + s_t * w2
-    return un, thn, np.exp(un)
+    dn = un - u
+    if exact:
+        return un, thn, np.exp(un), True
+    return un, thn, r * _exp_small(dn), max(abs(dp), abs(dn)) <= EXP_SMALL
 
 
 @nb.njit(inline="always")
@@ -212,6 +240,7 @@ def _run_chunk(chunk, noise, ke, ko, kn, kno, d_r, d_t, q0, n_traj, n_burn, n_st
         x1, x2, x3 = np.empty(n_l), np.empty(n_l), np.zeros(n_l)
         y1, y2, y3 = np.empty(n_l), np.empty(n_l), np.empty(n_l)  # the state before
         w1, w2 = np.empty(n_l), np.empty(n_l)
+        ok = np.empty(n_l, dtype=np.bool_)
         area, work = np.zeros(n_l), np.zeros(n_l)
         for lane in range(n_l):
             st[lane] = _seed_state(seed, first + lane * n_chunks)
@@ -230,9 +259,14 @@ def _run_chunk(chunk, noise, ke, ko, kn, kno, d_r, d_t, q0, n_traj, n_burn, n_st
                 y1[lane], y2[lane], y3[lane] = x1[lane], x2[lane], x3[lane]
             if noise == 0:
                 for lane in range(n_l):
-                    x1[lane], x2[lane], x3[lane] = _step_polar(
+                    x1[lane], x2[lane], x3[lane], ok[lane] = _step_polar(
                         y1[lane], y2[lane], y3[lane], ke, ko, kn, kno, s_r, s_t, w1[lane],
-                        w2[lane], dt)
+                        w2[lane], dt, False)
+                for lane in range(n_l):  # the rare large steps, with np.exp
+                    if not ok[lane]:
+                        x1[lane], x2[lane], x3[lane], _ = _step_polar(
+                            y1[lane], y2[lane], y3[lane], ke, ko, kn, kno, s_r, s_t, w1[lane],
+                            w2[lane], dt)
             else:
                 for lane in range(n_l):
                     x1[lane], x2[lane] = _step_cartesian(
@@ -311,7 +345,7 @@ def _trajectory(i, noise, ke, ko, kn, kno, d_r, d_t, q0, n_burn, dt, seed, sampl
         state, z1, z2 = _normal_pair(state)
         w1, w2 = z1 * sq, z2 * sq
         if noise == 0:
-            u, th, r = _step_polar(u, th, r, ke, ko, kn, kno, s_r, s_t, w1, w2, dt)
+            u, th, r, _ = _step_polar(u, th, r, ke, ko, kn, kno, s_r, s_t, w1, w2, dt)
         else:
             q1, q2 = _step_cartesian(noise, q1, q2, ke, ko, kn, kno, s_r, s_t, w1, w2, dt)
 

@@ -180,3 +180,24 @@ def test_bad_arguments():
         simulate(NoisyLimitCycle(NormalForm(**P), "additive", 0.1, 0.2))
     with pytest.raises(ValueError, match="n_traj"):
         simulate(NoisyLimitCycle(NormalForm(**P), "multiplicative", 0.1, 0.1), n_traj=10)
+
+
+def test_the_lanes_exponential_is_within_a_few_ulp_of_numpys():
+    """The polynomial exponential of the multiplicative steps (it vectorises, np.exp
+    does not) on its whole range, to 4 ulp."""
+    x = np.linspace(-sde.EXP_SMALL, sde.EXP_SMALL, 20001)
+    fast = np.array([sde._exp_small(v) for v in x])
+    assert np.max(np.abs(fast / np.exp(x) - 1)) <= 4 * np.finfo(float).eps
+
+
+@pytest.mark.parametrize("w1, exact", [(0.01, True), (1.5, False)])
+def test_a_lane_step_is_the_exact_step_or_says_it_is_not(w1, exact):
+    """Within the polynomial's range the lanes' step agrees with np.exp's to rounding;
+    beyond it, it says so (and the simulation repeats that step with np.exp)."""
+    args = (np.log(1.2), 0.3, 1.2, -1.0, 1.0, 1.0, 1.0, 0.5, 0.5, w1, -0.02, 2e-3)
+    u, th, r, ok = sde._step_polar(*args, False)
+    ue, the, re, _ = sde._step_polar(*args)
+    assert ok == exact
+    assert (u, th) == (ue, the)
+    if exact:
+        assert r == pytest.approx(re, rel=4 * np.finfo(float).eps)
