@@ -121,7 +121,8 @@ def _bases():
     first, then a complement spanning the other cubic fields), and the diffusion
     tensors of each noise model.  Built once per process: SFI's traced programs hang
     on the basis objects, so later fits reuse them (a second linear fit takes 0.4 s
-    instead of 1.0 s; the results are identical)."""
+    instead of 1.0 s; the results are identical), and each hands out one PSF, whose
+    parametric programs later fits share (:mod:`._sfi_programs`)."""
     import jax.numpy as jnp
 
     from SFI.bases import identity_matrix_basis, ones_basis, unit_axes, x_components
@@ -619,8 +620,8 @@ def fit_constants(x, dt, noise, estimator, strengths, measurement_noise=None):
     refitted, with the noise strengths of the full fit (``strengths``, in the order
     of :data:`NOISE_PARAMETERS`), which also set the Ito correction of ``ke``
     (multiplicative noise) and, for the parametric estimator, the fixed diffusion
-    and measurement noise of SFI's fast path (no noise profile: 0.8 s instead of
-    3.4 s a fit).  ``x`` may be made of blocks separated by NaN rows (SFI's mask
+    and measurement noise of SFI's fast path (no noise profile; 0.1-0.25 s a refit of a
+    shape seen before, its programs shared, against 3.4 s with the profile).  ``x`` may be made of blocks separated by NaN rows (SFI's mask
     drops the increments across them).
 
     Parameters
