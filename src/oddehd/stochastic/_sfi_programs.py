@@ -13,8 +13,10 @@ a fit of a shape seen before runs the compiled program.  The results are bit for
 those of separate programs (``tests/unit/stochastic/test_sfi_programs.py``, which also
 checks that the sharing is active at the pinned SFI).  A runner with anything else in
 its configuration (another PSF, an attribute of a type not listed) keeps its own
-programs, as SFI made it; if SFI's internals change, nothing is shared and fits are
-only slower.
+programs, as SFI made it, so a new kind of configuration in a later SFI turns the
+sharing off rather than mixing programs; a later SFI whose closures read a runner's
+data or per-fit state (``_STATE``) would need that list revisited, which the
+bit-for-bit test would show.
 """
 
 from __future__ import annotations
