@@ -621,8 +621,9 @@ def fit_constants(x, dt, noise, estimator, strengths, measurement_noise=None):
     of :data:`NOISE_PARAMETERS`), which also set the Ito correction of ``ke``
     (multiplicative noise) and, for the parametric estimator, the fixed diffusion
     and measurement noise of SFI's fast path (no noise profile; 0.1-0.25 s a refit of a
-    shape seen before, its programs shared, against 3.4 s with the profile).  ``x`` may be made of blocks separated by NaN rows (SFI's mask
-    drops the increments across them).
+    shape seen before, its programs shared, against 3.4 s with the profile).  ``x`` may
+    be made of blocks separated by NaN rows (SFI's mask drops the increments across
+    them).
 
     Parameters
     ----------

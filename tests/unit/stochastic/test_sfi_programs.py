@@ -14,12 +14,13 @@ from oddehd.stochastic.normal_form import NormalForm
 from oddehd.stochastic.sde import trajectories
 
 STRENGTHS = (0.1, 0.2)  # D_r, D_theta
+DT = 2 * np.pi / 1.5 / 16  # 16 samples a period
 
 
 def _record(seed, n_samples=291):
     """A short multiplicative-noise record (an odd length: its programs are its own)."""
     model = NoisyLimitCycle(NormalForm(-1.0, 1.0, 1.0, 0.5), "multiplicative", *STRENGTHS)
-    return trajectories(model, n_samples=n_samples, sample_interval=2 * np.pi / 1.5 / 16,
+    return trajectories(model, n_samples=n_samples, sample_interval=DT,
                         n_traj=1, seed=seed).isel(trajectory=0)
 
 
@@ -41,11 +42,10 @@ def _chunk_traces(fit, *args):
 
 def test_a_bootstrap_refit_reuses_the_programs_and_its_numbers():
     first, second = (_record(seed).values for seed in (1, 2))
-    dt = 2 * np.pi / 1.5 / 16
     args = ("multiplicative", "parametric", STRENGTHS)
-    fit_constants(first, dt, *args)
-    alone, alone_traces = _chunk_traces(fit_constants.__wrapped__, second, dt, *args)
-    shared, shared_traces = _chunk_traces(fit_constants, second, dt, *args)
+    fit_constants(first, DT, *args)
+    alone, alone_traces = _chunk_traces(fit_constants.__wrapped__, second, DT, *args)
+    shared, shared_traces = _chunk_traces(fit_constants, second, DT, *args)
     assert alone_traces >= 1  # without sharing SFI retraces (and the listener sees it)
     assert shared_traces == 0
     np.testing.assert_array_equal(shared, alone)
