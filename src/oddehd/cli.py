@@ -28,6 +28,8 @@ import numpy as np
 from . import __version__
 from .atomic import check_writable
 from .budget import WorkWarning, check, filament_cost
+from .data.denoise import DENOISE_METHODS, DenoiseWarning
+from .data.frames import FRAMES
 from .data.loaders import WaveformWarning
 from .filament.elasticity import GeometryWarning, SparseCircleWarning
 from .provenance import code_digests, git_commit, with_provenance
@@ -73,6 +75,13 @@ def _waveform_options(parser):
     parser.add_argument("--plane-angle", type=_finite,
                         help="3-D data: projection plane direction in (y, z), degrees "
                              "(default: the most two-dimensional plane)")
+    parser.add_argument("--denoise", choices=DENOISE_METHODS, default="spline",
+                        help="centrelines: smooth the tracker's points along the flagellum "
+                             "first (default spline; none to use them as they are)")
+    parser.add_argument("--frame", choices=FRAMES, default="auto",
+                        help="centrelines: the record's frame; auto detects a laboratory "
+                             "frame (the junction moves, the axis turns, the beat rolls) and "
+                             "brings it into the cell's (default auto)")
     parser.add_argument("--quiet", action="store_true",
                         help="no progress bar (shown only on a terminal anyway)")
 
@@ -197,7 +206,7 @@ def _compute(args):
     """(dataset, title, figure function) of the command."""
     reading = dict(n_links=args.n_links, frame_rate=args.frame_rate, cell=args.cell,
                    smoothing_degree=args.smoothing_degree or None,
-                   plane_angle=args.plane_angle)
+                   plane_angle=args.plane_angle, denoise=args.denoise, frame=args.frame)
     if args.command == "noise":
         from .figures.plotting import plot_fig13
 
@@ -273,6 +282,7 @@ def _run(args):
             warnings.simplefilter("always", WorkWarning)
             warnings.simplefilter("always", InferenceWarning)
             warnings.simplefilter("always", SparseCircleWarning)
+            warnings.simplefilter("always", DenoiseWarning)
             _check(args)
             _say_warnings(caught)
             ds, title, figure = _compute(args)
@@ -300,7 +310,7 @@ def _say_warnings(caught):
     left_out = [w for w in caught if issubclass(w.category, GeometryWarning)]
     for w in caught:
         if issubclass(w.category, (WaveformWarning, WorkWarning, InferenceWarning,
-                                   SparseCircleWarning)):
+                                   SparseCircleWarning, DenoiseWarning)):
             print("oddehd: warning: " + " ".join(str(w.message).split()), file=sys.stderr)
         elif not issubclass(w.category, GeometryWarning):
             warnings.showwarning(w.message, w.category, w.filename, w.lineno)

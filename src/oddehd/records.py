@@ -1,8 +1,10 @@
 """From a waveform file to the library's inputs and results: the functions behind the
 ``oddehd`` command, for Python users and the workflow's scripts.
 
-A record is read (:func:`oddehd.data.loaders.load_waveform`), checked for what a beat
-needs, turned into its PCA basis (:func:`waveform_basis`), and handed to the physics:
+A record is read (:func:`oddehd.data.loaders.load_waveform`), denoised along the
+flagellum (:func:`oddehd.data.denoise.denoise_centrelines`), brought into the cell's
+frame (:func:`oddehd.data.frames.body_frame`), checked for what a beat needs, turned
+into its PCA basis (:func:`waveform_basis`), and handed to the physics:
 the modulus with assumed constants (:func:`modulus_from_file`, the paper's Fig. 8), the
 noisy limit cycle fitted to it (:func:`noise_from_file`, Fig. 13), and the modulus in
 physical units from the record alone (:func:`modulus_from_data_file`, Fig. 15).  No
@@ -12,10 +14,15 @@ argument parsing and no plotting here (the command, :mod:`oddehd.cli`, adds thos
 from __future__ import annotations
 
 import warnings
+from typing import NamedTuple
 
 import numpy as np
+import xarray as xr
 
+from .data.beat import MAX_FREQUENCY_DISAGREEMENT, beat_diagnostics
 from .data.centreline import data_waveform
+from .data.denoise import denoise_centrelines
+from .data.frames import body_frame
 from .data.loaders import WaveformError, WaveformWarning, load_waveform
 from .data.shape_basis import basis_dataset
 from .filament.elasticity import MIN_PHASE_FRACTION
@@ -25,8 +32,8 @@ from .filament.hydrodynamics import Filament
 from .stochastic.normal_form import NormalForm
 from .stochastic.trajectory import check_time
 
-__all__ = ["MIN_TWO_MODE_VARIANCE", "MIN_MOTION", "cycles_in_record", "waveform_basis",
-           "checked_basis",
+__all__ = ["MIN_TWO_MODE_VARIANCE", "MIN_MOTION", "cycles_in_record", "PreparedRecord",
+           "prepare_record", "waveform_basis", "checked_basis",
            "modulus_from_file", "tracked_record", "modulus_from_data_file",
            "noise_from_file"]
 
@@ -67,8 +74,39 @@ def cycles_in_record(q, time):
     return float(turns)
 
 
+class PreparedRecord(NamedTuple):
+    """A record on its way to the pipeline: as read, denoised (in its own frame), and in
+    the cell's frame (what the pipeline uses)."""
+
+    data: xr.Dataset
+    denoised: xr.Dataset
+    record: xr.Dataset
+
+
+def prepare_record(data, *, denoise="spline", frame="auto", path="waveform"):
+    """A record as read, denoised and in the cell's frame.
+
+    Parameters
+    ----------
+    data : xarray.Dataset
+        As :func:`oddehd.data.loaders.load_waveform` reads it.
+    denoise : {"spline", "none"}
+        :func:`oddehd.data.denoise.denoise_centrelines`.
+    frame : {"auto", "body", "lab"}
+        :func:`oddehd.data.frames.body_frame`.
+    path : str
+        Named in warnings and errors.
+
+    Returns
+    -------
+    PreparedRecord
+    """
+    denoised = denoise_centrelines(data, denoise, path)
+    return PreparedRecord(data, denoised, body_frame(denoised, frame, path))
+
+
 def waveform_basis(path, *, n_links=80, frame_rate=None, cell=None, smoothing_degree=5,
-                   plane_angle=None):
+                   plane_angle=None, denoise="spline", frame="auto"):
     """PCA basis of a user's waveform file, scaled to the data's mean orbit, after the
     checks that a beat needs.
 
@@ -81,6 +119,8 @@ def waveform_basis(path, *, n_links=80, frame_rate=None, cell=None, smoothing_de
         For MATLAB files.
     smoothing_degree, plane_angle :
         See :func:`oddehd.data.centreline.data_waveform`.
+    denoise, frame :
+        See :func:`prepare_record`.
 
     Returns
     -------
@@ -98,12 +138,13 @@ def waveform_basis(path, *, n_links=80, frame_rate=None, cell=None, smoothing_de
         When the two leading modes hold less than half of the shape variance.
     """
     data = load_waveform(path, frame_rate=frame_rate, cell=cell)
-    return checked_basis(data, path, n_links, smoothing_degree, plane_angle)[1]
+    record = prepare_record(data, denoise=denoise, frame=frame, path=path).record
+    return checked_basis(record, path, n_links, smoothing_degree, plane_angle)[1]
 
 
 def checked_basis(data, path, n_links, smoothing_degree, plane_angle):
-    """(relative angles, basis) of a record already read, with :func:`waveform_basis`'s
-    checks and warning."""
+    """(relative angles, basis) of a record already read and prepared
+    (:func:`prepare_record`), with :func:`waveform_basis`'s checks and warning."""
     sigma = data_waveform(data, n_links, smoothing_degree, plane_angle)
     if float(np.ptp(sigma.sigma.values, axis=0).max()) <= MIN_MOTION:
         raise WaveformError(f"{path}: no beat: the shape does not change in time")
@@ -113,6 +154,17 @@ def checked_basis(data, path, n_links, smoothing_degree, plane_angle):
         raise WaveformError(f"{path}: not periodic: the record covers {turns:.2f} of a beat "
                             "cycle in the (q1, q2) plane (need at least one)")
     basis.attrs["cycles_in_record"] = turns
+    beat = beat_diagnostics(sigma.sigma, basis)
+    basis.attrs |= beat
+    if not beat["beat_consistent"]:
+        units = basis.attrs["phase_frequency_units"].replace("cycles per s", "Hz")
+        warnings.warn(
+            f"{path}: the beat frequency is uncertain: the phase of (q1, q2) advances at "
+            f"{beat['beat_frequency']:.4g} {units}, the spectrum of q1 peaks at "
+            f"{beat['beat_frequency_spectrum']:.4g} {units} (limit "
+            f"{MAX_FREQUENCY_DISAGREEMENT:.0%}); the wave travels {beat['wave_direction']} in "
+            f"the kymograph, {beat['mode_wave_direction']} by the modes (recorded as "
+            "beat_consistent = 0)", WaveformWarning, stacklevel=3)
     fraction = basis.attrs["variance_two_modes"]
     if fraction < MIN_TWO_MODE_VARIANCE:
         warnings.warn(f"{path}: the two leading PCA modes hold only {fraction:.0%} of the "
@@ -124,7 +176,7 @@ def checked_basis(data, path, n_links, smoothing_degree, plane_angle):
 def modulus_from_file(path, *, n_links=80, sperm_number=3.0, drag_ratio=0.5, clamped=False,
                       kd=0.1, frame_rate=None, cell=None, smoothing_degree=5, plane_angle=None,
                       n_phase=64, nu_hat_max_over_2pi=4.0, n_nu_hat=321, progress=None,
-                      min_phase_fraction=MIN_PHASE_FRACTION):
+                      min_phase_fraction=MIN_PHASE_FRACTION, denoise="spline", frame="auto"):
     """Odd-bending modulus on the limit cycle of a user's waveform file.
 
     The limit cycle is the unit circle of the PCA plane scaled to the data's mean
@@ -148,6 +200,8 @@ def modulus_from_file(path, *, n_links=80, sperm_number=3.0, drag_ratio=0.5, cla
         ``progress(done, total)`` after each phase sample.
     min_phase_fraction : float
         See :func:`oddehd.filament.elasticity.modulus_on_circles`.
+    denoise, frame :
+        See :func:`prepare_record`.
 
     Returns
     -------
@@ -161,7 +215,8 @@ def modulus_from_file(path, *, n_links=80, sperm_number=3.0, drag_ratio=0.5, cla
         For unusable data (:func:`waveform_basis`).
     """
     basis = waveform_basis(path, n_links=n_links, frame_rate=frame_rate, cell=cell,
-                           smoothing_degree=smoothing_degree, plane_angle=plane_angle)
+                           smoothing_degree=smoothing_degree, plane_angle=plane_angle,
+                           denoise=denoise, frame=frame)
     ds = modulus_dataset(
         basis, Filament(n_links, sperm_number, drag_ratio),
         NormalForm(ke=-1.0, ko=1.0, kn=1.0, kno=0.0, kd=kd), radii=[1.0], n_phase=n_phase,
@@ -172,13 +227,17 @@ def modulus_from_file(path, *, n_links=80, sperm_number=3.0, drag_ratio=0.5, cla
     return ds
 
 
-def tracked_record(path, data, n_links, smoothing_degree, plane_angle, seed):
-    """(basis, relative angles, :func:`oddehd.data.tracking.record_noise`) of a record."""
+def tracked_record(path, prepared, n_links, smoothing_degree, plane_angle, seed):
+    """(basis, relative angles, :func:`oddehd.data.tracking.record_noise`) of a
+    :class:`PreparedRecord`."""
     from .data.tracking import record_noise
 
-    waveform, basis = checked_basis(data, path, n_links, smoothing_degree, plane_angle)
-    return basis, waveform, record_noise(data, waveform.sigma, basis, smoothing_degree, seed,
-                                         path)
+    waveform, basis = checked_basis(prepared.record, path, n_links, smoothing_degree,
+                                    plane_angle)
+    return basis, waveform, record_noise(
+        prepared.data, prepared.denoised, waveform.sigma, basis, smoothing_degree, seed, path,
+        prepared.record.attrs.get("frame", "body"),
+        waveform.attrs.get("projection_angle_deg", plane_angle))
 
 
 def modulus_from_data_file(path, *, viscosity_pa_s, flagellum_radius_um=0.25,
@@ -186,7 +245,7 @@ def modulus_from_data_file(path, *, viscosity_pa_s, flagellum_radius_um=0.25,
                            estimator="parametric", n_bootstrap=40, block_beats=2.0, kd=0.1,
                            n_links=80, frame_rate=None, cell=None, smoothing_degree=5,
                            plane_angle=None, n_phase=64, nu_hat_max_over_2pi=4.0, n_nu_hat=321,
-                           n_draws=400, seed=0, progress=None):
+                           n_draws=400, seed=0, progress=None, denoise="spline", frame="auto"):
     """Odd-bending modulus in pN um^2 of a waveform file from the record alone.
 
     The normal form is fitted to the record's (q1, q2) (with the tracking noise,
@@ -206,7 +265,7 @@ def modulus_from_data_file(path, *, viscosity_pa_s, flagellum_radius_um=0.25,
         Default: measured from the centrelines (required for a tangent-angle record).
     noise, estimator, n_bootstrap, block_beats, kd, n_draws, seed :
         See :func:`oddehd.figures.modulus_from_data.modulus_from_data`.
-    n_links, frame_rate, cell, smoothing_degree, plane_angle :
+    n_links, frame_rate, cell, smoothing_degree, plane_angle, denoise, frame :
         As :func:`waveform_basis`.
     n_phase, nu_hat_max_over_2pi, n_nu_hat :
         Phase samples and the nu_hat grid.
@@ -230,15 +289,17 @@ def modulus_from_data_file(path, *, viscosity_pa_s, flagellum_radius_um=0.25,
     elif flagellum_length_um is None:
         raise WaveformError(f"{path}: a tangent-angle record has no length unit: give the "
                             "flagellum length (--flagellum-length UM)")
-    basis, waveform, tracking = tracked_record(path, data, n_links, smoothing_degree,
+    prepared = prepare_record(data, denoise=denoise, frame=frame, path=path)
+    basis, waveform, tracking = tracked_record(path, prepared, n_links, smoothing_degree,
                                                plane_angle, seed)
     if flagellum_length_um is None:
         flagellum_length_um = tracking["flagellum_length_um"]
     lam = tracking["measurement_noise"]
     alternative = None
     if smoothing_degree is not None:  # the smoothing's systematic error: two degrees more
-        alternative = data_waveform(data, n_links, smoothing_degree + 2, basis.attrs.get(
-            "waveform_projection_angle_deg", plane_angle)).sigma
+        alternative = data_waveform(prepared.record, n_links, smoothing_degree + 2,
+                                    basis.attrs.get("waveform_projection_angle_deg",
+                                                    plane_angle)).sigma
     ds = modulus_from_data(
         waveform.sigma, viscosity_pa_s=viscosity_pa_s, flagellum_length_um=flagellum_length_um,
         flagellum_radius_um=flagellum_radius_um, noise=noise, estimator=estimator, kd=kd,
@@ -252,12 +313,20 @@ def modulus_from_data_file(path, *, viscosity_pa_s, flagellum_radius_um=0.25,
     ds.attrs["tracking_noise_um"] = (np.nan if tracking["tracking_noise_um"] is None
                                      else tracking["tracking_noise_um"])
     ds.attrs["variance_two_modes"] = basis.attrs["variance_two_modes"]
+    ds.attrs |= record_attributes(prepared.record)
     return ds
+
+
+def record_attributes(record):
+    """The choices made on the way from the file (denoising, frame) as attributes."""
+    return {k: v for k, v in record.attrs.items()
+            if k.startswith(("denoise_", "frame", "tracking_noise_"))}
 
 
 def noise_from_file(path, *, noise=("additive", "multiplicative"),
                     estimator=("linear", "parametric"), select_model=True, n_links=80,
-                    frame_rate=None, cell=None, smoothing_degree=5, plane_angle=None):
+                    frame_rate=None, cell=None, smoothing_degree=5, plane_angle=None,
+                    denoise="spline", frame="auto"):
     """The noisy limit cycle inferred from a trajectory or waveform file (Fig. 13 data).
 
     For a centreline record the tracking noise is estimated from the points and the
@@ -272,7 +341,7 @@ def noise_from_file(path, *, noise=("additive", "multiplicative"),
         :func:`modulus_from_file` reads (its PCA as there: :func:`waveform_basis`).
     noise, estimator, select_model :
         See :func:`oddehd.stochastic.inference.fit_normal_form`.
-    n_links, frame_rate, cell, smoothing_degree, plane_angle :
+    n_links, frame_rate, cell, smoothing_degree, plane_angle, denoise, frame :
         For waveform files, as :func:`waveform_basis`.
 
     Returns
@@ -285,13 +354,16 @@ def noise_from_file(path, *, noise=("additive", "multiplicative"),
     from .figures.noise_fit import noise_fit_dataset
 
     tracking = {"tracking_noise_um": None, "measurement_noise": None}
+    attrs = {}
     if is_trajectory_file(path):
         q = load_trajectory(path)
     else:
         try:
             data = load_waveform(path, frame_rate=frame_rate, cell=cell)
-            basis, _, tracking = tracked_record(path, data, n_links, smoothing_degree,
+            prepared = prepare_record(data, denoise=denoise, frame=frame, path=path)
+            basis, _, tracking = tracked_record(path, prepared, n_links, smoothing_degree,
                                                 plane_angle, 0)
+            attrs = record_attributes(prepared.record)
         except MissingVariableError as err:
             raise MissingVariableError(f"{err}; or a trajectory 'q' on (time, mode)") from None
         q = basis.q
@@ -303,4 +375,5 @@ def noise_from_file(path, *, noise=("additive", "multiplicative"),
         raise InferenceError(f"{path}: {err}") from err
     if tracking["tracking_noise_um"] is not None:
         ds.attrs["tracking_noise_um"] = tracking["tracking_noise_um"]
+    ds.attrs |= attrs
     return ds

@@ -191,7 +191,9 @@ def data_waveform(data, n_links, smoothing_degree=None, plane_angle=None):
         ``sigma`` on (``time``, ``s``), with the choices made as attributes.
     """
     time = data.time.values
-    attrs = {"smoothing_degree": -1 if smoothing_degree is None else int(smoothing_degree)}
+    attrs = {"smoothing_degree": -1 if smoothing_degree is None else int(smoothing_degree)} | {
+        k: v for k, v in data.attrs.items()  # the way from the file (denoising, frame)
+        if k.startswith(("denoise_", "frame", "tracking_noise"))}
     if "tangent_angle" in data:
         psi = data.tangent_angle.transpose("time", "s").values
         s = np.broadcast_to(data.s.values, psi.shape)

@@ -10,6 +10,18 @@ Accepted inputs (see ``docs/waveform_formats.md``):
 - CSV ``.csv`` in long format: columns ``time, point, x, y[, z]`` or
   ``time, s, tangent_angle`` (one row per sample).
 
+A centreline record may also carry the head's orientation in each frame, which
+:mod:`oddehd.data.frames` uses to bring a laboratory-frame record into the cell's
+frame: ``head_tangent``, ``head_normal`` [, ``head_binormal``] (unit vectors on
+(``time``, ``component``), in the centreline's axes) and ``head_roll_angle`` (degrees
+on ``time``: the angle of the head normal about the head tangent, right-handed, from
+the laboratory z axis projected perpendicular to the tangent).  In MATLAB files the
+vectors are (3, n_frames) arrays, and the upstream ``head_spin_angle`` (n_frames x 2,
+its second column the unwrapped angle of the head binormal from z) is read as
+``head_roll_angle = 270 - head_spin_angle[:, 1]`` (exact on every frame of the public
+raw record, whose head vectors it was checked against).  ``sperm_timePointsAnalyzed``
+(frame numbers) sets the time axis, so that lost frames are a gap.
+
 Every reader returns a Dataset with a ``time`` coordinate (seconds when the
 frame rate is known) and checks it with :func:`validate_waveform` before
 returning, so that bad data fail before any computation.
@@ -31,6 +43,10 @@ MIN_FRAMES = 8
 MIN_POINTS = 4
 #: Rounding allowed on the normalised arclength's range [0, 1].
 S_TOLERANCE = 1e-9
+#: The head's orientation vectors a centreline record may carry (on time, component).
+HEAD_VECTORS = ("head_tangent", "head_normal", "head_binormal")
+#: Departure from unit length or orthogonality allowed of the head vectors.
+HEAD_VECTOR_TOLERANCE = 1e-3
 
 
 class MissingVariableError(WaveformError):
@@ -80,6 +96,8 @@ def validate_waveform(ds, path="waveform"):
     if n_along < MIN_POINTS:
         _fail(path, f"too few points along the flagellum: {n_along} (need {MIN_POINTS})")
     check_time(ds["time"].values, path, ds["time"].attrs.get("units", ""))
+    if kind == "centreline":
+        _validate_head(ds, path)
     if kind == "tangent_angle":
         s = check_real(ds["s"].values, "arclength s", path)
         if not np.all(np.diff(s) > 0):
@@ -88,6 +106,38 @@ def validate_waveform(ds, path="waveform"):
             _fail(path, f"arclength s runs over [{s[0]:.4g}, {s[-1]:.4g}]: it must be the "
                         "normalised arclength, within [0, 1] (divide by the flagellum length)")
     return kind
+
+
+def _validate_head(ds, path):
+    """The head's orientation variables, where present: their dims, finite values, unit
+    and orthogonal vectors (a tangent without a normal cannot give the roll)."""
+    vectors = [k for k in HEAD_VECTORS if k in ds]
+    for name in vectors:
+        if set(ds[name].dims) != {"time", "component"} or ds.sizes["component"] != 3:
+            _fail(path, f"variable '{name}' must be on ('time', 'component') with 3 "
+                        f"components, got dims {ds[name].dims}")
+        v = check_real(ds[name].transpose("time", "component").values, f"variable '{name}'",
+                       path)
+        worst = float(np.abs(np.linalg.norm(v, axis=1) - 1).max())
+        if worst > HEAD_VECTOR_TOLERANCE:
+            _fail(path, f"variable '{name}' is not a unit vector in every frame (length off "
+                        f"by up to {worst:.3g})")
+    if vectors and "head_tangent" not in vectors:
+        _fail(path, f"{vectors} without 'head_tangent': the head's axis is needed with them")
+    if "head_normal" in vectors:
+        t, n = (ds[k].transpose("time", "component").values for k in HEAD_VECTORS[:2])
+        worst = float(np.abs(np.sum(t * n, axis=1)).max())
+        if worst > HEAD_VECTOR_TOLERANCE:
+            _fail(path, f"'head_tangent' and 'head_normal' are not orthogonal (cosine up to "
+                        f"{worst:.3g})")
+    if "head_roll_angle" in ds:
+        if ds["head_roll_angle"].dims != ("time",):
+            _fail(path, f"variable 'head_roll_angle' must be on ('time',), got "
+                        f"{ds['head_roll_angle'].dims}")
+        check_real(ds["head_roll_angle"].values, "variable 'head_roll_angle'", path)
+        if ds["head_roll_angle"].attrs.get("units", "degree") not in ("degree", "degrees",
+                                                                       "deg"):
+            _fail(path, "variable 'head_roll_angle' must be in degrees (units 'degree')")
 
 
 def _centreline_dataset(arrays, time, attrs):
@@ -149,8 +199,54 @@ def _read_mat(path, frame_rate, cell):
     shapes = {k: v.shape for k, v in arrays.items()}
     if len(set(shapes.values())) != 1:
         _fail(path, f"X, Y, Z shapes differ: {shapes}")
-    time, time_attrs = _time_axis(arrays["x"].shape[0], frame_rate)
-    return _centreline_dataset(arrays, time, {"time": time_attrs})
+    n_frames = arrays["x"].shape[0]
+    frames = _mat_field(mat, "sperm_timePointsAnalyzed", cell, path)
+    time, time_attrs = _time_axis(n_frames, frame_rate)
+    if frames is not None:
+        frames = check_real(np.ravel(frames), "'sperm_timePointsAnalyzed'", path)
+        if frames.size != n_frames:
+            _fail(path, f"'sperm_timePointsAnalyzed' has {frames.size} frame numbers for "
+                        f"{n_frames} frames")
+        time = (frames - frames[0]) / frame_rate
+    ds = _centreline_dataset(arrays, time, {"time": time_attrs})
+    for name in HEAD_VECTORS:
+        value = _mat_field(mat, name, cell, path)
+        if value is not None:
+            value = np.asarray(value, dtype=float)
+            if value.shape != (3, n_frames):
+                _fail(path, f"'{name}' must be 3 x {n_frames} (a unit vector per frame), got "
+                            f"shape {value.shape}")
+            ds[name] = (("time", "component"), value.T, {
+                "units": "1", "long_name": name.replace("_", " ") + " (unit vector)"})
+    spin = _mat_field(mat, "head_spin_angle", cell, path)
+    if spin is not None:
+        spin = np.asarray(spin, dtype=float)
+        if spin.shape != (n_frames, 2):
+            _fail(path, f"'head_spin_angle' must be {n_frames} x 2 (folded and unwrapped "
+                        f"angles, degrees), got shape {spin.shape}")
+        ds["head_roll_angle"] = ("time", 270.0 - spin[:, 1], {
+            "units": "degree", "long_name": "roll of the head normal about the head tangent "
+            "from the laboratory z axis (270 deg - upstream head_spin_angle[:, 1])"})
+    if "component" in ds.dims:
+        ds = ds.assign_coords(component=("component", ["x", "y", "z"]))
+    return ds
+
+
+def _mat_field(mat, key, cell, path):
+    """An optional variable of a MATLAB file (the same cell as the centreline in a cell
+    array), or None."""
+    if key not in mat:
+        return None
+    value = mat[key]
+    if value.dtype == object:
+        filled = [i for i, v in enumerate(value.ravel()) if np.size(v)]
+        index = cell if cell is not None else (filled[0] if len(filled) == 1 else None)
+        if index is None:
+            _fail(path, f"'{key}' has data in cells {filled}; choose one with cell=")
+        if not 0 <= index < value.size or not np.size(value.ravel()[index]):
+            return None
+        value = value.ravel()[index]
+    return np.asarray(value)
 
 
 def _read_csv(path):

@@ -17,11 +17,11 @@ from __future__ import annotations
 import numpy as np
 
 from ..filament.kinematics import centreline
-from .centreline import relative_angles
+from .centreline import data_waveform, relative_angles
 from .shape_basis import project
 
 __all__ = ["LENGTH_UNITS", "length_scale_um", "centreline_length_um", "tracking_noise",
-           "measurement_noise", "record_noise"]
+           "simulated_error", "measurement_noise", "shapes_as_centrelines", "record_noise"]
 
 #: Length units of a centreline's ``units`` attribute, in micrometres.  A file
 #: without one (MATLAB, CSV, NetCDF without the attribute) is taken to be in um.
@@ -67,6 +67,7 @@ def centreline_length_um(data, tracking_noise_um=0.0, path="waveform"):
     scale = length_scale_um(data, path)
     bias = 2 * len(coords) * (tracking_noise_um / scale) ** 2
     seg2 = sum(np.diff(c, axis=1) ** 2 for c in coords)
+    seg2 = seg2[np.all(np.isfinite(seg2), axis=1)]  # frames dropped as failed are NaN
     return float(np.sqrt(np.maximum(seg2.mean(axis=0) - bias, 0.0)).sum()) * scale
 
 
@@ -95,33 +96,39 @@ def tracking_noise(data, path="waveform"):
     return float(np.sqrt(np.mean(d4**2) / FOURTH_DIFFERENCE_GAIN)) * length_scale_um(data, path)
 
 
-def measurement_noise(sigma, basis, n_points, tracking_noise, smoothing_degree=None,
-                      n_draws=4, seed=0):
-    """Covariance ``Lambda`` of the tracking noise's image in (q1, q2).
+def simulated_error(shape, spectra, rng):
+    """Tracking error on ``shape`` = (time, point, coordinate) points, stationary along the
+    flagellum with variance ``spectra[c][k]`` on DCT mode ``k`` of coordinate ``c``
+    (:func:`oddehd.data.denoise.error_spectrum`), independent between frames."""
+    from scipy.fft import idct
 
-    The record's smoothed shapes (the relative angles ``sigma`` that its pipeline
-    made), drawn as planar centrelines of unit length at ``n_points`` equally spaced
-    points, plus white noise of ``tracking_noise`` (in flagellum lengths) on each
-    coordinate, go through the pipeline again (:func:`oddehd.data.centreline.relative_angles`,
-    projection on ``basis``); ``Lambda`` is the covariance of the change of (q1, q2)
-    over frames and ``n_draws`` draws.  The smoothed shapes, not the record itself:
-    noise added to already noisy points changes q more than it would change the
-    clean shapes (the map is not linear at that level), which would overestimate
-    ``Lambda`` several times.  For a 3-D record projected on a plane the projected
-    noise has the same amplitude per coordinate.
+    spectra = np.broadcast_to(np.atleast_2d(np.asarray(spectra, dtype=float)).T,
+                              (shape[1], shape[2]))
+    modes = np.sqrt(spectra) * rng.standard_normal(shape)
+    return idct(modes, type=2, norm="ortho", axis=1)
+
+
+def measurement_noise(base, pipeline, spectra, n_draws=4, seed=0):
+    """Covariance ``Lambda`` of the tracking error's image in (q1, q2).
+
+    The record's own pipeline runs again on smooth centrelines ``base`` plus simulated
+    error (:func:`simulated_error`); ``Lambda`` is the covariance of the change of
+    (q1, q2) over frames and ``n_draws`` draws.  Smooth centrelines, not the record
+    itself: error added to already noisy points changes q more than it would change
+    the clean shapes (the map is not linear at that level), which would overestimate
+    ``Lambda`` several times.
 
     Parameters
     ----------
-    sigma : xarray.DataArray
-        Relative angles on (``time``, ``s``) (:func:`oddehd.data.centreline.data_waveform`).
-    basis : xarray.Dataset
-        Their shape basis (:func:`oddehd.data.shape_basis.basis_dataset`).
-    n_points : int
-        Points per frame of the record.
-    tracking_noise : float
-        Standard deviation of the noise on each coordinate, in flagellum lengths.
-    smoothing_degree : int, optional
-        As the record was processed.
+    base : xarray.Dataset
+        Smooth centrelines ``x, y[, z]`` on (``time``, ``point``): the denoised record,
+        or the record's smoothed shapes drawn as centrelines (:func:`shapes_as_centrelines`).
+    pipeline : callable
+        ``pipeline(centrelines) -> numpy.ndarray (time, 2)``: (q1, q2) of a record as the
+        record's own were made.
+    spectra : array_like, shape (coordinate, point) or (point,)
+        The error's variance on each DCT mode along the flagellum, per coordinate, in the
+        units of ``base`` squared (:func:`simulated_error`).
     n_draws : int
     seed : int
 
@@ -129,32 +136,52 @@ def measurement_noise(sigma, basis, n_points, tracking_noise, smoothing_degree=N
     -------
     numpy.ndarray, shape (2, 2)
     """
-    if tracking_noise == 0:
+    names = [k for k in ("x", "y", "z") if k in base]
+    if not np.any(np.asarray(spectra) > 0):
         return np.zeros((2, 2))
+    points = np.stack([base[k].transpose("time", "point").values for k in names], axis=-1)
+    clean = pipeline(base)
+    rng = np.random.default_rng(seed)
+    changes = []
+    for _ in range(int(n_draws)):
+        noisy = base.copy()
+        moved = points + simulated_error(points.shape, spectra, rng)
+        for c, name in enumerate(names):
+            noisy[name] = (("time", "point"), moved[..., c], dict(base[name].attrs))
+        changes.append(pipeline(noisy) - clean)
+    dq = np.concatenate(changes)
+    dq = dq[np.all(np.isfinite(dq), axis=1)]
+    return dq.T @ dq / dq.shape[0]
+
+
+def shapes_as_centrelines(sigma, n_points):
+    """The relative angles ``sigma`` drawn as planar centrelines of unit length at
+    ``n_points`` equally spaced points (the smooth base of a record that was not
+    denoised)."""
+    import xarray as xr
+
     n_links = sigma.sizes["s"] + 1
     nodes = np.stack([centreline(row) for row in sigma.transpose("time", "s").values])
     along = np.linspace(0.0, 1.0, int(n_points))
     grid = np.linspace(0.0, 1.0, n_links + 1)
     x, y = (np.stack([np.interp(along, grid, f[:, k]) for f in nodes]) for k in (0, 1))
-    time = sigma.time.values
-    clean = project(relative_angles(x, y, n_links, time, smoothing_degree), basis)
-    rng = np.random.default_rng(seed)
-    changes = []
-    for _ in range(int(n_draws)):
-        noisy = [c + tracking_noise * rng.standard_normal(c.shape) for c in (x, y)]
-        q = project(relative_angles(*noisy, n_links, time, smoothing_degree), basis)
-        changes.append((q - clean).isel(mode=[0, 1]).values)
-    dq = np.concatenate(changes)
-    return dq.T @ dq / dq.shape[0]
+    unit = {"units": "1"}
+    return xr.Dataset({"x": (("time", "point"), x, unit), "y": (("time", "point"), y, unit)},
+                      coords={"time": sigma.time})
 
 
-def record_noise(data, sigma, basis, smoothing_degree=None, seed=0, path="waveform"):
+def record_noise(data, denoised, sigma, basis, smoothing_degree=None, seed=0, path="waveform",
+                 frame="body", plane_angle=None):
     """Tracking noise of a record, its length, and the noise's image in (q1, q2).
 
     Parameters
     ----------
     data : xarray.Dataset
         The record as read (:func:`oddehd.data.loaders.load_waveform`).
+    denoised : xarray.Dataset
+        The record denoised (:func:`oddehd.data.denoise.denoise_centrelines`), in the frame
+        it was recorded in; for a record smoothed there its attributes hold the error
+        model and the smoothing, replayed on simulated error.
     sigma : xarray.DataArray
         Its relative angles (:func:`oddehd.data.centreline.data_waveform`).
     basis : xarray.Dataset
@@ -163,6 +190,11 @@ def record_noise(data, sigma, basis, smoothing_degree=None, seed=0, path="wavefo
     seed : int
     path : str
         Named in errors.
+    frame : {"body", "lab"}
+        The record's frame as found (:func:`oddehd.data.frames.body_frame`).
+    plane_angle : float, optional
+        The projection plane of a 3-D record, degrees (as ``sigma`` was made: the
+        waveform's ``projection_angle_deg``).
 
     Returns
     -------
@@ -174,9 +206,38 @@ def record_noise(data, sigma, basis, smoothing_degree=None, seed=0, path="wavefo
     if "x" not in data:
         return {"tracking_noise_um": None, "flagellum_length_um": None,
                 "measurement_noise": None}
-    noise_um = tracking_noise(data, path)
-    length = centreline_length_um(data, noise_um, path)
-    lam = measurement_noise(sigma, basis, data.sizes["point"], noise_um / length,
-                            smoothing_degree, seed=seed)
+    n_links = sigma.sizes["s"] + 1
+    scale = length_scale_um(data, path)
+    names = [k for k in ("x", "y", "z") if k in data]
+    attrs = denoised.attrs
+    if attrs.get("denoise_lambda_x", 0) > 0:  # denoised: replay its pipeline
+        from .denoise import denoise_centrelines, error_spectrum
+        from .frames import body_frame
+
+        noise_um = attrs["tracking_noise_um"]
+        length = centreline_length_um(denoised, 0.0, path)
+        spectra = [error_spectrum(*((attrs[f"tracking_noise_{part}_{k}_um"] / scale) ** 2
+                                    for part in ("white", "step")), data.sizes["point"],
+                                  attrs[f"tracking_noise_first_mode_{k}"]) for k in names]
+        smoothing = {k: attrs[f"denoise_lambda_{k}"] for k in names}
+        ok = ~np.isin(np.arange(data.sizes["time"]), attrs["denoise_failed_frames"])
+        base = denoised.isel(time=ok)  # the head's orientation comes along
+
+        def pipeline(points):
+            replayed = denoise_centrelines(points, "spline", path, smoothing=smoothing)
+            moved = body_frame(replayed, frame, path)
+            angles = data_waveform(moved, n_links, smoothing_degree, plane_angle).sigma
+            return project(angles, basis).isel(mode=[0, 1]).values
+    else:
+        noise_um = tracking_noise(data, path)
+        length = centreline_length_um(data, noise_um, path)
+        spectra = np.full(data.sizes["point"], (noise_um / length) ** 2)  # white
+        base = shapes_as_centrelines(sigma, data.sizes["point"])
+
+        def pipeline(points):
+            angles = relative_angles(points.x.values, points.y.values, n_links,
+                                     points.time.values, smoothing_degree)
+            return project(angles, basis).isel(mode=[0, 1]).values
+    lam = measurement_noise(base, pipeline, spectra, seed=seed)
     return {"tracking_noise_um": noise_um, "flagellum_length_um": length,
             "measurement_noise": lam}

@@ -32,32 +32,55 @@ MIN_BLOCKS = 4
 N_RADIUS_GRID = 9
 
 
-def odd_peak(nu_hat, modulus_imag):
-    """Height and position (``nu_hat / 2 pi``) of the odd peak, the maximum of the
+def odd_peak(nu_hat, modulus_imag, sign=None):
+    """Height and position (``nu_hat / 2 pi``) of the odd peak, the extremum of the
     imaginary part over ``nu_hat > 0``, for each row of ``modulus_imag``.
 
-    The maximum is refined by the parabola through the largest sample and its two
-    neighbours (on a uniform grid), so that the position is not quantised to the
-    grid's spacing (0.025 by default, the size of a typical interval).
+    The extremum, not the maximum: a wave that travels the other way (a mirrored
+    microscope, the other beat direction) turns the peak over, and its maximum would be
+    a small lobe elsewhere.  The extremum is refined by the parabola through the
+    extreme sample and its two neighbours (on a uniform grid), so that the position is
+    not quantised to the grid's spacing (0.025 by default, the size of a typical
+    interval).
+
+    Parameters
+    ----------
+    nu_hat : array_like
+    modulus_imag : array_like, shape (n_nu_hat,) or (rows, n_nu_hat)
+        NaN rows give NaN.
+    sign : {1, -1}, optional
+        The peak's sign: the extremum of ``sign * Im`` (the same peak in every
+        resample of one record); default the sign of each row's largest ``|Im|``.
 
     Returns
     -------
     (numpy.ndarray, numpy.ndarray)
+        The signed heights and the positions.
     """
     positive = np.asarray(nu_hat) > 0
     k = np.asarray(nu_hat)[positive] / (2 * np.pi)
-    im = np.atleast_2d(modulus_imag)[:, positive]
-    i = np.argmax(im, axis=1)
+    im = np.atleast_2d(np.asarray(modulus_imag, dtype=float))[:, positive]
     rows = np.arange(im.shape[0])
-    height, position = im[rows, i], k[i]
-    inner = (i > 0) & (i < k.size - 1)
-    left, mid, right = (im[rows[inner], i[inner] + d] for d in (-1, 0, 1))
+    finite = np.nan_to_num(im, nan=0.0)
+    if sign is None:
+        signs = np.sign(finite[rows, np.argmax(np.abs(finite), axis=1)])
+        signs[signs == 0] = 1.0
+    else:
+        signs = np.full(im.shape[0], float(sign))
+    oriented = signs[:, None] * np.nan_to_num(im, nan=-np.inf)
+    i = np.argmax(oriented, axis=1)
+    height, position = oriented[rows, i], k[i].astype(float)
+    inner = (i > 0) & (i < k.size - 1) & np.isfinite(height)
+    left, mid, right = (oriented[rows[inner], i[inner] + d] for d in (-1, 0, 1))
     curvature = left - 2 * mid + right
     with np.errstate(divide="ignore", invalid="ignore"):
         offset = np.where(curvature < 0, 0.5 * (left - right) / curvature, 0.0)
     step = k[1] - k[0] if k.size > 1 else 0.0
     position[inner] = k[i[inner]] + offset * step
     height[inner] = mid - 0.25 * (left - right) * offset
+    missing = ~np.isfinite(height)
+    height, position = signs * height, position
+    height[missing], position[missing] = np.nan, np.nan
     return height, position
 
 
@@ -232,11 +255,13 @@ def modulus_from_data(sigma, *, viscosity_pa_s, flagellum_length_um, flagellum_r
                 progress(b + 1, int(n_bootstrap))
         bands["bootstrap"] = replicates
 
+    height, position = odd_peak(nu_hat, central.imag)
+    peak_sign = int(np.sign(height[0])) or 1
     if alternative is not None:
         basis_alt = basis_dataset(alternative.to_dataset(name="sigma"), scale_to_data_orbit=True)
         shifted = unit * _modulus(parts_at([radius], basis_alt)[0], omega, kd_per_s, s, nu_hat,
                                   dl)
-        alt_height, alt_position = odd_peak(nu_hat, shifted.imag)
+        alt_height, alt_position = odd_peak(nu_hat, shifted.imag, peak_sign)
 
     # The paper's assumption (Fig. 8) in the same units: the limit cycle is the data's
     # mean orbit (r = 1) and ke = -ko = -kn, kno = 0, with ko the data's beat frequency.
@@ -244,7 +269,6 @@ def modulus_from_data(sigma, *, viscosity_pa_s, flagellum_length_um, flagellum_r
     paper = unit * _modulus(parts_at([1.0])[0], omega_data, float(kd) * omega_data, s, nu_hat,
                             dl)
 
-    height, position = odd_peak(nu_hat, central.imag)
     pn = {"units": "pN um2"}
     data = {
         "modulus_real": ("nu_hat", central.real, pn | {
@@ -260,7 +284,7 @@ def modulus_from_data(sigma, *, viscosity_pa_s, flagellum_length_um, flagellum_r
     limits, peaks = {}, {}
     for source, samples in bands.items():
         limits[source] = {"real": _interval(samples.real), "imag": _interval(samples.imag)}
-        h, p = odd_peak(nu_hat, np.nan_to_num(samples.imag, nan=-np.inf))
+        h, p = odd_peak(nu_hat, samples.imag, peak_sign)
         ok = np.all(np.isfinite(samples.imag), axis=1)
         peaks[source] = (_interval(h[ok]), _interval(p[ok]))
     if alternative is not None:  # the central value +- the change
@@ -284,7 +308,8 @@ def modulus_from_data(sigma, *, viscosity_pa_s, flagellum_length_um, flagellum_r
             "long_name": f"{BAND_LEVEL:.0%} band of the {part} part (envelope of the sources)"})
         data[f"modulus_{part}_high"] = ("nu_hat", np.max(highs, axis=0), pn | {
             "long_name": f"{BAND_LEVEL:.0%} band of the {part} part (envelope of the sources)"})
-    peak_attrs = {"odd_peak_height": pn | {"long_name": "height of the odd peak (max Im)"},
+    peak_attrs = {"odd_peak_height": pn | {"long_name": "height of the odd peak (the "
+                                                        "extremum of Im, signed)"},
                   "odd_peak_position": {"units": "1",
                                         "long_name": "position of the odd peak, nu_hat / 2 pi"}}
     for k, (name, value) in enumerate((("odd_peak_height", height[0]),
@@ -317,7 +342,7 @@ def modulus_from_data(sigma, *, viscosity_pa_s, flagellum_length_um, flagellum_r
              "n_excluded_phase_samples": int(excluded[0]), "clamped": int(bool(clamped)),
              "n_draws": int(n_draws), "n_draws_without_limit_cycle": n_no_cycle,
              "n_bootstrap": int(n_bootstrap), "block_beats": float(block_beats),
-             "seed": int(seed), "band_level": BAND_LEVEL,
+             "seed": int(seed), "band_level": BAND_LEVEL, "odd_peak_sign": peak_sign,
              "band_rule": "envelope of the covariance band (parameter draws), the "
                           "block-bootstrap band (pointwise percentiles) and the smoothing "
                           "band (central value +- the change with the other smoothing)",

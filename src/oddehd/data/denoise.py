@@ -1,0 +1,483 @@
+"""Tracker output to centrelines: smoothed along the flagellum, outliers repaired,
+failed frames dropped, resampled at equal arclength.
+
+A tracker's points carry errors that are independent between frames but, for the
+public cell's raw record, correlated along the flagellum: the spectrum of the error
+over the spatial modes (the orthonormal DCT of each coordinate along the points) is
+``a + b / (4 sin^2(pi k / 2n))``, white points plus white *steps* between them (a
+random walk along the flagellum).  A single frame cannot tell slow errors from shape,
+but the record can: errors are independent between frames, the beat is not, so a
+mode's error is the temporally white part of its coefficients (the median of their
+periodogram over frequencies, which the beat's narrow lines do not move).  That
+estimate is clean on the modes shorter than any flagellar shape
+(:data:`NOISE_SCALE_UM`, half-wavelength), where ``a`` and ``b`` are fitted; the
+model carries it to the longer modes, where the beat's own aliased harmonics at a low
+frame rate would pass for noise.
+
+Each coordinate is smoothed by a cubic smoothing spline against the point index
+(:func:`scipy.interpolate.make_smoothing_spline`'s objective, one smoother for every
+frame), with the smoothing chosen by Stein's unbiased estimate of the risk of the
+*tangent* (the quantity the pipeline uses) under that error covariance: the
+discrepancy principle generalised to correlated errors.  Points whose residual is
+improbable under the error model (chi-square, :data:`OUTLIER_PROBABILITY`) get weight 0
+and the frame is refitted; the noise is re-estimated on the repaired record.  Frames
+whose length departs from the median by more than :data:`FAILED_LENGTH`, or that jump
+away from both neighbours, are dropped (NaN).  Each frame is then resampled at equal
+arclength.  Everything chosen is recorded in the attributes.
+"""
+
+from __future__ import annotations
+
+import warnings
+
+import numpy as np
+import xarray as xr
+from scipy.fft import dct
+from scipy.interpolate import CubicSpline
+from scipy.optimize import minimize_scalar, nnls
+from scipy.stats import chi2
+
+from ..stochastic.trajectory import WaveformError
+
+__all__ = ["DENOISE_METHODS", "NOISE_SCALE_UM", "FAILED_LENGTH", "OUTLIER_PROBABILITY",
+           "DenoiseWarning", "SplineSmoother", "noise_spectrum", "tracking_noise_model",
+           "error_spectrum",
+           "denoise_centrelines", "coordinates"]
+
+#: Ways of denoising a centreline record.
+DENOISE_METHODS = ("spline", "none")
+#: Half-wavelength (um) below which a mode along the flagellum holds no shape of the
+#: beat (a bending mode that short relaxes in well under a millisecond), only error:
+#: the modes on which the error model is fitted.
+NOISE_SCALE_UM = 2.5
+#: Fewest such modes for the two-part error model; with fewer, white error from the
+#: fourth differences of the points.
+MIN_NOISE_MODES = 6
+#: A point whose residual has a chi-square probability below this under the error
+#: model is an outlier (one in a million: about 0.03 false ones in the public record).
+OUTLIER_PROBABILITY = 1e-6
+#: ... and whose residual exceeds this fraction of the point spacing (below it, a point
+#: hardly turns the tangent: smooth records have no outliers).
+OUTLIER_FLOOR = 0.1
+#: A record whose tracking error is below this fraction of its point spacing is already
+#: smooth (a spline's output, say): its points are kept as they are.
+SMOOTH_RECORD = 0.01
+#: Rounds of outlier detection and refitting.
+OUTLIER_ROUNDS = 3
+#: A frame whose denoised length differs from the record's median by more than this
+#: fraction is a failed frame (the tracker lost or added a part of the flagellum).
+FAILED_LENGTH = 0.25
+#: A frame further from the mean of its neighbours than the median frame by more than
+#: this many robust standard deviations (and three times the median distance) jumped.
+JUMP_SIGMAS = 8.0
+#: At most this fraction of the frames may fail; more is not a record of one beat.
+MAX_FAILED_FRACTION = 0.2
+#: Smoothing parameters searched (log-uniform, in units of the point spacing cubed).
+LAMBDA_RANGE = (1e-4, 1e6)
+#: Evaluation points per point interval for the arclength of the smoothed curve.
+ARCLENGTH_SUBDIVISIONS = 8
+
+
+class DenoiseWarning(UserWarning):
+    """A record denoised with a caveat (outliers, dropped frames, a weak noise estimate)."""
+
+
+def coordinates(data):
+    """Names of the centreline coordinates of ``data`` (``x``, ``y`` and ``z`` if present)."""
+    return [k for k in ("x", "y", "z") if k in data]
+
+
+class SplineSmoother:
+    """The cubic smoothing spline on ``n`` equally spaced knots (the point index) as a
+    matrix: ``S(lam) = (I + lam K)^-1`` with the penalty ``f^T K f = integral f''^2``
+    (Reinsch's ``K = Q R^-1 Q^T``, Green & Silverman 1994, Sec. 2.1), diagonalised once
+    (``K = U diag(mu) U^T``) so that every ``lam`` costs a product.
+
+    Parameters
+    ----------
+    n : int
+        Knots (points along the flagellum), at least 4.
+    """
+
+    def __init__(self, n):
+        n = int(n)
+        if n < 4:
+            raise ValueError(f"a smoothing spline needs at least 4 points, got {n}")
+        q = np.zeros((n, n - 2))
+        j = np.arange(n - 2)
+        q[j, j], q[j + 1, j], q[j + 2, j] = 1.0, -2.0, 1.0
+        r = np.diag(np.full(n - 2, 2.0 / 3.0)) + np.diag(np.full(n - 3, 1.0 / 6.0), 1) + np.diag(
+            np.full(n - 3, 1.0 / 6.0), -1)
+        self.n = n
+        self.penalty = q @ np.linalg.solve(r, q.T)
+        mu, self.basis = np.linalg.eigh(self.penalty)
+        self.eigenvalues = np.maximum(mu, 0.0)  # two exact zeros (lines are not penalised)
+
+    def gains(self, lam):
+        """Eigen-gains ``1 / (1 + lam mu)`` of ``S(lam)``."""
+        return 1.0 / (1.0 + lam * self.eigenvalues)
+
+    def matrix(self, lam):
+        """``S(lam)`` (n x n, symmetric)."""
+        return (self.basis * self.gains(lam)) @ self.basis.T
+
+    def dof(self, lam):
+        """Degrees of freedom ``tr S(lam)``."""
+        return float(self.gains(lam).sum())
+
+    def weighted(self, y, weights, lam):
+        """The smoothing spline's values at the knots with point weights (0 drops a
+        point): ``(W + lam K)^-1 W y``; ``y`` is (n, ...)."""
+        w = np.asarray(weights, dtype=float)
+        return np.linalg.solve(np.diag(w) + lam * self.penalty,
+                               (w.reshape((-1,) + (1,) * (y.ndim - 1)) * y))
+
+
+def _dct_matrix(n):
+    """Orthonormal DCT-II as a matrix (``C @ x = scipy.fft.dct(x, norm="ortho")``)."""
+    return dct(np.eye(n), type=2, norm="ortho", axis=0)
+
+
+def noise_spectrum(values):
+    """The temporally white part of each spatial mode of one coordinate.
+
+    Parameters
+    ----------
+    values : array_like, shape (n_time, n_points)
+        One coordinate of the record's points.
+
+    Returns
+    -------
+    numpy.ndarray, shape (n_points,)
+        For each mode ``k`` of the orthonormal DCT along the points, the median over
+        temporal frequencies (0 and Nyquist left out) of the periodogram of its
+        coefficients, divided by ``ln 2`` (the median of an exponential variable of
+        mean ``N`` is ``N ln 2``): the variance of the part of the mode that is
+        independent between frames.
+    """
+    a = dct(np.asarray(values, dtype=float), type=2, norm="ortho", axis=1)
+    a = a - a.mean(axis=0)
+    n_time = a.shape[0]
+    power = np.abs(np.fft.rfft(a, axis=0)) ** 2 / n_time
+    inner = power[1:(n_time - 1) // 2 + 1]
+    return np.median(inner, axis=0) / np.log(2.0)
+
+
+def _step_gain(n, k_min=1):
+    """Spectrum of a random walk of unit steps on the DCT modes, ``1 / (4 sin^2(pi k / 2n))``,
+    held at its value at ``k_min`` on the longer modes (the steps' correlation is known
+    down to the shortest modes only; a finite variance beyond)."""
+    k = np.maximum(np.arange(n, dtype=float), max(k_min, 1))
+    return 1.0 / (4.0 * np.sin(np.pi * k / (2 * n)) ** 2)
+
+
+def tracking_noise_model(values, spacing_um):
+    """The tracking error's two-part spectrum for one coordinate.
+
+    Parameters
+    ----------
+    values : array_like, shape (n_time, n_points)
+    spacing_um : float
+        Mean point spacing (um), to find the modes shorter than :data:`NOISE_SCALE_UM`.
+
+    Returns
+    -------
+    dict
+        ``white`` (``a``, um^2: independent points) and ``step`` (``b``, um^2: independent
+        steps between neighbours), ``spectrum`` (the model on every mode,
+        :func:`error_spectrum`), ``n_modes`` (modes the fit used; 0 for the
+        fourth-difference fallback) and ``first_mode`` (the longest of them).
+    """
+    values = np.asarray(values, dtype=float)
+    n = values.shape[1]
+    k = np.arange(n)
+    # Mode k has half-wavelength (n - 1) spacing / k.
+    modes = k[(k > 0) & ((n - 1) * spacing_um / np.maximum(k, 1) <= NOISE_SCALE_UM)]
+    first = int(modes.min()) if modes.size else 1
+    gain = _step_gain(n, first)
+    if modes.size >= MIN_NOISE_MODES:
+        measured = noise_spectrum(values)[modes]
+        scale = np.where(measured > 0, measured, np.inf)  # relative errors
+        design = np.stack([np.ones(modes.size), gain[modes]], axis=1) / scale[:, None]
+        (white, step), _ = nnls(design, measured / scale)
+        used = int(modes.size)
+    else:
+        d4 = np.diff(values, n=4, axis=1)
+        white, step, used = float(np.mean(d4**2)) / 70.0, 0.0, 0
+    return {"white": float(white), "step": float(step), "spectrum": white + step * gain,
+            "n_modes": used, "first_mode": first}
+
+
+def error_spectrum(white, step, n, first_mode):
+    """The two-part error model's variance on each of the ``n`` DCT modes: ``white`` plus
+    ``step`` times the random walk's spectrum, held at mode ``first_mode`` (the longest
+    mode the fit saw) on the longer ones."""
+    return white + step * _step_gain(n, first_mode)
+
+
+def _risk(smoother, y_cov, noise_cov, lam):
+    """Stein's unbiased estimate of ``E |D (S y - f)|^2`` per frame (``D`` the first
+    difference: the tangent) for data second moments ``y_cov`` and error covariance
+    ``noise_cov``, both in the smoother's eigenbasis."""
+    g = smoother.gains(lam)
+    keep, cut = np.outer(g, g), np.outer(1 - g, 1 - g)
+    return float(np.sum(smoother.tangent_metric * (cut * (y_cov - noise_cov) + keep * noise_cov)))
+
+
+def _choose_lambda(smoother, y, noise_cov):
+    """The smoothing parameter minimising the tangent's risk (:func:`_risk`): a grid in
+    log lambda, then refined."""
+    u = smoother.basis
+    yh = u.T @ y
+    y_cov = yh @ yh.T / y.shape[1]
+    n_cov = u.T @ noise_cov @ u
+    lo, hi = np.log(LAMBDA_RANGE)
+    grid = np.linspace(lo, hi, 61)
+    risks = [_risk(smoother, y_cov, n_cov, np.exp(v)) for v in grid]
+    i = int(np.argmin(risks))
+    a, b = grid[max(i - 1, 0)], grid[min(i + 1, grid.size - 1)]
+    best = minimize_scalar(lambda v: _risk(smoother, y_cov, n_cov, np.exp(v)), bounds=(a, b),
+                           method="bounded", options={"xatol": 1e-3})
+    return float(np.exp(best.x if best.fun <= risks[i] else grid[i]))
+
+
+def _smoother(n):
+    s = SplineSmoother(n)
+    d = np.diff(np.eye(n), axis=0)
+    s.tangent_metric = s.basis.T @ d.T @ d @ s.basis
+    return s
+
+
+def _resample(points, n_out):
+    """Each frame's natural cubic spline through its (smoothed) points, sampled at
+    ``n_out`` points equally spaced in arclength.  ``points`` (time, n, dim); returns
+    (time, n_out, dim) and each frame's arclength."""
+    n_time, n, dim = points.shape
+    u = np.arange(n, dtype=float)
+    spline = CubicSpline(u, points, axis=1, bc_type="natural")
+    fine = np.linspace(0.0, n - 1.0, (n - 1) * ARCLENGTH_SUBDIVISIONS + 1)
+    curve = spline(fine)  # (time, fine, dim)
+    s = np.concatenate([np.zeros((n_time, 1)), np.cumsum(
+        np.linalg.norm(np.diff(curve, axis=1), axis=2), axis=1)], axis=1)
+    out = np.empty((n_time, n_out, dim))
+    for t in range(n_time):
+        at = np.interp(np.linspace(0.0, s[t, -1], n_out), s[t], fine)
+        out[t] = spline(at)[t]
+    return out, s[:, -1]
+
+
+def _jumps(points, ok):
+    """Frames that jump away from both neighbours: the rms distance to the mean of the
+    neighbours against the record's median, flagged one at a time (a failed frame also
+    moves its neighbours' distances)."""
+    failed = ~ok.copy()
+    for _ in range(int(MAX_FAILED_FRACTION * points.shape[0]) + 1):
+        good = np.flatnonzero(~failed)
+        if good.size < 5:
+            break
+        p = points[good]
+        mid = 0.5 * (p[:-2] + p[2:])
+        d = np.sqrt(np.mean(np.sum((p[1:-1] - mid) ** 2, axis=2), axis=1))
+        med = np.median(d)
+        mad = 1.4826 * np.median(np.abs(d - med))
+        worst = int(np.argmax(d))
+        if not (d[worst] > med + JUMP_SIGMAS * mad and d[worst] > 3 * med):
+            break
+        failed[good[worst + 1]] = True
+    return failed & ok
+
+
+def denoise_centrelines(data, method="spline", path="waveform", smoothing=None):
+    """Denoise a centreline record along the flagellum (module docstring).
+
+    Parameters
+    ----------
+    data : xarray.Dataset
+        ``x, y[, z]`` on (``time``, ``point``), as :func:`oddehd.data.loaders.load_waveform`
+        reads them (in um unless the ``units`` attribute says otherwise); other
+        variables are kept.
+    method : {"spline", "none"}
+        ``"none"`` returns ``data`` with ``denoise_method = "none"`` only.
+    path : str
+        Named in warnings and errors.
+    smoothing : mapping, optional
+        The smoothing parameter of each coordinate (``denoise_lambda_<name>`` of an
+        earlier run): the same smoother replayed, without estimating the error or
+        looking for outliers and failed frames (for the tracking error's image in the
+        shape coordinates, :func:`oddehd.data.tracking.record_noise`).
+
+    Returns
+    -------
+    xarray.Dataset
+        The centrelines at the same number of points, equally spaced in arclength, the
+        failed frames NaN; attributes ``denoise_*`` (method, smoothing per coordinate in
+        index and um units, its degrees of freedom, the error model's white and step
+        standard deviations, the residual, outliers, failed frames, the lengths before
+        and after) and ``tracking_noise_um`` (the error's fourth-difference equivalent,
+        comparable with :func:`oddehd.data.tracking.tracking_noise`).
+
+    Raises
+    ------
+    WaveformError
+        For a record too short to denoise, or with too many failed frames.
+
+    Warns
+    -----
+    DenoiseWarning
+        When outliers were repaired or frames dropped (counted in the attributes).
+    """
+    if method not in DENOISE_METHODS:
+        raise ValueError(f"denoise method must be one of {DENOISE_METHODS}, got {method!r}")
+    if "x" not in data:
+        return data  # a tangent-angle record has no points to denoise
+    if method == "none":
+        out = data.copy()
+        out.attrs = dict(data.attrs) | {"denoise_method": "none"}
+        return out
+    from .tracking import length_scale_um
+
+    names = coordinates(data)
+    scale = length_scale_um(data, path)
+    raw = np.stack([data[k].transpose("time", "point").values for k in names], axis=-1)
+    n_time, n, dim = raw.shape
+    if n < 5:
+        raise WaveformError(f"{path}: denoising needs at least 5 points per frame, got {n} "
+                            "(or give --denoise none)")
+    raw_lengths = np.linalg.norm(np.diff(raw, axis=1), axis=2).sum(axis=1)
+    spacing_um = float(np.median(raw_lengths)) * scale / (n - 1)
+    if smoothing is not None:
+        return _replay(data, raw, [float(smoothing[k]) for k in names])
+    models = [tracking_noise_model(raw[..., c] * scale, spacing_um) for c in range(dim)]
+    noise_um = _fourth_difference_equivalent(models)
+    if noise_um < SMOOTH_RECORD * spacing_um:  # rounding, not data: keep the points
+        smooth, lams, weights = raw, [0.0] * dim, np.ones((n_time, n))
+        points, lengths = raw.copy(), raw_lengths
+        method = (f"none needed: the tracking error ({noise_um:.2g} um) is below "
+                  f"{SMOOTH_RECORD:.0%} of the point spacing; points kept")
+    else:
+        smooth, lams, weights, models = _smooth(raw, scale, spacing_um, path)
+        smooth = _pin_origin(smooth, raw)
+        points, lengths = _resample(smooth, n)
+        method = ("smoothing spline along the flagellum (point index), smoothing by the "
+                  "tangent's unbiased risk under the tracking error's spectrum, resampled "
+                  "at equal arclength")
+    failed = _failed_frames(points, lengths, n_time, path)
+    points[failed] = np.nan
+    n_outliers = int((weights == 0).sum())
+    if n_outliers or failed.any():
+        warnings.warn(f"{path}: denoising repaired {n_outliers} outlier points and dropped "
+                      f"{int(failed.sum())} failed frames (recorded as denoise_n_outliers, "
+                      "denoise_failed_frames)", DenoiseWarning, stacklevel=2)
+    residual = (raw - smooth)[~failed]
+    attrs = dict(data.attrs) | {
+        "denoise_method": method,
+        "denoise_n_outliers": n_outliers,
+        "denoise_n_failed_frames": int(failed.sum()),
+        "denoise_failed_frames": np.flatnonzero(failed).astype(np.int32),
+        "denoise_residual_rms_um": float(np.sqrt(np.mean(np.sum(residual**2, axis=2)))) * scale,
+        "denoise_raw_length_um": float(np.median(raw_lengths)) * scale,
+        "denoise_length_um": float(np.median(lengths[~failed])) * scale,
+        "denoise_point_spacing_um": spacing_um,
+        "tracking_noise_um": _fourth_difference_equivalent(models),
+    }
+    smoother = _smoother(n)
+    for name, lam, model in zip(names, lams, models):
+        attrs |= {f"denoise_lambda_{name}": lam,
+                  f"denoise_lambda_{name}_um3": lam * spacing_um**3,
+                  f"denoise_dof_{name}": smoother.dof(lam),
+                  f"tracking_noise_white_{name}_um": float(np.sqrt(model["white"])),
+                  f"tracking_noise_step_{name}_um": float(np.sqrt(model["step"])),
+                  f"tracking_noise_modes_{name}": model["n_modes"],
+                  f"tracking_noise_first_mode_{name}": model["first_mode"]}
+    out = data.copy()
+    for c, name in enumerate(names):
+        out[name] = (("time", "point"), points[..., c], dict(data[name].attrs))
+    out.attrs = attrs
+    return out
+
+
+def _pin_origin(smooth, raw):
+    """A junction fixed in every frame (a head-fixed record's origin) stays where it is:
+    each smoothed frame is translated back onto it (the shape does not change)."""
+    if np.ptp(raw[:, 0], axis=0).max() == 0:
+        return smooth - smooth[:, :1] + raw[:, :1]
+    return smooth
+
+
+def _replay(data, raw, lams):
+    """The smoother of an earlier run (fixed smoothing, every frame kept); smoothing 0
+    everywhere is a record kept as it was."""
+    out = data.copy()
+    if max(lams) == 0:
+        return out
+    smoother = _smoother(raw.shape[1])
+    smooth = np.stack([(smoother.matrix(lam) @ raw[..., c].T).T for c, lam in enumerate(lams)],
+                      axis=-1)
+    points, _ = _resample(_pin_origin(smooth, raw), raw.shape[1])
+    for c, name in enumerate(coordinates(data)):
+        out[name] = (("time", "point"), points[..., c], dict(data[name].attrs))
+    return out
+
+
+def _fourth_difference_equivalent(models):
+    """The error's standard deviation as the fourth differences of the points read it
+    (white ``a`` and steps ``b`` give ``E (D^4 e)^2 = 70 a + 20 b``), averaged over
+    coordinates: comparable with :func:`oddehd.data.tracking.tracking_noise`."""
+    return float(np.sqrt(np.mean([m["white"] + 2.0 * m["step"] / 7.0 for m in models])))
+
+
+def _smooth(raw, scale, spacing_um, path):
+    """The smoothing rounds: the error model, the smoothing per coordinate, outliers
+    (weight 0, their frames refitted), the error re-estimated on the repaired record.
+    Returns (smoothed points, lambdas, point weights, error models)."""
+    n_time, n, dim = raw.shape
+    smoother = _smoother(n)
+    c_mat = _dct_matrix(n)
+    weights = np.ones((n_time, n))
+    work = raw
+    for _ in range(OUTLIER_ROUNDS + 1):
+        models = [tracking_noise_model(work[..., c] * scale, spacing_um) for c in range(dim)]
+        covs = [c_mat.T @ (m["spectrum"][:, None] / scale**2 * c_mat) for m in models]
+        lams = [_choose_lambda(smoother, work[..., c].T, covs[c]) for c in range(dim)]
+        smooth = np.stack([(smoother.matrix(lam) @ work[..., c].T).T
+                           for c, lam in enumerate(lams)], axis=-1)
+        for t in np.flatnonzero((weights < 1).any(axis=1)):  # refitted without outliers
+            for c, lam in enumerate(lams):
+                smooth[t, :, c] = smoother.weighted(raw[t, :, c], weights[t], lam)
+        new = _outliers(raw - smooth, weights, OUTLIER_FLOOR * spacing_um / scale)
+        if not new.any():
+            break
+        weights[new] = 0.0
+        if np.any(weights.sum(axis=1) < 4):
+            raise WaveformError(f"{path}: a frame has fewer than 4 points left after its "
+                                "outliers were removed (or give --denoise none)")
+        work = np.where(weights[..., None] > 0, raw, smooth)  # repaired, for the noise
+    return smooth, lams, weights, models
+
+
+def _outliers(resid, weights, floor):
+    """Points whose residual is improbable (chi-square, :data:`OUTLIER_PROBABILITY`)
+    against its point's covariance over frames (the error grows towards the tip and is
+    larger along the microscope's axis: neither is stationary nor isotropic), and
+    larger than ``floor``; the points already out are not counted again."""
+    dim = resid.shape[2]
+    kept = np.where((weights > 0)[..., None], resid, np.nan)
+    centred = kept - np.nanmean(kept, axis=0)
+    count = np.sum(weights > 0, axis=0)[:, None, None]
+    cov = np.einsum("tpi,tpj->pij", np.nan_to_num(centred), np.nan_to_num(centred)) / count
+    cov += 1e-24 * np.eye(dim) * (1.0 + np.abs(np.nan_to_num(kept)).max() ** 2)
+    d2 = np.einsum("tpi,pij,tpj->tp", resid, np.linalg.inv(cov), resid)
+    size = np.sqrt(np.sum(resid**2, axis=2))
+    return (d2 > chi2.isf(OUTLIER_PROBABILITY, dim)) & (size > floor) & (weights > 0)
+
+
+def _failed_frames(points, lengths, n_time, path):
+    """Frames whose length departs from the median by over :data:`FAILED_LENGTH`, or
+    that jump (:func:`_jumps`); refused when more than :data:`MAX_FAILED_FRACTION`."""
+    ok = np.abs(lengths / np.median(lengths) - 1.0) <= FAILED_LENGTH
+    failed = ~ok | _jumps(points - points[:, :1], ok)
+    if failed.mean() > MAX_FAILED_FRACTION:
+        raise WaveformError(f"{path}: {int(failed.sum())} of {n_time} frames failed (a "
+                            f"length more than {FAILED_LENGTH:.0%} from the median, or a "
+                            "jump): not a record of one tracked flagellum")
+    return failed

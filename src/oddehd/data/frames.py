@@ -1,0 +1,287 @@
+"""The cell's own frame: a record from the laboratory brought into a co-moving frame.
+
+The theory needs the beat in a frame that moves with the cell: the head-flagellum
+junction fixed, the head's axis fixed, the roll about that axis removed.  A record in
+the laboratory frame (the junction travels, or the proximal flagellum turns, or the
+beat's pattern rotates about the axis) is transformed, frame by frame, to
+
+- origin: the junction (point 0);
+- x: the head's axis, ``head_tangent`` where the record has it, else the direction of
+  the proximal flagellum (the chord from the junction to the point
+  :data:`PROXIMAL_UM` along it; within 10 degrees of the head's axis in the public
+  record, whose head vectors are known);
+- y, z: the head normal and binormal where the record has them; else the laboratory
+  z axis projected perpendicular to x, turned about x by the roll: ``head_roll_angle``
+  where the record has it, else the roll found from the beat itself.
+
+**The roll from the beat.** Let ``c(s, t)`` be the flagellum's displacement
+perpendicular to its axis as a complex number (in the laboratory's reference
+directions).  A beat ``w(s, t)`` in the cell's frame, rolled by ``phi(t) = Omega t``,
+appears as ``c = e^{i Omega t} w``: its mean shape at the frequency ``Omega / 2 pi``
+and the beat's two circular components at ``(Omega +- omega) / 2 pi``.  The spectrum
+of ``c`` (summed over the flagellum) has that symmetric triplet; its middle peak is
+the roll rate (refined by a parabola).  In the public lab-frame record the peaks are
+at 3.15, -7.09 and -17.34 Hz: a roll of -7.09 Hz (the head's own spin angle gives
+-7.093 Hz) and a beat of 10.25 Hz.  The roll so found has a constant rate: the head's
+wobble about it (19 degrees rms in the public record) stays in the beat.  Without a
+triplet the roll cannot be found and the record is refused, naming what would make
+it possible.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..stochastic.trajectory import WaveformError
+from .denoise import coordinates
+
+__all__ = ["FRAMES", "PROXIMAL_UM", "JUNCTION_TRAVEL_UM", "AXIS_TURN_DEG", "ROLL_TURNS",
+           "FrameError", "frame_evidence", "roll_from_beat", "body_frame"]
+
+#: How a record's frame is taken: detected, or given.
+FRAMES = ("auto", "body", "lab")
+#: Arclength (um) of the proximal chord that stands for the head's axis.
+PROXIMAL_UM = 3.0
+#: A junction that moves further than this (um) is not fixed: a laboratory frame.
+JUNCTION_TRAVEL_UM = 2.0
+#: A proximal axis whose direction turns by more than this between the first and last
+#: quarter of the record (degrees) is not fixed.
+AXIS_TURN_DEG = 30.0
+#: A beat whose pattern rolls about the axis by more than this (turns over the record).
+ROLL_TURNS = 0.25
+#: Zero padding of the spectrum of the perpendicular displacement (a finer grid for
+#: the peaks).
+PADDING = 8
+#: Peaks of that spectrum searched for the triplet.
+N_PEAKS = 6
+#: The triplet's middle peak must stand this far above the spectrum's median.
+MIN_PEAK_RATIO = 5.0
+
+
+class FrameError(WaveformError):
+    """A record whose frame cannot be brought to the cell's (the reason says which
+    variables would make it possible)."""
+
+
+def _points(data):
+    return np.stack([data[k].transpose("time", "point").values for k in coordinates(data)],
+                    axis=-1)
+
+
+def _proximal_axis(points, scale):
+    """Unit chord from the junction to the point :data:`PROXIMAL_UM` along each frame."""
+    seg = np.linalg.norm(np.diff(points, axis=1), axis=2)
+    s = np.concatenate([np.zeros((points.shape[0], 1)), np.cumsum(seg, axis=1)], axis=1)
+    far = np.argmin(np.abs(s * scale - PROXIMAL_UM), axis=1)
+    far = np.maximum(far, 1)
+    chord = points[np.arange(points.shape[0]), far] - points[:, 0]
+    return chord / np.linalg.norm(chord, axis=1, keepdims=True)
+
+
+def _reference(axis, prefer=None):
+    """A laboratory direction perpendicular to each frame's axis: ``prefer`` (the z axis
+    for a roll angle measured from it), else the laboratory axis furthest from the
+    mean axis; and the second direction ``axis x reference``."""
+    if prefer is None:
+        mean = np.nanmean(axis, axis=0)
+        prefer = np.eye(3)[int(np.argmin(np.abs(mean)))]
+    ref = prefer - (axis @ prefer)[:, None] * axis
+    ref /= np.linalg.norm(ref, axis=1, keepdims=True)
+    return ref, np.cross(axis, ref)
+
+
+def roll_from_beat(points, axis, time):
+    """The roll rate about ``axis`` from the triplet of the perpendicular displacement's
+    spectrum (module docstring).
+
+    Parameters
+    ----------
+    points : numpy.ndarray, shape (time, point, 3)
+        Centrelines (NaN frames are left out of the spectrum).
+    axis : numpy.ndarray, shape (time, 3)
+        Unit axis of each frame.
+    time : numpy.ndarray
+        Uniform, in s.
+
+    Returns
+    -------
+    dict or None
+        ``rate_hz`` (the roll: the angle of the pattern about the axis grows at
+        ``2 pi rate_hz``), ``beat_hz`` (half the triplet's span), ``peak_ratio`` (the
+        middle peak over the spectrum's median), ``reference`` (the laboratory direction
+        the angle is measured from); None without a triplet.
+    """
+    ok = np.all(np.isfinite(points), axis=(1, 2))
+    ref, second = _reference(np.where(ok[:, None], axis, np.nan))
+    rel = np.nan_to_num(points - points[:, :1])
+    c = np.einsum("tpi,ti->tp", rel, np.nan_to_num(ref)) + 1j * np.einsum(
+        "tpi,ti->tp", rel, np.nan_to_num(second))
+    n = c.shape[0] * PADDING
+    power = np.sum(np.abs(np.fft.fft(c, n=n, axis=0)) ** 2, axis=1)
+    dt = float(np.median(np.diff(time)))
+    freq = np.fft.fftfreq(n, dt)
+    order = np.argsort(freq)
+    freq, power = freq[order], power[order]
+    inner = np.flatnonzero((power[1:-1] > power[:-2]) & (power[1:-1] >= power[2:])) + 1
+    peaks = inner[np.argsort(power[inner])[::-1][:N_PEAKS]]
+    floor = float(np.median(power))
+    tolerance = 1.5 / (c.shape[0] * dt)  # the spectrum's resolution
+    best = None
+    for i in peaks:
+        for k in peaks:
+            if freq[k] <= freq[i]:
+                continue
+            for j in peaks:
+                middle = 0.5 * (freq[i] + freq[k])
+                if j in (i, k) or abs(freq[j] - middle) > tolerance:
+                    continue
+                score = min(power[i], power[j], power[k])
+                if power[j] > MIN_PEAK_RATIO * floor and (best is None or score > best[0]):
+                    best = (score, i, j, k)
+    if best is None:
+        return None
+    _, i, j, k = best
+    lp = np.log(power[j - 1:j + 2])
+    curvature = lp[0] - 2 * lp[1] + lp[2]
+    offset = 0.5 * (lp[0] - lp[2]) / curvature if curvature < 0 else 0.0
+    rate = freq[j] + offset * (freq[1] - freq[0])
+    return {"rate_hz": float(rate), "beat_hz": float(0.5 * (freq[k] - freq[i])),
+            "peak_ratio": float(power[j] / floor), "reference": ref}
+
+
+def frame_evidence(data):
+    """Whether a centreline record is in the cell's frame, and the evidence.
+
+    Returns
+    -------
+    dict
+        ``junction_travel_um`` (the junction's largest distance from its first
+        position), ``axis_turn_deg`` (the proximal axis's mean direction in the first
+        quarter of the record against the last), ``roll_turns`` (the beat's roll over the
+        record, :func:`roll_from_beat`; NaN without a triplet) and ``kind``,
+        ``"body"`` or ``"lab"`` (:data:`JUNCTION_TRAVEL_UM`, :data:`AXIS_TURN_DEG`,
+        :data:`ROLL_TURNS`).
+    """
+    from .tracking import length_scale_um
+
+    scale = length_scale_um(data)
+    points = _points(data)
+    if points.shape[2] != 3:
+        return {"junction_travel_um": np.nan, "axis_turn_deg": np.nan, "roll_turns": np.nan,
+                "kind": "body"}  # a planar record: no third dimension to roll in
+    ok = np.all(np.isfinite(points), axis=(1, 2))
+    good = points[ok]
+    travel = float(np.max(np.linalg.norm(good[:, 0] - good[0, 0], axis=1))) * scale
+    axis = _proximal_axis(good, scale)
+    quarter = max(1, good.shape[0] // 4)
+    first, last = (v / np.linalg.norm(v) for v in (axis[:quarter].mean(0), axis[-quarter:].mean(0)))
+    turn = float(np.degrees(np.arccos(np.clip(first @ last, -1.0, 1.0))))
+    time = data.time.values
+    roll = roll_from_beat(points, np.where(ok[:, None], _proximal_axis(
+        np.nan_to_num(points), scale), np.nan), time)
+    turns = np.nan if roll is None else roll["rate_hz"] * float(time[-1] - time[0])
+    lab = travel > JUNCTION_TRAVEL_UM or turn > AXIS_TURN_DEG or abs(np.nan_to_num(turns)) > ROLL_TURNS
+    return {"junction_travel_um": travel, "axis_turn_deg": turn, "roll_turns": float(turns),
+            "kind": "lab" if lab else "body"}
+
+
+def body_frame(data, frame="auto", path="waveform"):
+    """A centreline record in the cell's frame (module docstring).
+
+    Parameters
+    ----------
+    data : xarray.Dataset
+        Centrelines ``x, y, z`` on (``time``, ``point``) (denoised:
+        :func:`oddehd.data.denoise.denoise_centrelines`), with the head's
+        orientation where the record has it (:mod:`oddehd.data.loaders`).
+    frame : {"auto", "body", "lab"}
+        ``"auto"`` detects the frame (:func:`frame_evidence`); ``"body"`` takes the
+        record as it is; ``"lab"`` transforms it.
+    path : str
+        Named in errors.
+
+    Returns
+    -------
+    xarray.Dataset
+        The record in the cell's frame (the head variables dropped once used); the
+        attributes ``frame`` (``"body"`` or ``"lab"``), ``frame_axis_source``,
+        ``frame_roll_source``, the evidence (``frame_junction_travel_um`` ...) and, for a
+        roll from the beat, ``frame_roll_rate_hz``.
+
+    Raises
+    ------
+    FrameError
+        A laboratory-frame record whose roll cannot be found.
+    """
+    if frame not in FRAMES:
+        raise ValueError(f"frame must be one of {FRAMES}, got {frame!r}")
+    if "x" not in data:
+        if frame == "lab":
+            raise FrameError(f"{path}: a tangent-angle record cannot be brought to the cell's "
+                             "frame (it has no points); give centrelines")
+        return data
+    evidence = frame_evidence(data) if frame != "body" else {"kind": "body"}
+    kind = evidence["kind"] if frame == "auto" else frame
+    attrs = dict(data.attrs) | {"frame": kind} | {
+        f"frame_{k}": v for k, v in evidence.items() if k != "kind"}
+    if kind == "body":
+        out = data.copy()
+        out.attrs = attrs | {"frame_axis_source": "the record's", "frame_roll_source":
+                             "the record's"}
+        return out
+    from .tracking import length_scale_um
+
+    if len(coordinates(data)) != 3:
+        raise FrameError(f"{path}: a planar record in a laboratory frame cannot be rolled "
+                         "back: give x, y and z")
+    scale = length_scale_um(data, path)
+    points = _points(data)
+    time = data.time.values
+    if "head_tangent" in data:
+        axis = data.head_tangent.transpose("time", "component").values
+        attrs["frame_axis_source"] = "head_tangent"
+    else:
+        axis = _proximal_axis(np.nan_to_num(points), scale)
+        attrs["frame_axis_source"] = f"the proximal flagellum (chord over {PROXIMAL_UM:g} um)"
+    if "head_normal" in data:
+        normal = data.head_normal.transpose("time", "component").values
+        normal = normal - np.sum(normal * axis, axis=1, keepdims=True) * axis
+        normal /= np.linalg.norm(normal, axis=1, keepdims=True)
+        attrs["frame_roll_source"] = "head_normal"
+    else:
+        if "head_roll_angle" in data:
+            ref, second = _reference(axis, np.array([0.0, 0.0, 1.0]))
+            roll = np.radians(data.head_roll_angle.values)
+            attrs["frame_roll_source"] = "head_roll_angle"
+        else:
+            found = roll_from_beat(points, axis, time)
+            if found is None:
+                raise FrameError(
+                    f"{path}: the record is in a laboratory frame (junction travel "
+                    f"{evidence.get('junction_travel_um', np.nan):.3g} um, axis turn "
+                    f"{evidence.get('axis_turn_deg', np.nan):.3g} deg) and its roll about "
+                    "the head's axis cannot be found from the beat (no triplet in the "
+                    "spectrum of the perpendicular displacement); give the head's "
+                    "orientation: head_tangent with head_normal, or head_roll_angle "
+                    "(docs/waveform_formats.md)")
+            ref = found["reference"]
+            second = np.cross(axis, ref)
+            roll = 2 * np.pi * found["rate_hz"] * (time - time[0])
+            attrs |= {"frame_roll_source": "the beat (constant rate from the spectrum's "
+                      "triplet)", "frame_roll_rate_hz": found["rate_hz"],
+                      "frame_roll_beat_hz": found["beat_hz"],
+                      "frame_roll_peak_ratio": found["peak_ratio"]}
+        normal = np.cos(roll)[:, None] * ref + np.sin(roll)[:, None] * second
+    binormal = np.cross(axis, normal)
+    rel = points - points[:, :1]
+    body = np.stack([np.einsum("tpi,ti->tp", rel, v) for v in (axis, normal, binormal)],
+                    axis=-1)
+    if "head_roll_angle" in data:  # the roll's rate over the record, for the record
+        attrs["frame_roll_rate_hz"] = float(np.polyfit(time, data.head_roll_angle.values, 1)[0]
+                                            / 360.0)
+    out = data.drop_vars([k for k in ("head_tangent", "head_normal", "head_binormal",
+                                      "head_roll_angle", "component") if k in data.variables])
+    for c, name in enumerate(("x", "y", "z")):
+        out[name] = (("time", "point"), body[..., c], dict(data[name].attrs))
+    out.attrs = attrs
+    return out
