@@ -62,7 +62,10 @@ def cycles_in_record(q, time):
     -------
     float
     """
-    phase = np.unwrap(np.arctan2(q.sel(mode=2).values, q.sel(mode=1).values))
+    q1, q2 = q.sel(mode=1).values, q.sel(mode=2).values
+    ok = np.isfinite(q1) & np.isfinite(q2)  # frames dropped as failed are NaN
+    phase = np.unwrap(np.arctan2(q2[ok], q1[ok]))
+    time = np.asarray(time, dtype=float)[ok]
     travel = phase[-1] - phase[0]
     turns = abs(travel) / (2 * np.pi)
     dt = np.diff(np.asarray(time, dtype=float))
@@ -146,7 +149,8 @@ def checked_basis(data, path, n_links, smoothing_degree, plane_angle):
     """(relative angles, basis) of a record already read and prepared
     (:func:`prepare_record`), with :func:`waveform_basis`'s checks and warning."""
     sigma = data_waveform(data, n_links, smoothing_degree, plane_angle)
-    if float(np.ptp(sigma.sigma.values, axis=0).max()) <= MIN_MOTION:
+    if float(np.nanmax(np.ptp(sigma.sigma.values[np.all(np.isfinite(sigma.sigma.values), axis=1)],
+                               axis=0))) <= MIN_MOTION:
         raise WaveformError(f"{path}: no beat: the shape does not change in time")
     basis = basis_dataset(sigma, scale_to_data_orbit=True)
     turns = cycles_in_record(basis.q, sigma.time.values)

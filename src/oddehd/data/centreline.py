@@ -52,7 +52,7 @@ def tangent_angle(x, y):
     """
     dx, dy = np.diff(np.asarray(x, float), axis=1), np.diff(np.asarray(y, float), axis=1)
     seg = np.hypot(dx, dy)
-    if np.any(seg <= 0):
+    if np.any(seg <= 0):  # (NaN frames, dropped as failed, stay NaN)
         raise ValueError("centreline has repeated consecutive points (zero-length segment)")
     s = (np.cumsum(seg, axis=1) - seg / 2) / seg.sum(axis=1, keepdims=True)
     return np.unwrap(np.arctan2(dy, dx), axis=1), s
@@ -77,11 +77,15 @@ def link_angles_from_tangent(psi, s, n_links, degree=None):
     psi, s = np.asarray(psi, float), np.asarray(s, float)
     mid = (np.arange(n_links) + 0.5) / n_links
     if degree is None:
-        return np.array([np.interp(mid, sk, pk) for sk, pk in zip(s, psi)])
+        return np.array([np.interp(mid, sk, pk) if np.all(np.isfinite(pk)) else
+                         np.full(n_links, np.nan) for sk, pk in zip(s, psi)])
     if degree >= s.shape[1]:
         raise ValueError(f"smoothing degree {degree} needs more than {s.shape[1]} samples")
-    v = legendre.legvander(2 * s - 1, degree)  # (time, sample, degree + 1)
-    coef = np.linalg.solve(np.einsum("tkd,tke->tde", v, v), np.einsum("tkd,tk->td", v, psi)[..., None])[..., 0]
+    ok = np.all(np.isfinite(psi) & np.isfinite(s), axis=1)  # frames dropped as failed
+    v = legendre.legvander(2 * s[ok] - 1, degree)  # (time, sample, degree + 1)
+    coef = np.full((psi.shape[0], degree + 1), np.nan)
+    coef[ok] = np.linalg.solve(np.einsum("tkd,tke->tde", v, v),
+                               np.einsum("tkd,tk->td", v, psi[ok])[..., None])[..., 0]
     return coef @ legendre.legvander(2 * mid - 1, degree).T
 
 
@@ -158,6 +162,8 @@ def best_projection_angle(x, y, z, n_links, degree=None, n_angles=180):
         The angle (rad) and the variance fraction there.
     """
     angles = np.pi * np.arange(n_angles) / n_angles
+    ok = np.all(np.isfinite(x) & np.isfinite(y) & np.isfinite(z), axis=1)  # dropped frames
+    x, y, z = x[ok], y[ok], z[ok]
     # The relative angles of each plane as bare arrays (relative_angles without the
     # labels: this loop runs 180 times).
     scores = [

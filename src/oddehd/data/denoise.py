@@ -14,16 +14,18 @@ estimate is clean on the modes shorter than any flagellar shape
 model carries it to the longer modes, where the beat's own aliased harmonics at a low
 frame rate would pass for noise.
 
-Each coordinate is smoothed by a cubic smoothing spline against the point index
-(:func:`scipy.interpolate.make_smoothing_spline`'s objective, one smoother for every
-frame), with the smoothing chosen by Stein's unbiased estimate of the risk of the
-*tangent* (the quantity the pipeline uses) under that error covariance: the
-discrepancy principle generalised to correlated errors.  Points whose residual is
+Each coordinate is smoothed against the point index by the discrete smoothing spline
+of order 3 (the Whittaker smoother, :class:`WhittakerSmoother`: one smoother for every
+frame and coordinate, so that it commutes with rotations), with the smoothing chosen by
+Stein's unbiased estimate of the risk of the *tangent* (the quantity the pipeline
+uses) under that error covariance: the discrepancy principle generalised to correlated
+errors.  Points whose residual is
 improbable under the error model (chi-square, :data:`OUTLIER_PROBABILITY`) get weight 0
 and the frame is refitted; the noise is re-estimated on the repaired record.  Frames
 whose length departs from the median by more than :data:`FAILED_LENGTH`, or that jump
 away from both neighbours, are dropped (NaN).  Each frame is then resampled at equal
-arclength.  Everything chosen is recorded in the attributes.
+arclength (a cubic interpolant through the smoothed points).  Everything chosen is
+recorded in the attributes.
 """
 
 from __future__ import annotations
@@ -40,7 +42,7 @@ from scipy.stats import chi2
 from ..stochastic.trajectory import WaveformError
 
 __all__ = ["DENOISE_METHODS", "NOISE_SCALE_UM", "FAILED_LENGTH", "OUTLIER_PROBABILITY",
-           "DenoiseWarning", "SplineSmoother", "noise_spectrum", "tracking_noise_model",
+           "DenoiseWarning", "WhittakerSmoother", "noise_spectrum", "tracking_noise_model",
            "error_spectrum",
            "denoise_centrelines", "coordinates"]
 
@@ -72,7 +74,10 @@ FAILED_LENGTH = 0.25
 JUMP_SIGMAS = 8.0
 #: At most this fraction of the frames may fail; more is not a record of one beat.
 MAX_FAILED_FRACTION = 0.2
-#: Smoothing parameters searched (log-uniform, in units of the point spacing cubed).
+#: Order of the smoother's difference penalty (:class:`WhittakerSmoother`).
+SMOOTHER_ORDER = 3
+#: Smoothing parameters searched (log-uniform, in units of the point spacing to the power
+#: ``2 SMOOTHER_ORDER - 1``).
 LAMBDA_RANGE = (1e-4, 1e6)
 #: Evaluation points per point interval for the arclength of the smoothed curve.
 ARCLENGTH_SUBDIVISIONS = 8
@@ -87,31 +92,33 @@ def coordinates(data):
     return [k for k in ("x", "y", "z") if k in data]
 
 
-class SplineSmoother:
-    """The cubic smoothing spline on ``n`` equally spaced knots (the point index) as a
-    matrix: ``S(lam) = (I + lam K)^-1`` with the penalty ``f^T K f = integral f''^2``
-    (Reinsch's ``K = Q R^-1 Q^T``, Green & Silverman 1994, Sec. 2.1), diagonalised once
-    (``K = U diag(mu) U^T``) so that every ``lam`` costs a product.
+class WhittakerSmoother:
+    """The Whittaker smoother of order ``order`` on ``n`` equally spaced points (the point
+    index): ``S(lam) = (I + lam D^T D)^-1`` with ``D`` the ``order``-th difference, the
+    discrete smoothing spline (Whittaker 1923; Eilers 2003, *Anal. Chem.* 75: 3631).
+    Order 3 penalises the change of curvature: arcs of constant curvature pass
+    unchanged, and nothing forces the curvature to zero at the ends, as a cubic
+    smoothing spline's natural conditions do (they shrink a beat whose curvature is
+    largest at the base by 10 % at the smoothing the public record needs).  Diagonalised
+    once (``D^T D = U diag(mu) U^T``) so that every ``lam`` costs a product.
 
     Parameters
     ----------
     n : int
-        Knots (points along the flagellum), at least 4.
+        Points along the flagellum, more than ``order``.
+    order : int
     """
 
-    def __init__(self, n):
-        n = int(n)
-        if n < 4:
-            raise ValueError(f"a smoothing spline needs at least 4 points, got {n}")
-        q = np.zeros((n, n - 2))
-        j = np.arange(n - 2)
-        q[j, j], q[j + 1, j], q[j + 2, j] = 1.0, -2.0, 1.0
-        r = np.diag(np.full(n - 2, 2.0 / 3.0)) + np.diag(np.full(n - 3, 1.0 / 6.0), 1) + np.diag(
-            np.full(n - 3, 1.0 / 6.0), -1)
-        self.n = n
-        self.penalty = q @ np.linalg.solve(r, q.T)
+    def __init__(self, n, order=3):
+        n, order = int(n), int(order)
+        if n <= order + 1:
+            raise ValueError(f"a smoother of order {order} needs more than {order + 1} points, "
+                             f"got {n}")
+        d = np.diff(np.eye(n), n=order, axis=0)
+        self.n, self.order = n, order
+        self.penalty = d.T @ d
         mu, self.basis = np.linalg.eigh(self.penalty)
-        self.eigenvalues = np.maximum(mu, 0.0)  # two exact zeros (lines are not penalised)
+        self.eigenvalues = np.maximum(mu, 0.0)  # ``order`` zeros: polynomials pass
 
     def gains(self, lam):
         """Eigen-gains ``1 / (1 + lam mu)`` of ``S(lam)``."""
@@ -126,8 +133,8 @@ class SplineSmoother:
         return float(self.gains(lam).sum())
 
     def weighted(self, y, weights, lam):
-        """The smoothing spline's values at the knots with point weights (0 drops a
-        point): ``(W + lam K)^-1 W y``; ``y`` is (n, ...)."""
+        """The smoothed values with point weights (0 drops a point):
+        ``(W + lam D^T D)^-1 W y``; ``y`` is (n, ...)."""
         w = np.asarray(weights, dtype=float)
         return np.linalg.solve(np.diag(w) + lam * self.penalty,
                                (w.reshape((-1,) + (1,) * (y.ndim - 1)) * y))
@@ -224,37 +231,44 @@ def _risk(smoother, y_cov, noise_cov, lam):
     return float(np.sum(smoother.tangent_metric * (cut * (y_cov - noise_cov) + keep * noise_cov)))
 
 
-def _choose_lambda(smoother, y, noise_cov):
-    """The smoothing parameter minimising the tangent's risk (:func:`_risk`): a grid in
-    log lambda, then refined."""
+def _choose_lambda(smoother, ys, noise_covs):
+    """The one smoothing parameter of all coordinates that minimises the risk of the
+    tangent vector (the sum of :func:`_risk` over coordinates): a grid in log lambda,
+    then refined.  One for all, so that the smoother commutes with rotations: a
+    coordinate along the flagellum varies little, and smoothing it alone harder
+    biases the tangent's angle (by 9 % of the beat's amplitude on a synthetic record)."""
     u = smoother.basis
-    yh = u.T @ y
-    y_cov = yh @ yh.T / y.shape[1]
-    n_cov = u.T @ noise_cov @ u
+    moments = []
+    for y, cov in zip(ys, noise_covs):
+        yh = u.T @ y
+        moments.append((yh @ yh.T / y.shape[1], u.T @ cov @ u))
+
+    def total(v):
+        return sum(_risk(smoother, y_cov, n_cov, np.exp(v)) for y_cov, n_cov in moments)
+
     lo, hi = np.log(LAMBDA_RANGE)
     grid = np.linspace(lo, hi, 61)
-    risks = [_risk(smoother, y_cov, n_cov, np.exp(v)) for v in grid]
+    risks = [total(v) for v in grid]
     i = int(np.argmin(risks))
     a, b = grid[max(i - 1, 0)], grid[min(i + 1, grid.size - 1)]
-    best = minimize_scalar(lambda v: _risk(smoother, y_cov, n_cov, np.exp(v)), bounds=(a, b),
-                           method="bounded", options={"xatol": 1e-3})
+    best = minimize_scalar(total, bounds=(a, b), method="bounded", options={"xatol": 1e-3})
     return float(np.exp(best.x if best.fun <= risks[i] else grid[i]))
 
 
 def _smoother(n):
-    s = SplineSmoother(n)
+    s = WhittakerSmoother(n, SMOOTHER_ORDER)
     d = np.diff(np.eye(n), axis=0)
     s.tangent_metric = s.basis.T @ d.T @ d @ s.basis
     return s
 
 
 def _resample(points, n_out):
-    """Each frame's natural cubic spline through its (smoothed) points, sampled at
+    """Each frame's cubic spline through its (smoothed) points, sampled at
     ``n_out`` points equally spaced in arclength.  ``points`` (time, n, dim); returns
     (time, n_out, dim) and each frame's arclength."""
     n_time, n, dim = points.shape
     u = np.arange(n, dtype=float)
-    spline = CubicSpline(u, points, axis=1, bc_type="natural")
+    spline = CubicSpline(u, points, axis=1)  # not-a-knot: no condition on the end curvature
     fine = np.linspace(0.0, n - 1.0, (n - 1) * ARCLENGTH_SUBDIVISIONS + 1)
     curve = spline(fine)  # (time, fine, dim)
     s = np.concatenate([np.zeros((n_time, 1)), np.cumsum(
@@ -267,17 +281,19 @@ def _resample(points, n_out):
 
 
 def _jumps(points, ok):
-    """Frames that jump away from both neighbours: the rms distance to the mean of the
-    neighbours against the record's median, flagged one at a time (a failed frame also
-    moves its neighbours' distances)."""
+    """Frames that jump away from both neighbours: the distances of the points from the
+    junction (unchanged by the cell's own turning and rolling, which in a laboratory
+    frame moves the points by several micrometres a frame), against the mean of the
+    neighbours' and the record's median, flagged one at a time (a failed frame also
+    moves its neighbours' comparisons)."""
+    radial = np.linalg.norm(points - points[:, :1], axis=2)
     failed = ~ok.copy()
     for _ in range(int(MAX_FAILED_FRACTION * points.shape[0]) + 1):
         good = np.flatnonzero(~failed)
         if good.size < 5:
             break
-        p = points[good]
-        mid = 0.5 * (p[:-2] + p[2:])
-        d = np.sqrt(np.mean(np.sum((p[1:-1] - mid) ** 2, axis=2), axis=1))
+        r = radial[good]
+        d = np.sqrt(np.mean((r[1:-1] - 0.5 * (r[:-2] + r[2:])) ** 2, axis=1))
         med = np.median(d)
         mad = 1.4826 * np.median(np.abs(d - med))
         worst = int(np.argmax(d))
@@ -358,9 +374,9 @@ def denoise_centrelines(data, method="spline", path="waveform", smoothing=None):
         smooth, lams, weights, models = _smooth(raw, scale, spacing_um, path)
         smooth = _pin_origin(smooth, raw)
         points, lengths = _resample(smooth, n)
-        method = ("smoothing spline along the flagellum (point index), smoothing by the "
-                  "tangent's unbiased risk under the tracking error's spectrum, resampled "
-                  "at equal arclength")
+        method = ("Whittaker smoother of order 3 along the flagellum (point index), "
+                  "smoothing by the tangent's unbiased risk under the tracking error's "
+                  "spectrum, resampled at equal arclength")
     failed = _failed_frames(points, lengths, n_time, path)
     points[failed] = np.nan
     n_outliers = int((weights == 0).sum())
@@ -383,7 +399,8 @@ def denoise_centrelines(data, method="spline", path="waveform", smoothing=None):
     smoother = _smoother(n)
     for name, lam, model in zip(names, lams, models):
         attrs |= {f"denoise_lambda_{name}": lam,
-                  f"denoise_lambda_{name}_um3": lam * spacing_um**3,
+                  f"denoise_lambda_{name}_um{2 * SMOOTHER_ORDER}": lam * spacing_um ** (
+                      2 * SMOOTHER_ORDER),
                   f"denoise_dof_{name}": smoother.dof(lam),
                   f"tracking_noise_white_{name}_um": float(np.sqrt(model["white"])),
                   f"tracking_noise_step_{name}_um": float(np.sqrt(model["step"])),
@@ -438,7 +455,7 @@ def _smooth(raw, scale, spacing_um, path):
     for _ in range(OUTLIER_ROUNDS + 1):
         models = [tracking_noise_model(work[..., c] * scale, spacing_um) for c in range(dim)]
         covs = [c_mat.T @ (m["spectrum"][:, None] / scale**2 * c_mat) for m in models]
-        lams = [_choose_lambda(smoother, work[..., c].T, covs[c]) for c in range(dim)]
+        lams = [_choose_lambda(smoother, [work[..., c].T for c in range(dim)], covs)] * dim
         smooth = np.stack([(smoother.matrix(lam) @ work[..., c].T).T
                            for c, lam in enumerate(lams)], axis=-1)
         for t in np.flatnonzero((weights < 1).any(axis=1)):  # refitted without outliers
@@ -475,7 +492,7 @@ def _failed_frames(points, lengths, n_time, path):
     """Frames whose length departs from the median by over :data:`FAILED_LENGTH`, or
     that jump (:func:`_jumps`); refused when more than :data:`MAX_FAILED_FRACTION`."""
     ok = np.abs(lengths / np.median(lengths) - 1.0) <= FAILED_LENGTH
-    failed = ~ok | _jumps(points - points[:, :1], ok)
+    failed = ~ok | _jumps(points, ok)
     if failed.mean() > MAX_FAILED_FRACTION:
         raise WaveformError(f"{path}: {int(failed.sum())} of {n_time} frames failed (a "
                             f"length more than {FAILED_LENGTH:.0%} from the median, or a "

@@ -30,10 +30,13 @@ it possible.
 
 from __future__ import annotations
 
+import warnings
+
 import numpy as np
 
 from ..stochastic.trajectory import WaveformError
 from .denoise import coordinates
+from .loaders import WaveformWarning
 
 __all__ = ["FRAMES", "PROXIMAL_UM", "JUNCTION_TRAVEL_UM", "AXIS_TURN_DEG", "ROLL_TURNS",
            "FrameError", "frame_evidence", "roll_from_beat", "body_frame"]
@@ -220,8 +223,14 @@ def body_frame(data, frame="auto", path="waveform"):
             raise FrameError(f"{path}: a tangent-angle record cannot be brought to the cell's "
                              "frame (it has no points); give centrelines")
         return data
-    evidence = frame_evidence(data) if frame != "body" else {"kind": "body"}
+    evidence = frame_evidence(data)
     kind = evidence["kind"] if frame == "auto" else frame
+    if frame == "body" and evidence["kind"] == "lab":
+        warnings.warn(f"{path}: the record looks like a laboratory frame (junction travel "
+                      f"{evidence['junction_travel_um']:.3g} um, axis turn "
+                      f"{evidence['axis_turn_deg']:.3g} deg, roll {evidence['roll_turns']:.3g} "
+                      "turns) but is taken as the cell's frame (--frame body): its modulus "
+                      "mixes the roll into the beat", WaveformWarning, stacklevel=2)
     attrs = dict(data.attrs) | {"frame": kind} | {
         f"frame_{k}": v for k, v in evidence.items() if k != "kind"}
     if kind == "body":

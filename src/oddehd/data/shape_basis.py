@@ -19,7 +19,7 @@ import xarray as xr
 
 
 def _signed_area(q1, q2):
-    return float(np.sum(q1[:-1] * q2[1:] - q2[:-1] * q1[1:]))
+    return float(np.nansum(q1[:-1] * q2[1:] - q2[:-1] * q1[1:]))
 
 
 def pca_basis(sigma):
@@ -28,7 +28,9 @@ def pca_basis(sigma):
     Parameters
     ----------
     sigma : xarray.DataArray
-        Relative angles on dims (``time``, ``s``), at least 3 frames.
+        Relative angles on dims (``time``, ``s``), at least 3 frames; frames that are
+        NaN throughout (dropped by :func:`oddehd.data.denoise.denoise_centrelines`) are
+        left out.
 
     Returns
     -------
@@ -40,6 +42,8 @@ def pca_basis(sigma):
         raise ValueError(f"sigma must have dims ('time', 's'), got {sigma.dims}")
     sigma = sigma.transpose("time", "s")
     data = sigma.values
+    dropped = np.all(np.isnan(data), axis=1)
+    data = data[~dropped]
     if data.shape[0] < 3:
         raise ValueError(f"PCA needs at least 3 frames, got {data.shape[0]}")
     if not np.all(np.isfinite(data)):
@@ -126,8 +130,9 @@ def phase_frequency(q):
     positive when the data turn counter-clockwise.
     """
     q1, q2 = q.sel(mode=1).values, q.sel(mode=2).values
-    phase = np.unwrap(np.arctan2(q2, q1))
-    return float(np.polyfit(q.time.values, phase, 1)[0] / (2 * np.pi))
+    ok = np.isfinite(q1) & np.isfinite(q2)  # frames dropped as failed are NaN
+    phase = np.unwrap(np.arctan2(q2[ok], q1[ok]))
+    return float(np.polyfit(q.time.values[ok], phase, 1)[0] / (2 * np.pi))
 
 
 def scale_to_mean_orbit(basis, q):
@@ -141,7 +146,7 @@ def scale_to_mean_orbit(basis, q):
     (xarray.Dataset, float)
         Scaled basis and the mean radius of the data in the unscaled basis.
     """
-    radius = float(np.mean(np.hypot(q.sel(mode=1), q.sel(mode=2))))
+    radius = float(np.nanmean(np.hypot(q.sel(mode=1), q.sel(mode=2))))
     scaled = basis.copy(deep=True)
     scaled["W"][:, :2] = basis.W[:, :2] * radius
     return scaled, radius
@@ -157,7 +162,7 @@ def basis_dataset(waveform, scale_to_data_orbit=False):
     """
     basis = pca_basis(waveform.sigma)
     q = project(waveform.sigma, basis)
-    radius = float(np.mean(np.hypot(q.sel(mode=1), q.sel(mode=2))))
+    radius = float(np.nanmean(np.hypot(q.sel(mode=1), q.sel(mode=2))))
     if scale_to_data_orbit:
         basis, radius = scale_to_mean_orbit(basis, q)
         q = project(waveform.sigma, basis)

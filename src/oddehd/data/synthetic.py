@@ -12,9 +12,21 @@ flagellum of ``length_um``, at the frame rate, and Gaussian tracking noise is ad
 to every coordinate.  The truth (constants, noise, shape basis) is kept, so that a
 test can check that the pipeline recovers it: :func:`true_basis` is the exact shape
 basis of the N-link filament that the pipeline fits to such a record.
+
+A tracker's other errors (:class:`TrackerErrors`): error correlated along the
+flagellum (exponentially, over ``correlation_um``), growing towards the tip and larger
+along the microscope's axis (z), outlier points, unevenly spaced points, failed
+frames (the distal part lost).  A moving frame (:class:`LabMotion`): the cell swims
+head first along a turning path and rolls about its axis (with a wobble at the beat),
+seen in three dimensions from the laboratory, with the head's orientation recorded
+(vectors, or the roll angle) or not.  :func:`public_record_twin` makes a record at the
+public cell's conditions (100 points on 46 um, 90 fps, 272 frames, its raw record's
+measured error).
 """
 
 from __future__ import annotations
+
+from dataclasses import dataclass
 
 import numpy as np
 import xarray as xr
@@ -24,7 +36,8 @@ from ..stochastic.normal_form import NormalForm
 from ..stochastic.sde import trajectories
 from .waveforms import shape_dataarray
 
-__all__ = ["microscopy_record", "true_basis"]
+__all__ = ["TrackerErrors", "LabMotion", "microscopy_record", "public_record_twin",
+           "true_basis"]
 
 #: Points of the fine grid on which each centreline is integrated.
 FINE_POINTS = 4001
@@ -36,14 +49,70 @@ def _tangent_angle(s, q, nu, amplitude, mean_curvature):
     return mean_curvature * s + amplitude / nu * (q1 * np.sin(nu * s) + q2 * (1 - np.cos(nu * s)))
 
 
-def _centrelines(q, nu, amplitude, mean_curvature, n_points, frames_per_block=64):
+@dataclass(frozen=True)
+class TrackerErrors:
+    """A tracker's errors on the points (beyond the white ``tracking_noise_um``).
+
+    Parameters
+    ----------
+    correlated_um : float
+        Standard deviation of an error correlated along the flagellum (each coordinate).
+    correlation_um : float
+        Its correlation length: ``exp(-|d| / correlation_um)`` along the arclength.
+    tip_factor : float
+        Both errors grow linearly along the flagellum to this factor at the tip.
+    depth_factor : float
+        Both errors are this factor larger on z (the microscope's axis) in 3-D.
+    outlier_fraction : float
+        Fraction of the points (not the junction) moved by an outlier.
+    outlier_um : float
+        Typical size of an outlier's displacement (uniform in [1, 2] times it, in a
+        random direction).
+    spacing_jitter : float
+        Points spaced unevenly: a smooth stretch (denser near the head) and a random
+        tangential shift of this fraction of the spacing.
+    failed_frames : int
+        Frames in which the tracker lost the distal 40 % of the flagellum (its points
+        spread over the rest).
+    """
+
+    correlated_um: float = 0.0
+    correlation_um: float = 1.0
+    tip_factor: float = 1.0
+    depth_factor: float = 1.0
+    outlier_fraction: float = 0.0
+    outlier_um: float = 1.5
+    spacing_jitter: float = 0.0
+    failed_frames: int = 0
+
+
+@dataclass(frozen=True)
+class LabMotion:
+    """The cell seen from the laboratory: it swims head first at ``speed_um_s`` along a
+    path turning at ``turn_hz`` (in the lab's x-y plane, tilted by ``tilt_deg``), rolls
+    about its axis at ``roll_hz`` with a wobble of ``wobble_deg`` at the beat frequency,
+    and the record carries the head's orientation as ``"vectors"``
+    (``head_tangent``, ``head_normal``, ``head_binormal``), ``"roll_angle"``
+    (``head_roll_angle``, :mod:`oddehd.data.loaders`), or nothing (None)."""
+
+    speed_um_s: float = 21.7
+    roll_hz: float = -7.09
+    turn_hz: float = 0.05
+    tilt_deg: float = 10.0
+    wobble_deg: float = 15.0
+    head: str | None = "roll_angle"
+
+
+def _centrelines(q, nu, amplitude, mean_curvature, along, frames_per_block=64):
     """Points (time, point, xy) of each frame's centreline of unit length: the
-    trapezoidal integral of the unit tangent on the fine grid, read at ``n_points``
-    equally spaced points.  Frames are independent: done in blocks that stay in the
-    cache (the whole record at once is 0.2 GB a temporary at 6500 frames)."""
+    trapezoidal integral of the unit tangent on the fine grid, read at the arclengths
+    ``along`` (one row per frame, or one row for all).  Frames are independent: done in
+    blocks that stay in the cache (the whole record at once is 0.2 GB a temporary at
+    6500 frames)."""
     s = np.linspace(0.0, 1.0, FINE_POINTS)
     h = s[1] - s[0]
-    along = np.linspace(0.0, 1.0, n_points)
+    along = np.broadcast_to(np.atleast_2d(along), (q.shape[0], np.shape(along)[-1]))
+    n_points = along.shape[1]
     out = np.empty((q.shape[0], n_points, 2))
     for start in range(0, q.shape[0], frames_per_block):
         block = slice(start, start + frames_per_block)
@@ -52,15 +121,68 @@ def _centrelines(q, nu, amplitude, mean_curvature, n_points, frames_per_block=64
             v = f(psi)
             c = np.concatenate([np.zeros((v.shape[0], 1)),
                                 np.cumsum(0.5 * h * (v[:, 1:] + v[:, :-1]), axis=1)], axis=1)
-            out[block, :, k] = [np.interp(along, s, row) for row in c]
+            out[block, :, k] = [np.interp(a, s, row) for a, row in zip(along[block], c)]
     return out
+
+
+def _arclengths(n_frames, n_points, errors, rng):
+    """Where the tracker puts its points along each frame (normalised arclength): equally
+    spaced, or stretched and jittered (:class:`TrackerErrors`); the failed frames' points
+    spread over the proximal 60 %."""
+    u = np.linspace(0.0, 1.0, n_points)
+    if not errors.spacing_jitter and not errors.failed_frames:
+        return u, np.zeros(0, dtype=int)
+    along = np.tile(u + 0.1 * errors.spacing_jitter * np.sin(np.pi * u), (n_frames, 1))
+    shift = errors.spacing_jitter / (n_points - 1) * rng.uniform(-0.5, 0.5, (n_frames, n_points))
+    shift[:, [0, -1]] = 0.0
+    along = np.sort(np.clip(along + shift, 0.0, 1.0), axis=1)
+    failed = np.sort(rng.choice(n_frames, size=int(errors.failed_frames), replace=False))
+    along[failed] *= 0.6
+    return along, failed
+
+
+def _correlated_noise(shape, along_um, correlation_um, rng):
+    """Unit-variance noise with the correlation ``exp(-|d| / ell)`` along each frame's
+    arclength (an Ornstein-Uhlenbeck process along the flagellum, exact at uneven
+    spacing): a spectrum flat on the long modes and falling as ``k^-2`` on the short
+    ones, as the public raw record's error does."""
+    out = np.empty(shape)
+    out[:, 0] = rng.standard_normal((shape[0], shape[2]))
+    rho = np.exp(-np.diff(along_um, axis=1) / correlation_um)
+    for i in range(1, shape[1]):
+        r = rho[:, i - 1, None]
+        out[:, i] = r * out[:, i - 1] + np.sqrt(1.0 - r**2) * rng.standard_normal(
+            (shape[0], shape[2]))
+    return out
+
+
+def _lab_rotations(time, q, motion):
+    """Rotation matrices (time, 3, 3) from the cell's frame to the laboratory's: the
+    heading (turning about z, tilted out of the x-y plane) times the roll about the
+    cell's axis (with the wobble at the beat's phase)."""
+    phase = np.unwrap(np.arctan2(q[:, 1], q[:, 0]))
+    roll = 2 * np.pi * motion.roll_hz * time + np.radians(motion.wobble_deg) * np.sin(phase)
+    heading = 2 * np.pi * motion.turn_hz * time
+    tilt = np.radians(motion.tilt_deg)
+    c, s = np.cos(roll), np.sin(roll)
+    one, zero = np.ones_like(roll), np.zeros_like(roll)
+    r_roll = np.stack([np.stack([one, zero, zero], -1), np.stack([zero, c, -s], -1),
+                       np.stack([zero, s, c], -1)], -2)
+    ch, sh = np.cos(heading), np.sin(heading)
+    ct, st = np.cos(tilt), np.sin(tilt)
+    r_head = np.stack([np.stack([ch * ct, -sh, -ch * st], -1),
+                       np.stack([sh * ct, ch, -sh * st], -1),
+                       np.stack([st * one, zero, ct * one], -1)], -2)
+    return np.einsum("tij,tjk->tik", r_head, r_roll)
 
 
 def microscopy_record(*, ke=-30.0, ko=80.0, kn=30.0, kno=-15.0, noise="additive", D=1.5,
                       D_r=None, D_theta=None, frame_rate=90.0, n_frames=279, length_um=46.0,
                       tracking_noise_um=0.2, n_points=41, wavenumber_over_2pi=1.0,
-                      tangent_amplitude=0.8, mean_curvature=0.5, steps_per_frame=40, seed=0):
-    """A planar centreline record of a beat on the noisy limit cycle.
+                      tangent_amplitude=0.8, mean_curvature=0.5, steps_per_frame=40, seed=0,
+                      errors=None, lab=None, mirror=False):
+    """A centreline record of a beat on the noisy limit cycle: planar in the cell's
+    frame, three-dimensional seen from the laboratory.
 
     Parameters
     ----------
@@ -90,13 +212,21 @@ def microscopy_record(*, ke=-30.0, ko=80.0, kn=30.0, kno=-15.0, noise="additive"
     steps_per_frame : int
         Integration steps of the SDE per frame.
     seed : int
+    errors : TrackerErrors, optional
+        The tracker's other errors (default: none).
+    lab : LabMotion, optional
+        Seen from the laboratory (then ``x, y, z``); default the cell's frame (``x, y``,
+        the junction at the origin, the flagellum along x).
+    mirror : bool
+        The image mirrored (``y -> -y``), as by a microscope's mirror.
 
     Returns
     -------
     xarray.Dataset
-        ``x``, ``y`` (um) on (``time``, ``point``), ``time`` in s, the true
-        ``q_true`` on (``time``, ``mode``); everything needed to rebuild the truth
-        as attributes (:func:`true_basis`).
+        ``x``, ``y`` [, ``z``] (um) on (``time``, ``point``), ``time`` in s, the true
+        ``q_true`` on (``time``, ``mode``), the head's orientation for a lab record with
+        ``head``; everything needed to rebuild the truth as attributes
+        (:func:`true_basis`; ``failed_frames`` lists the frames with the distal part lost).
     """
     if noise not in ("additive", "multiplicative"):
         raise ValueError(f"noise must be 'additive' or 'multiplicative', got {noise!r}")
@@ -108,23 +238,106 @@ def microscopy_record(*, ke=-30.0, ko=80.0, kn=30.0, kno=-15.0, noise="additive"
     q = trajectories(limit_cycle, n_samples=int(n_frames), sample_interval=1.0 / frame_rate,
                      steps_per_sample=int(steps_per_frame), t_burn=20.0 / abs(ke),
                      seed=seed).isel(trajectory=0).values
+    errors = TrackerErrors() if errors is None else errors
     nu = 2 * np.pi * wavenumber_over_2pi
-    points = _centrelines(q, nu, tangent_amplitude * nu, mean_curvature, int(n_points))
+    extra = np.random.default_rng([int(seed), 2])  # the other errors' own stream
+    along, failed = _arclengths(int(n_frames), int(n_points), errors, extra)
+    points = length_um * _centrelines(q, nu, tangent_amplitude * nu, mean_curvature, along)
+    time = np.arange(int(n_frames)) / frame_rate
+    head = {}
+    if lab is not None:
+        rotation = _lab_rotations(time, q, lab)
+        body = np.concatenate([points, np.zeros(points.shape[:2] + (1,))], axis=2)
+        axis = rotation[:, :, 0]
+        path = -lab.speed_um_s * np.concatenate([np.zeros((1, 3)), np.cumsum(
+            0.5 * (axis[1:] + axis[:-1]) / frame_rate, axis=0)])  # head first
+        points = path[:, None, :] + np.einsum("tij,tpj->tpi", rotation, body)
+        if lab.head == "vectors":
+            head = {name: (("time", "component"), rotation[:, :, c], {"units": "1"})
+                    for c, name in enumerate(("head_tangent", "head_normal", "head_binormal"))}
+        elif lab.head == "roll_angle":
+            z = np.array([0.0, 0.0, 1.0])
+            ref = z - (axis @ z)[:, None] * axis
+            ref /= np.linalg.norm(ref, axis=1, keepdims=True)
+            normal = rotation[:, :, 1]
+            angle = np.arctan2(np.sum(np.cross(ref, normal) * axis, axis=1),
+                               np.sum(normal * ref, axis=1))
+            head = {"head_roll_angle": ("time", np.degrees(np.unwrap(angle)),
+                                        {"units": "degree"})}
+        elif lab.head is not None:
+            raise ValueError(f"lab.head must be 'vectors', 'roll_angle' or None, got {lab.head!r}")
     rng = np.random.default_rng([int(seed), 1])  # a stream apart from the SDE's
-    points = length_um * points + tracking_noise_um * rng.standard_normal(points.shape)
+    points = points + tracking_noise_um * _grown(rng.standard_normal(points.shape), errors)
+    if errors.correlated_um:
+        along_um = length_um * np.broadcast_to(np.atleast_2d(along), points.shape[:2])
+        points = points + errors.correlated_um * _grown(
+            _correlated_noise(points.shape, along_um, errors.correlation_um, extra), errors)
+    if errors.outlier_fraction:
+        hit = extra.random(points.shape[:2]) < errors.outlier_fraction
+        hit[:, 0] = False
+        direction = extra.standard_normal(points.shape)
+        direction /= np.linalg.norm(direction, axis=2, keepdims=True)
+        size = errors.outlier_um * extra.uniform(1.0, 2.0, points.shape[:2])
+        points = points + np.where(hit[..., None], size[..., None] * direction, 0.0)
+    if mirror:
+        points[..., 1] *= -1
     um = {"units": "um", "long_name": "centreline coordinate"}
+    names = ("x", "y", "z")[:points.shape[2]]
+    variables = {k: (("time", "point"), points[..., c], um) for c, k in enumerate(names)}
+    variables["q_true"] = (("time", "mode"), q, {"long_name": "true shape coordinates",
+                                                 "units": "1"})
+    coords = {"time": ("time", time, {"units": "s", "long_name": "time"}),
+              "point": ("point", np.arange(int(n_points))), "mode": ("mode", [1, 2])}
+    if "head_tangent" in head:
+        coords["component"] = ("component", ["x", "y", "z"])
     return xr.Dataset(
-        {"x": (("time", "point"), points[..., 0], um), "y": (("time", "point"), points[..., 1], um),
-         "q_true": (("time", "mode"), q, {"long_name": "true shape coordinates", "units": "1"})},
-        coords={"time": ("time", np.arange(int(n_frames)) / frame_rate,
-                         {"units": "s", "long_name": "time"}),
-                "point": ("point", np.arange(int(n_points))), "mode": ("mode", [1, 2])},
+        variables | head, coords=coords,
         attrs={"ke": ke, "ko": ko, "kn": kn, "kno": kno, "noise": noise, "D": D, "D_r": d_r,
                "D_theta": d_theta, "frame_rate": frame_rate, "length_um": length_um,
                "tracking_noise_um": tracking_noise_um, "wavenumber_over_2pi": wavenumber_over_2pi,
                "tangent_amplitude": tangent_amplitude, "mean_curvature": mean_curvature,
-               "seed": seed},
+               "seed": seed, "failed_frames": failed.astype(np.int32),
+               "mirror": int(bool(mirror)), "lab_frame": int(lab is not None)} | {
+            f"errors_{k}": v for k, v in vars(errors).items()} | (
+            {} if lab is None else {f"lab_{k}": ("none" if v is None else v)
+                                    for k, v in vars(lab).items()}),
     )
+
+
+def _grown(noise, errors):
+    """Error growing linearly to ``tip_factor`` at the tip, ``depth_factor`` larger on z."""
+    n = noise.shape[1]
+    grow = 1.0 + (errors.tip_factor - 1.0) * np.linspace(0.0, 1.0, n)
+    noise = noise * grow[None, :, None]
+    if noise.shape[2] == 3:
+        noise[..., 2] *= errors.depth_factor
+    return noise
+
+
+def public_record_twin(seed=0, lab=None, **kwargs):
+    """A synthetic record at the public cell's conditions: 100 points on 46 um, 90 fps,
+    272 frames, and the raw record's error as measured (:mod:`oddehd.data.denoise`: a
+    fourth-difference equivalent of 0.125 um, its polyline lengthened from 46 to 58.8 um;
+    here white 0.05 um and 0.15 um correlated along the flagellum over 1.24 um, whose
+    spectrum turns over at mode 12 as the raw record's does, 1.3 times larger at the
+    tip, twice larger along the microscope's axis in the laboratory: 0.13 um and 56 um),
+    with a few outliers and unevenly spaced points.
+
+    Parameters
+    ----------
+    seed : int
+    lab : LabMotion, optional
+        Seen from the laboratory (the public lab-frame record's speed and roll).
+    **kwargs
+        Passed to :func:`microscopy_record` (constants, noise model ...).
+    """
+    errors = kwargs.pop("errors", TrackerErrors(
+        correlated_um=0.15, correlation_um=1.24, tip_factor=1.3,
+        depth_factor=2.0 if lab is not None else 1.0, outlier_fraction=5e-4, outlier_um=1.5,
+        spacing_jitter=0.3))
+    settings = dict(frame_rate=90.0, n_frames=272, length_um=46.0, n_points=100,
+                    tracking_noise_um=0.05) | kwargs
+    return microscopy_record(seed=seed, errors=errors, lab=lab, **settings)
 
 
 def true_basis(record, n_links):

@@ -82,10 +82,12 @@ def noise_fit_dataset(q, noise=("additive", "multiplicative"),
                        n_r=int(histogram["n_r"]), q_max=float(histogram["q_max"]),
                        n_q=int(histogram["n_q"]))
         sim[i] = run.radial_density.values
-    counts, _ = np.histogram(np.hypot(x[:, 0], x[:, 1]), bins=edges)
+    radii = np.hypot(x[:, 0], x[:, 1])
+    radii = radii[np.isfinite(radii)]  # frames dropped as failed are NaN
+    counts, _ = np.histogram(radii, bins=edges)
     density = {"units": "1"}
     ds["q_data"] = (("time", "component"), x, {"long_name": "data's (q1, q2)", "units": "1"})
-    ds["radial_density_data"] = ("r", counts / (x.shape[0] * np.diff(edges)),
+    ds["radial_density_data"] = ("r", counts / (radii.size * np.diff(edges)),
                                  density | {"long_name": "data's density of r (per dr)"})
     ds["radial_density_theory"] = (("noise", "r"), theory, density | {
         "long_name": "steady density of r of the inferred model (closed form, per dr)"})

@@ -13,6 +13,7 @@ _MODULES = {
               "literal_tensor_radial_drift"),
     "sde": "simulate trajectories normal_draws",
     "trajectory": "WaveformError check_trajectory check_time",
-    "inference": "fit_normal_form fit_constants areal_velocity InferenceError InferenceWarning",
+    "inference": ("fit_normal_form fit_constants areal_velocity recommended_estimator "
+                  "InferenceError InferenceWarning"),
 }
 __all__, __getattr__, __dir__ = lazy_exports(__name__, _MODULES)

@@ -392,9 +392,9 @@ def areal_velocity(x, dt, n_blocks=16):
     -------
     (float, float)
     """
-    r = np.hypot(x[:, 0], x[:, 1])
-    dtheta = np.diff(np.unwrap(np.arctan2(x[:, 1], x[:, 0])))
-    area = 0.5 * r[:-1] * r[1:] * dtheta / dt
+    a, b = _steps(x)  # the increments that do not cross a gap (NaN row)
+    dtheta = np.angle((b[:, 0] + 1j * b[:, 1]) / (a[:, 0] + 1j * a[:, 1]))
+    area = 0.5 * np.hypot(*a.T) * np.hypot(*b.T) * dtheta / dt
     n_blocks = min(n_blocks, area.size)  # a short record: blocks of one step, none empty
     blocks = np.array([b.mean() for b in np.array_split(area, n_blocks)])
     return float(area.mean()), float(blocks.std(ddof=1) / np.sqrt(n_blocks))
@@ -573,9 +573,11 @@ def fit_normal_form(q, noise=FITTED_NOISE_MODELS, estimator=ESTIMATORS, select_m
     rate_units = "s-1" if units == "s" else ("1" if units == "1" else f"({units})-1")
     bases = _bases()
     J, J_err = areal_velocity(x, dt)
-    phase_step = np.mean(np.diff(np.unwrap(np.arctan2(x[:, 1], x[:, 0]))))
+    start, end = _steps(x)
+    phase_step = np.mean(np.angle((end[:, 0] + 1j * end[:, 1]) / (start[:, 0] + 1j * start[:, 1])))
     samples_per_period = 2 * np.pi / max(abs(phase_step), 1e-300)
-    recommended = "parametric" if samples_per_period < COARSE_SAMPLES_PER_PERIOD else "linear"
+    ratio = _robust(x, dt, measurement_noise)[1]
+    recommended = recommended_estimator(samples_per_period, ratio)
 
     elastic, elastic_err, forms, forms_err, strengths, entropy, covariance, robust = _estimates(
         x, dt, noise, estimator, bases, measurement_noise)
@@ -608,8 +610,19 @@ def fit_normal_form(q, noise=FITTED_NOISE_MODELS, estimator=ESTIMATORS, select_m
                 "recommended_estimator": recommended,
                 "measurement_noise_variance": (0.0 if measurement_noise is None else
                                                float(np.trace(measurement_noise)) / 2),
-                "measurement_noise_ratio": _robust(x, dt, measurement_noise)[1]}
+                "measurement_noise_ratio": ratio}
     return ds
+
+
+def recommended_estimator(samples_per_period, measurement_noise_ratio):
+    """The estimator family to trust: the parametric one for coarse sampling (fewer than
+    :data:`COARSE_SAMPLES_PER_PERIOD` samples a beat, SFI's guidance) and wherever the
+    measurement noise is above :data:`MAX_LINEAR_RATIO` times the process noise per step
+    (where even the noise-robust linear drift fails: docs/odd_modulus_from_data.md);
+    the linear one otherwise."""
+    if samples_per_period < COARSE_SAMPLES_PER_PERIOD or measurement_noise_ratio > MAX_LINEAR_RATIO:
+        return "parametric"
+    return "linear"
 
 
 @_reusing_programs

@@ -10,7 +10,8 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-__all__ = ["WaveformError", "MIN_SAMPLES", "MAX_GAP", "UNIFORM_RTOL", "fail", "check_real",
+__all__ = ["WaveformError", "MIN_SAMPLES", "MAX_GAP", "UNIFORM_RTOL", "MAX_DROPPED", "fail",
+           "check_real",
            "check_time", "check_trajectory"]
 
 #: Fewest samples of a q(t) trajectory for the noise fit.
@@ -19,6 +20,8 @@ MIN_SAMPLES = 16
 MAX_GAP = 1.5
 #: Relative spread of the frame intervals that still counts as uniform sampling.
 UNIFORM_RTOL = 1e-6
+#: Largest fraction of a trajectory's frames that may be NaN (dropped frames).
+MAX_DROPPED = 0.2
 
 
 class WaveformError(ValueError):
@@ -73,7 +76,9 @@ def check_trajectory(q, source="q"):
     ----------
     q : xarray.DataArray
         Apparent coordinates on (``time``, ``mode``) with a ``time`` coordinate: at least
-        two modes and :data:`MIN_SAMPLES` samples, finite, uniformly sampled.
+        two modes and :data:`MIN_SAMPLES` samples, finite but for whole frames that are
+        NaN (frames a tracker failed on, :data:`MAX_DROPPED` of them at most: the fit
+        leaves out the increments that touch them), uniformly sampled.
     source : str
         What ``q`` is (a file name), for the messages.
 
@@ -95,9 +100,13 @@ def check_trajectory(q, source="q"):
                      "plane")
     if q.sizes["time"] < MIN_SAMPLES:
         fail(source, f"too few samples: {q.sizes['time']} (need at least {MIN_SAMPLES})")
-    check_real(q.values, "variable 'q'", source)
-    time = check_time(q["time"].values, source, q["time"].attrs.get("units", ""), uniform=True)
     x = q.transpose("time", "mode").isel(mode=[0, 1]).values.astype(float)
-    if not np.ptp(x, axis=0).max() > 0:
+    dropped = np.all(np.isnan(x), axis=1)
+    if dropped.mean() > MAX_DROPPED:
+        fail(source, f"{int(dropped.sum())} of {x.shape[0]} frames are NaN (dropped): more "
+                     f"than {MAX_DROPPED:.0%}")
+    check_real(q.transpose("time", "mode").values[~dropped], "variable 'q'", source)
+    time = check_time(q["time"].values, source, q["time"].attrs.get("units", ""), uniform=True)
+    if not np.ptp(x[~dropped], axis=0).max() > 0:
         fail(source, "q does not change in time: no beat to fit")
     return x, float(np.diff(time).mean())
