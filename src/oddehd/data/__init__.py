@@ -12,7 +12,7 @@ from .._lazy import lazy_exports
 _MODULES = {
     "loaders": ("load_waveform load_trajectory validate_waveform WaveformError "
                 "MissingVariableError WaveformWarning HEAD_VECTORS"),
-    "denoise": ("denoise_centrelines DENOISE_METHODS DenoiseWarning SplineSmoother "
+    "denoise": ("denoise_centrelines DENOISE_METHODS DenoiseWarning WhittakerSmoother "
                 "noise_spectrum tracking_noise_model error_spectrum"),
     "frames": "body_frame frame_evidence roll_from_beat FRAMES FrameError",
     "beat": "beat_diagnostics spectral_frequency wave_direction mode_direction",

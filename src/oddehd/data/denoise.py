@@ -16,10 +16,13 @@ frame rate would pass for noise.
 
 Each coordinate is smoothed against the point index by the discrete smoothing spline
 of order 3 (the Whittaker smoother, :class:`WhittakerSmoother`: one smoother for every
-frame and coordinate, so that it commutes with rotations), with the smoothing chosen by
-Stein's unbiased estimate of the risk of the *tangent* (the quantity the pipeline
-uses) under that error covariance: the discrepancy principle generalised to correlated
-errors.  Points whose residual is
+frame and coordinate, so that it commutes with rotations), with the least smoothing
+that brings the *tangent angle's* error (the quantity the pipeline uses, under that
+error covariance) down to :data:`MAX_ANGLE_ERROR`: where the angle is linear in the
+error.  More smoothing would lower the per-frame error further, but that error
+averages out over frames and the fit corrects for it, while the smoother's bias does
+neither (a rule that minimised the per-frame risk, Stein's unbiased estimate for the
+tangent, shrank the beat by 3 % on a synthetic record).  Points whose residual is
 improbable under the error model (chi-square, :data:`OUTLIER_PROBABILITY`) get weight 0
 and the frame is refitted; the noise is re-estimated on the repaired record.  Frames
 whose length departs from the median by more than :data:`FAILED_LENGTH`, or that jump
@@ -36,14 +39,14 @@ import numpy as np
 import xarray as xr
 from scipy.fft import dct
 from scipy.interpolate import CubicSpline
-from scipy.optimize import minimize_scalar, nnls
+from scipy.optimize import nnls
 from scipy.stats import chi2
 
 from ..stochastic.trajectory import WaveformError
 
 __all__ = ["DENOISE_METHODS", "NOISE_SCALE_UM", "FAILED_LENGTH", "OUTLIER_PROBABILITY",
            "DenoiseWarning", "WhittakerSmoother", "noise_spectrum", "tracking_noise_model",
-           "error_spectrum",
+           "error_spectrum", "angle_error", "MAX_ANGLE_ERROR",
            "denoise_centrelines", "coordinates"]
 
 #: Ways of denoising a centreline record.
@@ -76,6 +79,10 @@ JUMP_SIGMAS = 8.0
 MAX_FAILED_FRACTION = 0.2
 #: Order of the smoother's difference penalty (:class:`WhittakerSmoother`).
 SMOOTHER_ORDER = 3
+#: The tangent angle's error (rms, rad) the smoothing brings the record to: small enough
+#: for the angle to be linear in the error (a second-order bias of the length of
+#: ``error^2 / 2``, 0.1 %), no more, so that the beat is least biased.
+MAX_ANGLE_ERROR = 0.05
 #: Smoothing parameters searched (log-uniform, in units of the point spacing to the power
 #: ``2 SMOOTHER_ORDER - 1``).
 LAMBDA_RANGE = (1e-4, 1e6)
@@ -222,44 +229,37 @@ def error_spectrum(white, step, n, first_mode):
     return white + step * _step_gain(n, first_mode)
 
 
-def _risk(smoother, y_cov, noise_cov, lam):
-    """Stein's unbiased estimate of ``E |D (S y - f)|^2`` per frame (``D`` the first
-    difference: the tangent) for data second moments ``y_cov`` and error covariance
-    ``noise_cov``, both in the smoother's eigenbasis."""
-    g = smoother.gains(lam)
-    keep, cut = np.outer(g, g), np.outer(1 - g, 1 - g)
-    return float(np.sum(smoother.tangent_metric * (cut * (y_cov - noise_cov) + keep * noise_cov)))
+def angle_error(smoother, noise_covs, lam, spacing):
+    """The tangent angle's error after smoothing (rms, radians): one component of the
+    smoothed error on a segment, ``tr(D S Sigma S D^T) / (n - 1)`` averaged over the
+    coordinates, over the segment's length ``spacing`` (both in the record's units)."""
+    spread = np.diff(smoother.matrix(lam), axis=0)
+    variance = np.mean([np.trace(spread @ cov @ spread.T) for cov in noise_covs])
+    return float(np.sqrt(variance / (smoother.n - 1)) / spacing)
 
 
-def _choose_lambda(smoother, ys, noise_covs):
-    """The one smoothing parameter of all coordinates that minimises the risk of the
-    tangent vector (the sum of :func:`_risk` over coordinates): a grid in log lambda,
-    then refined.  One for all, so that the smoother commutes with rotations: a
-    coordinate along the flagellum varies little, and smoothing it alone harder
-    biases the tangent's angle (by 9 % of the beat's amplitude on a synthetic record)."""
-    u = smoother.basis
-    moments = []
-    for y, cov in zip(ys, noise_covs):
-        yh = u.T @ y
-        moments.append((yh @ yh.T / y.shape[1], u.T @ cov @ u))
-
-    def total(v):
-        return sum(_risk(smoother, y_cov, n_cov, np.exp(v)) for y_cov, n_cov in moments)
+def _choose_lambda(smoother, noise_covs, spacing):
+    """The least smoothing at which the tangent angle's error is at most
+    :data:`MAX_ANGLE_ERROR` (bisection in log lambda): where the angle is linear in the
+    error the beat is least biased, and the error left averages out over frames (and
+    the fit corrects for it: :func:`oddehd.data.tracking.record_noise`).  One for all
+    coordinates, so that the smoother commutes with rotations.  Returns lambda and the
+    error reached."""
+    def error(v):
+        return angle_error(smoother, noise_covs, np.exp(v), spacing)
 
     lo, hi = np.log(LAMBDA_RANGE)
-    grid = np.linspace(lo, hi, 61)
-    risks = [total(v) for v in grid]
-    i = int(np.argmin(risks))
-    a, b = grid[max(i - 1, 0)], grid[min(i + 1, grid.size - 1)]
-    best = minimize_scalar(total, bounds=(a, b), method="bounded", options={"xatol": 1e-3})
-    return float(np.exp(best.x if best.fun <= risks[i] else grid[i]))
+    if error(lo) <= MAX_ANGLE_ERROR or error(hi) > MAX_ANGLE_ERROR:
+        end = lo if error(lo) <= MAX_ANGLE_ERROR else hi
+        return float(np.exp(end)), error(end)
+    while hi - lo > 1e-3:  # the error falls with lambda
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if error(mid) > MAX_ANGLE_ERROR else (lo, mid)
+    return float(np.exp(hi)), error(hi)
 
 
 def _smoother(n):
-    s = WhittakerSmoother(n, SMOOTHER_ORDER)
-    d = np.diff(np.eye(n), axis=0)
-    s.tangent_metric = s.basis.T @ d.T @ d @ s.basis
-    return s
+    return WhittakerSmoother(n, SMOOTHER_ORDER)
 
 
 def _resample(points, n_out):
@@ -329,8 +329,8 @@ def denoise_centrelines(data, method="spline", path="waveform", smoothing=None):
         failed frames NaN; attributes ``denoise_*`` (method, smoothing per coordinate in
         index and um units, its degrees of freedom, the error model's white and step
         standard deviations, the residual, outliers, failed frames, the lengths before
-        and after) and ``tracking_noise_um`` (the error's fourth-difference equivalent,
-        comparable with :func:`oddehd.data.tracking.tracking_noise`).
+        and after) and ``tracking_noise_um`` (the points' fourth differences,
+        :func:`oddehd.data.tracking.tracking_noise`).
 
     Raises
     ------
@@ -350,7 +350,7 @@ def denoise_centrelines(data, method="spline", path="waveform", smoothing=None):
         out = data.copy()
         out.attrs = dict(data.attrs) | {"denoise_method": "none"}
         return out
-    from .tracking import length_scale_um
+    from .tracking import length_scale_um, tracking_noise
 
     names = coordinates(data)
     scale = length_scale_um(data, path)
@@ -364,19 +364,25 @@ def denoise_centrelines(data, method="spline", path="waveform", smoothing=None):
     if smoothing is not None:
         return _replay(data, raw, [float(smoothing[k]) for k in names])
     models = [tracking_noise_model(raw[..., c] * scale, spacing_um) for c in range(dim)]
-    noise_um = _fourth_difference_equivalent(models)
+    noise_um = tracking_noise(data, path)
     if noise_um < SMOOTH_RECORD * spacing_um:  # rounding, not data: keep the points
-        smooth, lams, weights = raw, [0.0] * dim, np.ones((n_time, n))
+        smooth, lams, weights, error = raw, [0.0] * dim, np.ones((n_time, n)), 0.0
         points, lengths = raw.copy(), raw_lengths
         method = (f"none needed: the tracking error ({noise_um:.2g} um) is below "
                   f"{SMOOTH_RECORD:.0%} of the point spacing; points kept")
     else:
-        smooth, lams, weights, models = _smooth(raw, scale, spacing_um, path)
+        smooth, lams, weights, models, error = _smooth(raw, scale, spacing_um, path)
+        if error > MAX_ANGLE_ERROR:
+            warnings.warn(f"{path}: the tracking error is too large for this point spacing: "
+                          f"the tangent angle keeps an error of {error:.3g} rad at the "
+                          f"strongest smoothing (limit {MAX_ANGLE_ERROR:g}); the beat's "
+                          "shapes are biased (recorded as denoise_angle_error_rad)",
+                          DenoiseWarning, stacklevel=2)
         smooth = _pin_origin(smooth, raw)
         points, lengths = _resample(smooth, n)
-        method = ("Whittaker smoother of order 3 along the flagellum (point index), "
-                  "smoothing by the tangent's unbiased risk under the tracking error's "
-                  "spectrum, resampled at equal arclength")
+        method = ("Whittaker smoother of order 3 along the flagellum (point index), the "
+                  f"least smoothing with a tangent-angle error of {MAX_ANGLE_ERROR:g} rad "
+                  "under the tracking error's spectrum, resampled at equal arclength")
     failed = _failed_frames(points, lengths, n_time, path)
     points[failed] = np.nan
     n_outliers = int((weights == 0).sum())
@@ -394,7 +400,8 @@ def denoise_centrelines(data, method="spline", path="waveform", smoothing=None):
         "denoise_raw_length_um": float(np.median(raw_lengths)) * scale,
         "denoise_length_um": float(np.median(lengths[~failed])) * scale,
         "denoise_point_spacing_um": spacing_um,
-        "tracking_noise_um": _fourth_difference_equivalent(models),
+        "denoise_angle_error_rad": error,
+        "tracking_noise_um": tracking_noise(data, path),
     }
     smoother = _smoother(n)
     for name, lam, model in zip(names, lams, models):
@@ -436,17 +443,11 @@ def _replay(data, raw, lams):
     return out
 
 
-def _fourth_difference_equivalent(models):
-    """The error's standard deviation as the fourth differences of the points read it
-    (white ``a`` and steps ``b`` give ``E (D^4 e)^2 = 70 a + 20 b``), averaged over
-    coordinates: comparable with :func:`oddehd.data.tracking.tracking_noise`."""
-    return float(np.sqrt(np.mean([m["white"] + 2.0 * m["step"] / 7.0 for m in models])))
-
-
 def _smooth(raw, scale, spacing_um, path):
     """The smoothing rounds: the error model, the smoothing per coordinate, outliers
     (weight 0, their frames refitted), the error re-estimated on the repaired record.
-    Returns (smoothed points, lambdas, point weights, error models)."""
+    Returns (smoothed points, lambdas, point weights, error models, the tangent angle's
+    error reached)."""
     n_time, n, dim = raw.shape
     smoother = _smoother(n)
     c_mat = _dct_matrix(n)
@@ -455,7 +456,8 @@ def _smooth(raw, scale, spacing_um, path):
     for _ in range(OUTLIER_ROUNDS + 1):
         models = [tracking_noise_model(work[..., c] * scale, spacing_um) for c in range(dim)]
         covs = [c_mat.T @ (m["spectrum"][:, None] / scale**2 * c_mat) for m in models]
-        lams = [_choose_lambda(smoother, [work[..., c].T for c in range(dim)], covs)] * dim
+        lam, error = _choose_lambda(smoother, covs, spacing_um / scale)
+        lams = [lam] * dim
         smooth = np.stack([(smoother.matrix(lam) @ work[..., c].T).T
                            for c, lam in enumerate(lams)], axis=-1)
         for t in np.flatnonzero((weights < 1).any(axis=1)):  # refitted without outliers
@@ -469,7 +471,7 @@ def _smooth(raw, scale, spacing_um, path):
             raise WaveformError(f"{path}: a frame has fewer than 4 points left after its "
                                 "outliers were removed (or give --denoise none)")
         work = np.where(weights[..., None] > 0, raw, smooth)  # repaired, for the noise
-    return smooth, lams, weights, models
+    return smooth, lams, weights, models, error
 
 
 def _outliers(resid, weights, floor):
@@ -482,7 +484,9 @@ def _outliers(resid, weights, floor):
     centred = kept - np.nanmean(kept, axis=0)
     count = np.sum(weights > 0, axis=0)[:, None, None]
     cov = np.einsum("tpi,tpj->pij", np.nan_to_num(centred), np.nan_to_num(centred)) / count
-    cov += 1e-24 * np.eye(dim) * (1.0 + np.abs(np.nan_to_num(kept)).max() ** 2)
+    # A floor: a coordinate without error (a planar record's exact x, say) is not one
+    # whose every rounding is improbable.
+    cov += np.eye(dim) * (1e-6 * np.trace(cov, axis1=1, axis2=2)[:, None, None] + 1e-300)
     d2 = np.einsum("tpi,pij,tpj->tp", resid, np.linalg.inv(cov), resid)
     size = np.sqrt(np.sum(resid**2, axis=2))
     return (d2 > chi2.isf(OUTLIER_PROBABILITY, dim)) & (size > floor) & (weights > 0)

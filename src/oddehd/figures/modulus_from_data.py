@@ -108,7 +108,16 @@ def _covariance_draws(values, cov, parts_at, n_draws, kd, s, nu_hat, dl, rng):
 
     The parts are computed on a grid of radii spanning the draws' limit cycles and
     interpolated (cubic) in r, so a draw costs a matrix product, not a pass over
-    the shapes.
+    the shapes.  Where the circle leaves the model (its shapes cross themselves: NaN
+    parts, :data:`oddehd.filament.elasticity.MIN_PHASE_FRACTION`) the draws are NaN:
+    only the run of grid radii with a modulus around the median draw's is
+    interpolated.
+
+    Returns
+    -------
+    (numpy.ndarray, int, int)
+        The moduli (draw, nu_hat), the draws without a limit cycle (left out) and those
+        whose circle leaves the model (NaN rows).
     """
     from scipy.interpolate import CubicSpline
 
@@ -119,9 +128,23 @@ def _covariance_draws(values, cov, parts_at, n_draws, kd, s, nu_hat, dl, rng):
     grid = np.linspace(radius.min(), radius.max(), N_RADIUS_GRID)
     per_part = np.stack([[odd_elastic_modulus(p, s, nu_hat, dl) for p in parts[1:]]
                          for parts in parts_at(grid)])  # (radius, part, nu_hat)
-    spline = CubicSpline(grid, per_part, axis=0)
-    kappa = spline(radius)  # (draw, part, nu_hat)
-    return omega[:, None] * kappa[:, 0] + kd * kappa[:, 1], int((~ok).sum())
+    finite = np.all(np.isfinite(per_part.reshape(grid.size, -1)), axis=1)
+    kappa = np.full((radius.size,) + per_part.shape[1:], np.nan + 0j)
+    centre = int(np.argmin(np.abs(grid - np.median(radius))))
+    if finite[centre]:
+        lo, hi = centre, centre
+        while lo > 0 and finite[lo - 1]:
+            lo -= 1
+        while hi < grid.size - 1 and finite[hi + 1]:
+            hi += 1
+        inside = (radius >= grid[lo]) & (radius <= grid[hi])
+        if hi > lo:
+            spline = CubicSpline(grid[lo:hi + 1], per_part[lo:hi + 1], axis=0)
+            kappa[inside] = spline(radius[inside])
+        else:
+            kappa[inside] = per_part[lo]
+    moduli = omega[:, None] * kappa[:, 0] + kd * kappa[:, 1]
+    return moduli, int((~ok).sum()), int(np.sum(~np.all(np.isfinite(moduli), axis=1)))
 
 
 def _block_resample(n_frames, block, rng):
@@ -217,8 +240,8 @@ def modulus_from_data(sigma, *, viscosity_pa_s, flagellum_length_um, flagellum_r
                                                        clamped)
     central = unit * _modulus(central_parts[0], omega, kd_per_s, s, nu_hat, dl)
     rng = np.random.default_rng(seed)
-    draws, n_no_cycle = _covariance_draws(values, cov, parts_at, n_draws, kd_per_s, s, nu_hat,
-                                          dl, rng)
+    draws, n_no_cycle, n_outside = _covariance_draws(values, cov, parts_at, n_draws, kd_per_s,
+                                                     s, nu_hat, dl, rng)
     draws = unit * draws
     bands = {"covariance": draws}
 
@@ -341,6 +364,7 @@ def modulus_from_data(sigma, *, viscosity_pa_s, flagellum_length_um, flagellum_r
              "n_links": int(n_links), "n_phase": int(n_phase),
              "n_excluded_phase_samples": int(excluded[0]), "clamped": int(bool(clamped)),
              "n_draws": int(n_draws), "n_draws_without_limit_cycle": n_no_cycle,
+             "n_draws_outside_model": n_outside,
              "n_bootstrap": int(n_bootstrap), "block_beats": float(block_beats),
              "seed": int(seed), "band_level": BAND_LEVEL, "odd_peak_sign": peak_sign,
              "band_rule": "envelope of the covariance band (parameter draws), the "
