@@ -16,6 +16,7 @@ include: "workflow/rules/noise.smk"
 include: "workflow/rules/verification.smk"
 include: "workflow/rules/sweeps.smk"
 include: "workflow/rules/hydrodynamics.smk"
+include: "workflow/rules/samples.smk"
 include: "workflow/rules/figures.smk"
 
 
@@ -33,6 +34,9 @@ localrules:
     plot_noise,
     plot_verification,
     plot_sweep,
+    plot_fig15,
+    plot_fig16,
+    one_cell,
     fig2,
     fig3,
     fig5,
@@ -45,6 +49,8 @@ localrules:
     fig12,
     fig13,
     fig14,
+    fig15,
+    fig16,
     sweeps,
 
 

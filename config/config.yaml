@@ -77,6 +77,8 @@ human_sperm:
     cell: null
     smoothing_degree: 5
     plane_angle: null
+    denoise: spline  # the tracker's points smoothed first (a smoothed record is kept as it is)
+    frame: auto  # a laboratory-frame record is brought into the cell's frame
   dresdner_katz: {a: 0.1087, b: 0.0543, k: 6.283185307179586, n_frames: 64, n_points: 2001}
   # Fig. 13 (beyond the paper): the noisy limit cycle inferred from the data (SFI).
   noise_fit:
@@ -113,6 +115,20 @@ human_sperm:
     n_steps: 400
     n_snapshots: 16
     initial_angle: null
+
+# Records analysed one by one (beyond the paper): each row of the samples sheet (its
+# columns: workflow/schemas/samples.schema.json) is one job, the modulus from the record
+# alone (Fig. 15's method, its other settings human_sperm's) after denoising the tracker's
+# points and bringing a laboratory-frame record into the cell's frame
+# (docs/raw_records.md); results/samples/<sample>/.  The default rows are the public
+# cell's four records.  Fig. 16 sets the records of one cell side by side.
+samples:
+  sheet: config/samples.tsv  # null: no samples, no Fig. 16
+  fig16:
+    cell: public_sperm_8
+    reference: smoothed_head_fixed  # the band the others are compared with
+    frame_sample: raw_head_fixed  # one of its frames drawn raw, denoised, and the reference's
+    frame: 100
 
 # Figs 9 and 10: noisy limit cycle (Appendices A, B).  Multiplicative noise is noise on
 # ke and ko (Ma et al.); additive noise uses D = D_r.  Fig. 10 sweeps D (multiplicative:

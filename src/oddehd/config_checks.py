@@ -13,7 +13,7 @@ import math
 
 from .budget import Cost, check, filament_cost, simulation_cost
 
-__all__ = ["non_finite_keys", "config_costs", "check_config", "sweep_points"]
+__all__ = ["non_finite_keys", "config_costs", "check_config", "sweep_points", "read_samples"]
 
 #: Model sections (each with a filament, a modulus and a swimming run).
 MODEL_SECTIONS = ("sinusoidal", "chlamydomonas", "human_sperm")
@@ -144,3 +144,85 @@ def check_config(config, memory=None):
         raise ValueError(f"not a finite number: {', '.join(bad)} (NaN and infinity are "
                          "not valid parameter values)")
     check(config_costs(config), memory)
+
+
+def read_samples(sheet, schema_path, fig16=None):
+    """The samples sheet (tab-separated), each row validated against its JSON schema
+    (defaults filled), as ``{sample: row}``; with ``fig16`` (the config's
+    ``samples.fig16``), its cell, reference and frame sample checked against the rows.
+
+    Raises
+    ------
+    ValueError
+        Naming the sheet, the row and the column: an unreadable sheet, a value the
+        schema refuses, a sample named twice, a file that is missing or whose SHA-256
+        differs, a Fig. 16 sample that is not a row of its cell.
+    """
+    import csv
+    import hashlib
+    import json
+    from pathlib import Path
+
+    import jsonschema
+
+    path = Path(sheet)
+    if not path.is_file():
+        raise ValueError(f"samples.sheet: {sheet}: no such file (set samples.sheet to a "
+                         "tab-separated table, or to null for no samples)")
+    schema = json.loads(Path(schema_path).read_text())
+    try:
+        with open(path, newline="") as file:
+            rows = list(csv.DictReader(file, delimiter="\t"))
+    except (OSError, UnicodeDecodeError, csv.Error) as err:
+        raise ValueError(f"{sheet}: not a readable tab-separated table ({err})") from None
+    types = {k: [v["type"]] if isinstance(v.get("type"), str) else v.get("type", [])
+             for k, v in schema["properties"].items()}
+    samples = {}
+    for i, raw in enumerate(rows, start=2):  # line numbers: the header is line 1
+        if None in raw or any(v is None for v in raw.values()):
+            raise ValueError(f"{sheet}: line {i}: not as many fields as the header's")
+        row = {}
+        for key, text in raw.items():
+            text = text.strip()
+            if text == "":
+                continue
+            if {"number", "integer"} & set(types.get(key, [])):
+                try:
+                    row[key] = int(text) if "integer" in types[key] else float(text)
+                except ValueError:
+                    raise ValueError(f"{sheet}: line {i}: {key}: {text!r} is not a number"
+                                     ) from None
+                if not math.isfinite(row[key]):
+                    raise ValueError(f"{sheet}: line {i}: {key}: {text} is not finite")
+            else:
+                row[key] = text
+        try:
+            jsonschema.validate(row, schema)
+        except jsonschema.ValidationError as err:
+            where = ".".join(str(p) for p in err.absolute_path) or "row"
+            raise ValueError(f"{sheet}: line {i}: {where}: {err.message}") from None
+        for key, spec in schema["properties"].items():
+            row.setdefault(key, spec.get("default"))
+        if row["sample"] in samples:
+            raise ValueError(f"{sheet}: line {i}: sample {row['sample']!r} is named twice")
+        data = Path(row["file"])
+        if not data.is_file():
+            raise ValueError(f"{sheet}: line {i} ({row['sample']}): file {row['file']}: "
+                             f"{'not a regular file' if data.exists() else 'no such file'}")
+        if row["sha256"]:
+            actual = hashlib.sha256(data.read_bytes()).hexdigest()
+            if actual != row["sha256"].lower():
+                raise ValueError(f"{sheet}: line {i} ({row['sample']}): {row['file']}: "
+                                 f"SHA-256 {actual} does not match the sheet's {row['sha256']}"
+                                 " (restore the file, or correct or empty its sha256)")
+        samples[row["sample"]] = row
+    if fig16 is not None:
+        members = [name for name, row in samples.items() if row["cell"] == fig16["cell"]]
+        if not members:
+            raise ValueError(f"samples.fig16.cell: no row of {sheet} is of cell "
+                             f"{fig16['cell']!r} (cells: {sorted({r['cell'] for r in samples.values()})})")
+        for key in ("reference", "frame_sample"):
+            if fig16[key] not in members:
+                raise ValueError(f"samples.fig16.{key}: {fig16[key]!r} is not a sample of cell "
+                                 f"{fig16['cell']!r} in {sheet} ({members})")
+    return samples

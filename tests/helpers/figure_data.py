@@ -117,6 +117,15 @@ FIGURES = {
         "odd_peak_height": Stat(0.01), "odd_peak_position": Stat(0.01),
         **{f"odd_peak_{n}_{e}": Stat(0.02) for n in ("height", "position")
            for e in ("low", "high")}}, {"nu_hat": slice(None, None, 4)})],
+    # Four fits to data (as Fig. 15); the table's lengths, frequencies and noise are
+    # deterministic, the frame drawn too.
+    "fig16_one_cell": [("samples/one_cell.nc", {
+        "modulus_imag": Stat(0.01), "modulus_real": Stat(0.01),
+        **{f"modulus_{p}_{e}": Stat(0.02) for p in ("real", "imag") for e in ("low", "high")},
+        "odd_peak_height": Stat(0.01), "odd_peak_position": Stat(0.01),
+        "odd_peak_height_low": Stat(0.02), "odd_peak_height_high": Stat(0.02),
+        "flagellum_length": EXACT, "beat_frequency": EXACT, "tracking_noise": EXACT,
+        "frame_x": Exact("frame"), "frame_y": Exact("frame")}, {"nu_hat": slice(None, None, 4)})],
     "fig14_hydrodynamics": [(f"hydrodynamics/{m}.nc", {
         **_MODULUS, "odd_height": MODULUS, "odd_position": EXACT},
         {"nu_hat": slice(None, None, 2)})

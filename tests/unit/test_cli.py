@@ -226,7 +226,7 @@ def test_noise_of_a_trajectory(tmp_path):
 @pytest.mark.parametrize("change, message", [
     ({"drop": lambda ds: ds.rename(q="p")}, "or a trajectory 'q' on (time, mode)"),
     ({"dims": lambda ds: ds.rename(mode="m")}, "dims"),
-    ({"nan": lambda ds: ds.where(ds.time != ds.time[7])}, "NaN"),
+    ({"nan": lambda ds: ds.where((ds.time != ds.time[7]) | (ds.mode != 2))}, "NaN"),
     ({"short": lambda ds: ds.isel(time=slice(0, 10))}, "too few samples"),
     ({"jitter": lambda ds: ds.assign_coords(time=ds.time * (1 + 1e-3 * np.sin(ds.time)))},
      "not uniformly sampled"),

@@ -8,7 +8,7 @@ from snakemake.exceptions import WorkflowError
 from snakemake.logging import logger
 from snakemake.utils import validate
 
-from oddehd.config_checks import check_config, sweep_points
+from oddehd.config_checks import check_config, read_samples, sweep_points
 from oddehd.figures.config import FILAMENT_KEYS
 from oddehd.provenance import code_digests, read_digest_memo, write_digest_memo
 
@@ -64,6 +64,23 @@ def checked_data(section, name):
 
 
 HUMAN_SPERM_DATA = checked_data(config["human_sperm"], "human_sperm")
+
+# The samples sheet: each row checked (schema, file, SHA-256) before any job runs.
+try:
+    SAMPLES = (
+        read_samples(
+            config["samples"]["sheet"],
+            Path(workflow.current_basedir).parent / "schemas" / "samples.schema.json",
+            config["samples"]["fig16"],
+        )
+        if config["samples"]["sheet"]
+        else {}
+    )
+except ValueError as err:
+    raise WorkflowError(str(err)) from None
+FIG16_SAMPLES = [
+    s for s, row in SAMPLES.items() if row["cell"] == config["samples"]["fig16"]["cell"]
+]
 
 # Models whose PCA input is a generated travelling wave (each has a sweep).
 TRAVELLING_WAVE_MODELS = ["sinusoidal", "chlamydomonas"]
@@ -135,6 +152,7 @@ FIGURE_FILES = {
         else []
     ),
     "sweeps": figure_files("sweep_sinusoidal"),
+    "fig16": figure_files("fig16_one_cell") if FIG16_SAMPLES else [],
 }
 FIGURES = [path for paths in FIGURE_FILES.values() for path in paths]
 
@@ -142,6 +160,7 @@ FIGURES = [path for paths in FIGURE_FILES.values() for path in paths]
 wildcard_constraints:
     model="|".join(re.escape(m) for m in MODELS),
     figure="|".join(MODEL_FIGURES),
+    sample="|".join(re.escape(s) for s in SAMPLES) or "(?!)",
 
 
 def section(model):

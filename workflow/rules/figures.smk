@@ -128,6 +128,32 @@ rule plot_fig15:
         "../scripts/plot_fig15.py"
 
 
+rule plot_fig16:
+    input:
+        table="results/samples/one_cell.nc",
+    output:
+        pdf="figures/fig16_one_cell.pdf",
+        png=report(
+            "figures/fig16_one_cell.png",
+            caption="../report/fig16_one_cell.rst",
+            category="Figures",
+        ),
+    log:
+        "logs/figures/fig16_one_cell.log",
+    benchmark:
+        "logs/benchmarks/figures/fig16_one_cell.tsv"
+    conda:
+        "../envs/oddehd.yaml"
+    params:
+        code=code("plot_fig16"),
+        dpi=config["plotting"]["dpi"],
+        note=f"cell {config['samples']['fig16']['cell']}: {PUBLIC_DATA_NOTE}",
+    message:
+        "Fig. 16: one cell, its records side by side"
+    script:
+        "../scripts/plot_fig16.py"
+
+
 rule plot_fig14:
     input:
         sinusoidal="results/hydrodynamics/sinusoidal.nc",
@@ -310,6 +336,16 @@ rule fig13:
 rule fig14:
     input:
         FIGURE_FILES["fig14"],
+
+
+rule fig15:
+    input:
+        FIGURE_FILES["fig15"],
+
+
+rule fig16:
+    input:
+        FIGURE_FILES["fig16"],
 
 
 rule sweeps:

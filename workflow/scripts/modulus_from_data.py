@@ -1,4 +1,5 @@
-"""The odd-bending modulus of the data's flagellum in pN um2, from the record alone."""
+"""The odd-bending modulus of a record's flagellum in pN um2, from the record alone (the
+human sperm data of Fig. 15, and each row of the samples sheet)."""
 
 import os
 
@@ -18,10 +19,12 @@ def main(input, output, params, stamp):
         cell=data["cell"], smoothing_degree=data["smoothing_degree"],
         plane_angle=data["plane_angle"], n_phase=s["n_phase"],
         nu_hat_max_over_2pi=s["nu_hat_max_over_2pi"], n_nu_hat=s["n_nu_hat"],
-        n_draws=s["n_draws"], seed=s["seed"])
+        n_draws=s["n_draws"], seed=s["seed"], denoise=data["denoise"], frame=data["frame"])
     low, high = s["bending_rigidity_pn_um2"]
     ds.attrs |= {"bending_rigidity_low_pn_um2": float(low),
                  "bending_rigidity_high_pn_um2": float(high)}
+    ds.attrs |= {f"sample_{k}": v for k, v in params.get("sample", {}).items()
+                 if v is not None}
     write_netcdf(stamp(ds, "odd-bending modulus from the record alone"), output["modulus"])
 
 

@@ -7,6 +7,7 @@ from oddehd.data.loaders import load_waveform
 from oddehd.data.tracking import record_noise
 from oddehd.figures.noise_fit import noise_fit_dataset
 from oddehd.io import read_netcdf, write_netcdf
+from oddehd.records import prepare_record
 from oddehd.script import run
 
 
@@ -14,9 +15,13 @@ def main(input, output, params, stamp):
     os.environ.setdefault("JAX_PLATFORMS", "cpu")  # no accelerator probing: a small fit
     s, d = params["settings"], params["data"]
     basis = read_netcdf(input["basis"])
+    waveform = read_netcdf(input["waveform"])
     data = load_waveform(input["data"], frame_rate=d["frame_rate"], cell=d["cell"])
-    tracking = record_noise(data, read_netcdf(input["waveform"]).sigma, basis,
-                            d["smoothing_degree"], path=input["data"])
+    prepared = prepare_record(data, denoise=d["denoise"], frame=d["frame"], path=input["data"])
+    tracking = record_noise(data, prepared.denoised, waveform.sigma, basis,
+                            d["smoothing_degree"], path=input["data"],
+                            frame=prepared.record.attrs.get("frame", "body"),
+                            plane_angle=waveform.attrs.get("projection_angle_deg"))
     ds = noise_fit_dataset(basis.q, s["noise"], s["estimators"], s["select_model"],
                            s["simulation"], s["histogram"], tracking["measurement_noise"])
     ds.attrs["tracking_noise_um"] = tracking["tracking_noise_um"]

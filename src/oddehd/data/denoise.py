@@ -19,10 +19,11 @@ of order 3 (the Whittaker smoother, :class:`WhittakerSmoother`: one smoother for
 frame and coordinate, so that it commutes with rotations), with the least smoothing
 that brings the *tangent angle's* error (the quantity the pipeline uses, under that
 error covariance) down to :data:`MAX_ANGLE_ERROR`: where the angle is linear in the
-error.  More smoothing would lower the per-frame error further, but that error
-averages out over frames and the fit corrects for it, while the smoother's bias does
-neither (a rule that minimised the per-frame risk, Stein's unbiased estimate for the
-tangent, shrank the beat by 3 % on a synthetic record).  Points whose residual is
+error, and never more than the smoothing of least per-frame risk (Stein's unbiased
+estimate for the tangent).  More smoothing would lower the per-frame error further,
+but that error averages out over frames and the fit corrects for it, while the
+smoother's bias does neither (the risk's minimum alone shrank a synthetic beat by 3 %
+on a long record).  Points whose residual is
 improbable under the error model (chi-square, :data:`OUTLIER_PROBABILITY`) get weight 0
 and the frame is refitted; the noise is re-estimated on the repaired record.  Frames
 whose length departs from the median by more than :data:`FAILED_LENGTH`, or that jump
@@ -46,7 +47,7 @@ from ..stochastic.trajectory import WaveformError
 
 __all__ = ["DENOISE_METHODS", "NOISE_SCALE_UM", "FAILED_LENGTH", "OUTLIER_PROBABILITY",
            "DenoiseWarning", "WhittakerSmoother", "noise_spectrum", "tracking_noise_model",
-           "error_spectrum", "angle_error", "MAX_ANGLE_ERROR",
+           "error_spectrum", "angle_error", "tangent_risk", "MAX_ANGLE_ERROR",
            "denoise_centrelines", "coordinates"]
 
 #: Ways of denoising a centreline record.
@@ -153,28 +154,31 @@ def _dct_matrix(n):
 
 
 def noise_spectrum(values):
-    """The temporally white part of each spatial mode of one coordinate.
+    """The temporally white part of each spatial mode, per coordinate.
 
     Parameters
     ----------
-    values : array_like, shape (n_time, n_points)
-        One coordinate of the record's points.
+    values : array_like, shape (n_time, n_points, n_coordinates)
+        The record's points.
 
     Returns
     -------
     numpy.ndarray, shape (n_points,)
         For each mode ``k`` of the orthonormal DCT along the points, the median over
         temporal frequencies (0 and Nyquist left out) of the periodogram of its
-        coefficients, divided by ``ln 2`` (the median of an exponential variable of
-        mean ``N`` is ``N ln 2``): the variance of the part of the mode that is
-        independent between frames.
+        coefficients summed over the coordinates (unchanged by a rotation of the
+        axes), over the median of that sum for white noise of unit variance per
+        coordinate (a chi-square of ``2 n_coordinates`` degrees of freedom, halved):
+        the variance per coordinate of the part of the mode that is independent
+        between frames.
     """
-    a = dct(np.asarray(values, dtype=float), type=2, norm="ortho", axis=1)
+    values = np.asarray(values, dtype=float)
+    a = dct(values, type=2, norm="ortho", axis=1)
     a = a - a.mean(axis=0)
-    n_time = a.shape[0]
-    power = np.abs(np.fft.rfft(a, axis=0)) ** 2 / n_time
+    n_time, dim = a.shape[0], a.shape[2]
+    power = np.sum(np.abs(np.fft.rfft(a, axis=0)) ** 2, axis=2) / n_time
     inner = power[1:(n_time - 1) // 2 + 1]
-    return np.median(inner, axis=0) / np.log(2.0)
+    return np.median(inner, axis=0) / (0.5 * chi2.median(2 * dim))
 
 
 def _step_gain(n, k_min=1):
@@ -186,11 +190,13 @@ def _step_gain(n, k_min=1):
 
 
 def tracking_noise_model(values, spacing_um):
-    """The tracking error's two-part spectrum for one coordinate.
+    """The tracking error's two-part spectrum, per coordinate (the same on each: a model
+    that a rotation of the axes leaves as it is).
 
     Parameters
     ----------
-    values : array_like, shape (n_time, n_points)
+    values : array_like, shape (n_time, n_points, n_coordinates)
+        The record's points, in um.
     spacing_um : float
         Mean point spacing (um), to find the modes shorter than :data:`NOISE_SCALE_UM`.
 
@@ -217,7 +223,7 @@ def tracking_noise_model(values, spacing_um):
         used = int(modes.size)
     else:
         d4 = np.diff(values, n=4, axis=1)
-        white, step, used = float(np.mean(d4**2)) / 70.0, 0.0, 0
+        white, step, used = float(np.mean(d4**2)) / 70.0, 0.0, 0  # per coordinate
     return {"white": float(white), "step": float(step), "spectrum": white + step * gain,
             "n_modes": used, "first_mode": first}
 
@@ -229,26 +235,46 @@ def error_spectrum(white, step, n, first_mode):
     return white + step * _step_gain(n, first_mode)
 
 
-def angle_error(smoother, noise_covs, lam, spacing):
+def angle_error(smoother, noise_cov, lam, spacing):
     """The tangent angle's error after smoothing (rms, radians): one component of the
-    smoothed error on a segment, ``tr(D S Sigma S D^T) / (n - 1)`` averaged over the
-    coordinates, over the segment's length ``spacing`` (both in the record's units)."""
+    smoothed error on a segment, ``tr(D S Sigma S D^T) / (n - 1)`` for the error's
+    covariance ``Sigma`` along the points (each coordinate), over the segment's length
+    ``spacing`` (both in the record's units)."""
     spread = np.diff(smoother.matrix(lam), axis=0)
-    variance = np.mean([np.trace(spread @ cov @ spread.T) for cov in noise_covs])
+    variance = np.trace(spread @ noise_cov @ spread.T)
     return float(np.sqrt(variance / (smoother.n - 1)) / spacing)
 
 
-def _choose_lambda(smoother, noise_covs, spacing):
+def tangent_risk(smoother, y, noise_cov, lam):
+    """Stein's unbiased estimate of the tangent's per-frame error ``E |D (S y - f)|^2``
+    (``D`` the first difference) for one coordinate's points ``y`` (point, frame) under
+    the error covariance ``noise_cov``: ``|D (S - I) y|^2 - tr(D (I - S) Sigma (I - S)^T
+    D^T) + tr(D S Sigma S^T D^T)``, per frame."""
+    s_mat = smoother.matrix(lam)
+    d = np.diff(np.eye(smoother.n), axis=0)
+    cut, keep = d @ (s_mat - np.eye(smoother.n)), d @ s_mat
+    return float(np.sum((cut @ y) ** 2) / y.shape[1] - np.trace(cut @ noise_cov @ cut.T)
+                 + np.trace(keep @ noise_cov @ keep.T))
+
+
+def _choose_lambda(smoother, points, noise_cov, spacing):
     """The least smoothing at which the tangent angle's error is at most
     :data:`MAX_ANGLE_ERROR` (bisection in log lambda): where the angle is linear in the
     error the beat is least biased, and the error left averages out over frames (and
-    the fit corrects for it: :func:`oddehd.data.tracking.record_noise`).  One for all
-    coordinates, so that the smoother commutes with rotations.  Returns lambda and the
-    error reached."""
+    the fit corrects for it: :func:`oddehd.data.tracking.record_noise`).  Never more
+    than the smoothing of least per-frame risk (:func:`tangent_risk`, summed over the
+    coordinates), beyond which smoothing removes less error than it adds bias: an
+    error that stays above the target (correlated over more than the shape's scale)
+    does not drive the smoothing to its limit.  One for all coordinates, so that the
+    smoother commutes with rotations.  Returns lambda and the error reached."""
     def error(v):
-        return angle_error(smoother, noise_covs, np.exp(v), spacing)
+        return angle_error(smoother, noise_cov, np.exp(v), spacing)
 
     lo, hi = np.log(LAMBDA_RANGE)
+    grid = np.linspace(lo, hi, 41)
+    risks = [sum(tangent_risk(smoother, points[..., c].T, noise_cov, np.exp(v))
+                 for c in range(points.shape[2])) for v in grid]
+    hi = grid[int(np.argmin(risks))]
     if error(lo) <= MAX_ANGLE_ERROR or error(hi) > MAX_ANGLE_ERROR:
         end = lo if error(lo) <= MAX_ANGLE_ERROR else hi
         return float(np.exp(end)), error(end)
@@ -316,11 +342,11 @@ def denoise_centrelines(data, method="spline", path="waveform", smoothing=None):
         ``"none"`` returns ``data`` with ``denoise_method = "none"`` only.
     path : str
         Named in warnings and errors.
-    smoothing : mapping, optional
-        The smoothing parameter of each coordinate (``denoise_lambda_<name>`` of an
-        earlier run): the same smoother replayed, without estimating the error or
-        looking for outliers and failed frames (for the tracking error's image in the
-        shape coordinates, :func:`oddehd.data.tracking.record_noise`).
+    smoothing : float, optional
+        The smoothing parameter (``denoise_lambda`` of an earlier run): the same smoother
+        replayed, without estimating the error or looking for outliers and failed
+        frames (for the tracking error's image in the shape coordinates,
+        :func:`oddehd.data.tracking.record_noise`).
 
     Returns
     -------
@@ -362,21 +388,21 @@ def denoise_centrelines(data, method="spline", path="waveform", smoothing=None):
     raw_lengths = np.linalg.norm(np.diff(raw, axis=1), axis=2).sum(axis=1)
     spacing_um = float(np.median(raw_lengths)) * scale / (n - 1)
     if smoothing is not None:
-        return _replay(data, raw, [float(smoothing[k]) for k in names])
-    models = [tracking_noise_model(raw[..., c] * scale, spacing_um) for c in range(dim)]
+        return _replay(data, raw, float(smoothing))
+    model = tracking_noise_model(raw * scale, spacing_um)
     noise_um = tracking_noise(data, path)
     if noise_um < SMOOTH_RECORD * spacing_um:  # rounding, not data: keep the points
-        smooth, lams, weights, error = raw, [0.0] * dim, np.ones((n_time, n)), 0.0
+        smooth, lam, weights, error = raw, 0.0, np.ones((n_time, n)), 0.0
         points, lengths = raw.copy(), raw_lengths
         method = (f"none needed: the tracking error ({noise_um:.2g} um) is below "
                   f"{SMOOTH_RECORD:.0%} of the point spacing; points kept")
     else:
-        smooth, lams, weights, models, error = _smooth(raw, scale, spacing_um, path)
+        smooth, lam, weights, model, error = _smooth(raw, scale, spacing_um, path)
         if error > MAX_ANGLE_ERROR:
-            warnings.warn(f"{path}: the tracking error is too large for this point spacing: "
+            warnings.warn(f"{path}: the tracking error is large for this point spacing: "
                           f"the tangent angle keeps an error of {error:.3g} rad at the "
-                          f"strongest smoothing (limit {MAX_ANGLE_ERROR:g}); the beat's "
-                          "shapes are biased (recorded as denoise_angle_error_rad)",
+                          f"smoothing of least risk (target {MAX_ANGLE_ERROR:g}); the fit "
+                          "corrects for the rest (recorded as denoise_angle_error_rad)",
                           DenoiseWarning, stacklevel=2)
         smooth = _pin_origin(smooth, raw)
         points, lengths = _resample(smooth, n)
@@ -403,16 +429,14 @@ def denoise_centrelines(data, method="spline", path="waveform", smoothing=None):
         "denoise_angle_error_rad": error,
         "tracking_noise_um": tracking_noise(data, path),
     }
-    smoother = _smoother(n)
-    for name, lam, model in zip(names, lams, models):
-        attrs |= {f"denoise_lambda_{name}": lam,
-                  f"denoise_lambda_{name}_um{2 * SMOOTHER_ORDER}": lam * spacing_um ** (
-                      2 * SMOOTHER_ORDER),
-                  f"denoise_dof_{name}": smoother.dof(lam),
-                  f"tracking_noise_white_{name}_um": float(np.sqrt(model["white"])),
-                  f"tracking_noise_step_{name}_um": float(np.sqrt(model["step"])),
-                  f"tracking_noise_modes_{name}": model["n_modes"],
-                  f"tracking_noise_first_mode_{name}": model["first_mode"]}
+    attrs |= {"denoise_lambda": lam,
+              f"denoise_lambda_um{2 * SMOOTHER_ORDER - 1}": lam * spacing_um ** (
+                  2 * SMOOTHER_ORDER - 1),
+              "denoise_dof": _smoother(n).dof(lam),
+              "tracking_noise_white_um": float(np.sqrt(model["white"])),
+              "tracking_noise_step_um": float(np.sqrt(model["step"])),
+              "tracking_noise_modes": model["n_modes"],
+              "tracking_noise_first_mode": model["first_mode"]}
     out = data.copy()
     for c, name in enumerate(names):
         out[name] = (("time", "point"), points[..., c], dict(data[name].attrs))
@@ -428,15 +452,13 @@ def _pin_origin(smooth, raw):
     return smooth
 
 
-def _replay(data, raw, lams):
-    """The smoother of an earlier run (fixed smoothing, every frame kept); smoothing 0
-    everywhere is a record kept as it was."""
+def _replay(data, raw, lam):
+    """The smoother of an earlier run (fixed smoothing, every frame kept); smoothing 0 is
+    a record kept as it was."""
     out = data.copy()
-    if max(lams) == 0:
+    if lam == 0:
         return out
-    smoother = _smoother(raw.shape[1])
-    smooth = np.stack([(smoother.matrix(lam) @ raw[..., c].T).T for c, lam in enumerate(lams)],
-                      axis=-1)
+    smooth = np.einsum("ij,tjc->tic", _smoother(raw.shape[1]).matrix(lam), raw)
     points, _ = _resample(_pin_origin(smooth, raw), raw.shape[1])
     for c, name in enumerate(coordinates(data)):
         out[name] = (("time", "point"), points[..., c], dict(data[name].attrs))
@@ -446,23 +468,20 @@ def _replay(data, raw, lams):
 def _smooth(raw, scale, spacing_um, path):
     """The smoothing rounds: the error model, the smoothing per coordinate, outliers
     (weight 0, their frames refitted), the error re-estimated on the repaired record.
-    Returns (smoothed points, lambdas, point weights, error models, the tangent angle's
-    error reached)."""
-    n_time, n, dim = raw.shape
+    Returns (smoothed points, lambda, point weights, the error model, the tangent
+    angle's error reached)."""
+    n_time, n, _ = raw.shape
     smoother = _smoother(n)
     c_mat = _dct_matrix(n)
     weights = np.ones((n_time, n))
     work = raw
     for _ in range(OUTLIER_ROUNDS + 1):
-        models = [tracking_noise_model(work[..., c] * scale, spacing_um) for c in range(dim)]
-        covs = [c_mat.T @ (m["spectrum"][:, None] / scale**2 * c_mat) for m in models]
-        lam, error = _choose_lambda(smoother, covs, spacing_um / scale)
-        lams = [lam] * dim
-        smooth = np.stack([(smoother.matrix(lam) @ work[..., c].T).T
-                           for c, lam in enumerate(lams)], axis=-1)
+        model = tracking_noise_model(work * scale, spacing_um)
+        cov = c_mat.T @ (model["spectrum"][:, None] / scale**2 * c_mat)
+        lam, error = _choose_lambda(smoother, work, cov, spacing_um / scale)
+        smooth = np.einsum("ij,tjc->tic", smoother.matrix(lam), work)
         for t in np.flatnonzero((weights < 1).any(axis=1)):  # refitted without outliers
-            for c, lam in enumerate(lams):
-                smooth[t, :, c] = smoother.weighted(raw[t, :, c], weights[t], lam)
+            smooth[t] = smoother.weighted(raw[t], weights[t], lam)
         new = _outliers(raw - smooth, weights, OUTLIER_FLOOR * spacing_um / scale)
         if not new.any():
             break
@@ -471,7 +490,7 @@ def _smooth(raw, scale, spacing_um, path):
             raise WaveformError(f"{path}: a frame has fewer than 4 points left after its "
                                 "outliers were removed (or give --denoise none)")
         work = np.where(weights[..., None] > 0, raw, smooth)  # repaired, for the noise
-    return smooth, lams, weights, models, error
+    return smooth, lam, weights, model, error
 
 
 def _outliers(resid, weights, floor):

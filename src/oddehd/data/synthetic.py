@@ -93,7 +93,9 @@ class LabMotion:
     about its axis at ``roll_hz`` with a wobble of ``wobble_deg`` at the beat frequency,
     and the record carries the head's orientation as ``"vectors"``
     (``head_tangent``, ``head_normal``, ``head_binormal``), ``"roll_angle"``
-    (``head_roll_angle``, :mod:`oddehd.data.loaders`), or nothing (None)."""
+    (``head_roll_angle``, :mod:`oddehd.data.loaders`), or nothing (None), as a tracker
+    measures it: off by a random rotation of ``head_error_deg`` (rms, independent
+    between frames; about the head's axis for the roll angle)."""
 
     speed_um_s: float = 21.7
     roll_hz: float = -7.09
@@ -101,6 +103,7 @@ class LabMotion:
     tilt_deg: float = 10.0
     wobble_deg: float = 15.0
     head: str | None = "roll_angle"
+    head_error_deg: float = 0.0
 
 
 def _centrelines(q, nu, amplitude, mean_curvature, along, frames_per_block=64):
@@ -252,14 +255,22 @@ def microscopy_record(*, ke=-30.0, ko=80.0, kn=30.0, kno=-15.0, noise="additive"
         path = -lab.speed_um_s * np.concatenate([np.zeros((1, 3)), np.cumsum(
             0.5 * (axis[1:] + axis[:-1]) / frame_rate, axis=0)])  # head first
         points = path[:, None, :] + np.einsum("tij,tpj->tpi", rotation, body)
+        seen = rotation  # the head's orientation as the tracker sees it
+        if lab.head_error_deg:
+            from scipy.spatial.transform import Rotation
+
+            tilt = np.radians(lab.head_error_deg) * extra.standard_normal((q.shape[0], 3))
+            if lab.head == "roll_angle":
+                tilt[:, 1:] = 0.0  # the roll's error only, about the head's axis
+            seen = np.einsum("tij,tjk->tik", rotation, Rotation.from_rotvec(tilt).as_matrix())
         if lab.head == "vectors":
-            head = {name: (("time", "component"), rotation[:, :, c], {"units": "1"})
+            head = {name: (("time", "component"), seen[:, :, c], {"units": "1"})
                     for c, name in enumerate(("head_tangent", "head_normal", "head_binormal"))}
         elif lab.head == "roll_angle":
             z = np.array([0.0, 0.0, 1.0])
             ref = z - (axis @ z)[:, None] * axis
             ref /= np.linalg.norm(ref, axis=1, keepdims=True)
-            normal = rotation[:, :, 1]
+            normal = seen[:, :, 1]
             angle = np.arctan2(np.sum(np.cross(ref, normal) * axis, axis=1),
                                np.sum(normal * ref, axis=1))
             head = {"head_roll_angle": ("time", np.degrees(np.unwrap(angle)),

@@ -208,18 +208,17 @@ def record_noise(data, denoised, sigma, basis, smoothing_degree=None, seed=0, pa
                 "measurement_noise": None}
     n_links = sigma.sizes["s"] + 1
     scale = length_scale_um(data, path)
-    names = [k for k in ("x", "y", "z") if k in data]
     attrs = denoised.attrs
-    if attrs.get("denoise_lambda_x", 0) > 0:  # denoised: replay its pipeline
+    if attrs.get("denoise_lambda", 0) > 0:  # denoised: replay its pipeline
         from .denoise import denoise_centrelines, error_spectrum
         from .frames import body_frame
 
         noise_um = attrs["tracking_noise_um"]
         length = centreline_length_um(denoised, 0.0, path)
-        spectra = [error_spectrum(*((attrs[f"tracking_noise_{part}_{k}_um"] / scale) ** 2
-                                    for part in ("white", "step")), data.sizes["point"],
-                                  attrs[f"tracking_noise_first_mode_{k}"]) for k in names]
-        smoothing = {k: attrs[f"denoise_lambda_{k}"] for k in names}
+        spectra = error_spectrum(*((attrs[f"tracking_noise_{part}_um"] / scale) ** 2
+                                   for part in ("white", "step")), data.sizes["point"],
+                                 attrs["tracking_noise_first_mode"])
+        smoothing = attrs["denoise_lambda"]
         ok = ~np.isin(np.arange(data.sizes["time"]), attrs["denoise_failed_frames"])
         base = denoised.isel(time=ok)  # the head's orientation comes along
 

@@ -116,3 +116,78 @@ def test_ambiguous_matlab_cells(tmp_path):
     with pytest.raises(WaveformError, match="cells \\[0, 1\\]"):
         load_waveform(tmp_path / "two.mat", frame_rate=1.0)
     np.testing.assert_allclose(load_waveform(tmp_path / "two.mat", 1.0, cell=1).x, x)
+
+
+def _cells(value, index=7, size=30):
+    cells = np.empty((1, size), dtype=object)
+    for i in range(size):
+        cells[0, i] = np.zeros((0, 0))
+    cells[0, index] = value
+    return cells
+
+
+def test_the_heads_orientation_is_read_from_matlab(tmp_path):
+    """The upstream layout (one filled cell of 30): head vectors (3 x frames), the spin
+    angle (frames x 2; the roll angle is 270 deg minus its second column) and the frame
+    numbers, which set the time axis (a lost frame is then a gap)."""
+    x, y, _ = arc_frames()
+    n = x.shape[0]
+    angle = np.linspace(0, 2, n)
+    tangent = np.stack([np.cos(angle), np.sin(angle), 0 * angle])
+    normal = np.stack([-np.sin(angle), np.cos(angle), 0 * angle])
+    spin = np.stack([np.zeros(n), 30.0 * np.arange(n)], axis=1)
+    frames = (10 + np.arange(n))[:, None]
+    contents = {"X": _cells(x.T), "Y": _cells(y.T), "Z": _cells(0 * x.T),
+                "head_tangent": _cells(tangent), "head_normal": _cells(normal),
+                "head_binormal": _cells(np.cross(tangent.T, normal.T).T),
+                "head_spin_angle": _cells(spin), "sperm_timePointsAnalyzed": _cells(frames)}
+    sio.savemat(tmp_path / "cell.mat", contents)
+    ds = load_waveform(tmp_path / "cell.mat", frame_rate=90.0)
+    np.testing.assert_allclose(ds.head_tangent.values, tangent.T)
+    np.testing.assert_allclose(ds.head_roll_angle.values, 270.0 - spin[:, 1])
+    assert ds.head_roll_angle.attrs["units"] == "degree"
+    np.testing.assert_allclose(ds.time.values, np.arange(n) / 90.0)
+    gap = dict(contents, sperm_timePointsAnalyzed=_cells(
+        np.where(np.arange(n) > 5, frames[:, 0] + 3, frames[:, 0])[:, None]))
+    sio.savemat(tmp_path / "gap.mat", gap)
+    with pytest.raises(WaveformError, match="gap in time"):
+        load_waveform(tmp_path / "gap.mat", frame_rate=90.0)
+    bent = dict(contents, head_normal=_cells(1.5 * normal))
+    sio.savemat(tmp_path / "bent.mat", bent)
+    with pytest.raises(WaveformError, match="'head_normal' is not a unit vector"):
+        load_waveform(tmp_path / "bent.mat", frame_rate=90.0)
+    skew = dict(contents, head_normal=_cells(tangent))
+    sio.savemat(tmp_path / "skew.mat", skew)
+    with pytest.raises(WaveformError, match="not orthogonal"):
+        load_waveform(tmp_path / "skew.mat", frame_rate=90.0)
+    short = dict(contents, head_spin_angle=_cells(spin[:, :1]))
+    sio.savemat(tmp_path / "spin.mat", short)
+    with pytest.raises(WaveformError, match="'head_spin_angle' must be"):
+        load_waveform(tmp_path / "spin.mat", frame_rate=90.0)
+
+
+def test_the_public_raw_records_head_vectors_are_its_frame():
+    """The shipped raw head-fixed record: its points are the laboratory record's, minus
+    the junction, in the axes of its head vectors (265 of 272 frames to 1e-9 um; the
+    other seven use other axes: data/human_sperm/README.md), and its roll angle is the
+    angle of the head normal about the tangent from the laboratory z axis, exactly."""
+    from helpers.workflow import HUMAN_SPERM_DATA
+
+    folder = HUMAN_SPERM_DATA.parent
+    head = load_waveform(folder / "head_fixed_frame_raw.mat", frame_rate=90.0)
+    lab = load_waveform(folder / "lab_frame_raw.mat", frame_rate=90.0)
+    axes = np.stack([head[k].values for k in ("head_tangent", "head_normal", "head_binormal")],
+                    axis=-1)  # (time, component, axis)
+    rel = np.stack([lab[k].values for k in "xyz"], axis=-1)
+    rel = rel - rel[:, :1]
+    body = np.einsum("tpi,tij->tpj", rel, axes)
+    error = np.abs(body - np.stack([head[k].values for k in "xyz"], axis=-1)).max(axis=(1, 2))
+    assert list(np.flatnonzero(error > 1e-9)) == [56, 57, 62, 64, 82, 105, 148]
+    t, n = head.head_tangent.values, head.head_normal.values
+    z = np.array([0.0, 0.0, 1.0])
+    ref = z - (t @ z)[:, None] * t
+    ref /= np.linalg.norm(ref, axis=1, keepdims=True)
+    angle = np.degrees(np.arctan2(np.sum(np.cross(ref, n) * t, axis=1), np.sum(n * ref, axis=1)))
+    wrapped = np.mod(head.head_roll_angle.values - angle + 180.0, 360.0) - 180.0
+    assert np.abs(wrapped).max() < 1e-9
+    np.testing.assert_array_equal(head.head_roll_angle.values, lab.head_roll_angle.values)

@@ -4,11 +4,12 @@
 import numpy as np
 import pytest
 
-from oddehd.data.centreline import data_waveform
+from oddehd.data.centreline import data_waveform, relative_angles
 from oddehd.data.shape_basis import basis_dataset, project
-from oddehd.data.synthetic import microscopy_record, true_basis
+from oddehd.data.synthetic import TrackerErrors, microscopy_record, public_record_twin, true_basis
 from oddehd.data.tracking import (centreline_length_um, length_scale_um, measurement_noise,
-                                  tracking_noise)
+                                  record_noise, shapes_as_centrelines, tracking_noise)
+from oddehd.records import checked_basis, prepare_record
 
 
 def record(noise_um, **kwargs):
@@ -70,10 +71,34 @@ def test_the_noise_image_in_q_is_that_of_noise_on_the_clean_shapes():
     sigma = data_waveform(noisy, 40, 5).sigma
     actual = (project(sigma, basis) - project(data_waveform(clean, 40, 5).sigma, basis))
     actual = np.cov(actual.isel(mode=[0, 1]).values.T)
-    estimate = measurement_noise(sigma, basis, noisy.sizes["point"], 0.2 / 46.0, 5, n_draws=8)
+
+    def pipeline(points):
+        angles = relative_angles(points.x.values, points.y.values, 40, points.time.values, 5)
+        return project(angles, basis).isel(mode=[0, 1]).values
+
+    base = shapes_as_centrelines(sigma, noisy.sizes["point"])
+    estimate = measurement_noise(base, pipeline, np.full(41, (0.2 / 46.0) ** 2), n_draws=8)
     assert np.trace(estimate) == pytest.approx(np.trace(actual), rel=0.15)
     assert np.allclose(estimate, estimate.T) and np.all(np.linalg.eigvalsh(estimate) > 0)
-    assert np.all(measurement_noise(sigma, basis, 41, 0.0) == 0)
+    assert np.all(measurement_noise(base, pipeline, np.zeros(41)) == 0)
+
+
+def test_the_noise_image_of_a_denoised_record_is_that_of_its_error():
+    """The public record's twin (correlated error, 100 points): Lambda from the record
+    alone (its denoised shapes, the error model fitted to it, the denoiser replayed)
+    against the change that the error really made after denoising, within 40 % (the
+    model holds the error's spectrum flat below its shortest identified mode)."""
+    errors = TrackerErrors(correlated_um=0.15, correlation_um=1.24, tip_factor=1.3)
+    noisy = public_record_twin(6, errors=errors).drop_vars("q_true")
+    clean = public_record_twin(6, errors=TrackerErrors(), tracking_noise_um=0.0)
+    prepared = prepare_record(noisy)
+    waveform, basis = checked_basis(prepared.record, "twin", 40, 5, None)
+    truth = project(data_waveform(clean.drop_vars("q_true"), 40, 5).sigma, basis)
+    change = (project(waveform.sigma, basis) - truth).isel(mode=[0, 1]).values
+    actual = np.cov(change.T)
+    estimate = record_noise(noisy, prepared.denoised, waveform.sigma, basis, 5)
+    assert np.trace(estimate["measurement_noise"]) == pytest.approx(np.trace(actual), rel=0.4)
+    assert estimate["flagellum_length_um"] == pytest.approx(46.0, rel=0.01)
 
 
 def test_the_true_basis_spans_the_shapes_of_the_record():

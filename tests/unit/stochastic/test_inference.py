@@ -213,11 +213,14 @@ def test_areal_velocity_of_sampled_circles_is_exact():
     (lambda q: q.isel(time=slice(0, 10)), "at least 16"),
     (lambda q: q.assign_coords(time=q.time ** 1.1), "uniform"),
     (lambda q: q.isel(mode=[0]), "two modes"),
-    (lambda q: q.where(q.time != q.time[5]), "NaN"),
+    (lambda q: q.where((q.time != q.time[5]) | (q.mode != 1)), "NaN"),
+    (lambda q: q.where(q.time > q.time[9]), "10 of 40 frames are NaN"),
     (lambda q: q.rename(mode="m"), "dims"),
     (lambda q: q * 0 + 0.3, "does not change in time"),
 ])
 def test_bad_trajectories_are_refused(change, message):
+    """(A frame NaN in every mode is a frame dropped as failed, a gap for the fit; one NaN
+    coordinate, or a fifth of the frames dropped, is not.)"""
     q = xr.DataArray(np.ones((40, 3)), dims=("time", "mode"),
                      coords={"time": np.arange(40) * 0.1, "mode": [1, 2, 3]})
     with pytest.raises(ValueError, match=message):
