@@ -2,11 +2,18 @@
 
     python docs/studies/odd_modulus_coverage.py fine 20      # >= 64 frames/beat, 100 beats, 0.1 um
     python docs/studies/odd_modulus_coverage.py data 20      # 90 fps, 279 frames, 0.2 um
+    python docs/studies/odd_modulus_coverage.py twin 20      # the public raw lab record's twin
 
 Each seed: a record (:func:`oddehd.data.synthetic.microscopy_record`) written as
-NetCDF, the pipeline of ``oddehd modulus --from-data`` (reader -> tracking-noise
-estimate -> smoothing -> PCA -> fit -> modulus with bands), and the exact modulus
-(:func:`oddehd.figures.modulus_from_data.true_modulus`).  Prints one row per seed and
+NetCDF, the pipeline of ``oddehd modulus --from-data`` (reader -> denoising -> the
+cell's frame -> tracking-noise estimate -> smoothing -> PCA -> fit -> modulus with
+bands), and the exact modulus (:func:`oddehd.figures.modulus_from_data.true_modulus`).
+``twin`` is the public raw laboratory record's twin
+(:func:`oddehd.data.synthetic.public_record_twin`: 100 points on 46 um, 90 fps, 272
+frames, its tracking error, a few outliers, uneven spacing; swimming, turning and
+rolling at -7.09 Hz, the roll angle recorded with 15 degrees of error; the constants
+and noise strengths fitted to the public cell), at 40 links and 20 bootstrap
+replicates to keep a seed near 15 s.  Prints one row per seed and
 the summary (the table in docs/odd_modulus_from_data.md).
 """
 
@@ -18,7 +25,7 @@ from pathlib import Path
 import numpy as np
 
 from oddehd.records import modulus_from_data_file
-from oddehd.data.synthetic import microscopy_record
+from oddehd.data.synthetic import LabMotion, microscopy_record, public_record_twin
 from oddehd.figures.modulus_from_data import odd_peak, true_modulus
 
 CONDITIONS = {
@@ -26,24 +33,37 @@ CONDITIONS = {
                  estimator="linear", n_bootstrap=0),
     "data": dict(frame_rate=90.0, n_frames=279, tracking_noise_um=0.2, noise="additive",
                  estimator="parametric", n_bootstrap=20),
+    "twin": dict(noise="multiplicative", estimator="parametric", n_bootstrap=20, n_links=40,
+                 constants=dict(ke=-27.45, ko=84.67, kn=33.80, kno=-22.01, D_r=5.69,
+                                D_theta=10.88)),
 }
 VISCOSITY, RADIUS, N_LINKS = 0.7e-3, 0.25, 80
+
+
+def record_of(condition, seed):
+    """The synthetic record of a condition and seed (the truth in its attributes)."""
+    c = CONDITIONS[condition]
+    if condition == "twin":
+        return public_record_twin(seed, lab=LabMotion(head_error_deg=15.0), noise=c["noise"],
+                                  **c["constants"])
+    return microscopy_record(frame_rate=c["frame_rate"], n_frames=c["n_frames"],
+                             tracking_noise_um=c["tracking_noise_um"], noise=c["noise"],
+                             seed=seed)
 
 
 def trial(condition, seed, folder=None):
     """(estimate Dataset, true modulus, estimated tracking noise) of one seed: the record
     is written as NetCDF (x, y in um) and read back by the command's own function."""
     c = CONDITIONS[condition]
-    record = microscopy_record(frame_rate=c["frame_rate"], n_frames=c["n_frames"],
-                               tracking_noise_um=c["tracking_noise_um"], noise=c["noise"],
-                               seed=seed)
+    record = record_of(condition, seed)
+    n_links = c.get("n_links", N_LINKS)
     with tempfile.TemporaryDirectory(dir=folder) as tmp:
         path = Path(tmp) / "record.nc"
         record.drop_vars("q_true").to_netcdf(path)
         ds = modulus_from_data_file(path, viscosity_pa_s=VISCOSITY, flagellum_radius_um=RADIUS,
                                     noise=c["noise"], estimator=c["estimator"],
-                                    n_bootstrap=c["n_bootstrap"], n_links=N_LINKS, seed=seed)
-    truth = true_modulus(record, n_links=N_LINKS, viscosity_pa_s=VISCOSITY,
+                                    n_bootstrap=c["n_bootstrap"], n_links=n_links, seed=seed)
+    truth = true_modulus(record, n_links=n_links, viscosity_pa_s=VISCOSITY,
                          flagellum_radius_um=RADIUS)
     return ds, truth, ds.attrs["tracking_noise_um"]
 
@@ -71,7 +91,8 @@ def main(condition, n_seeds):
           f"{np.mean(h / t - 1):+.1%} (scatter {np.std(h / t):.1%}); height interval covers "
           f"{np.mean([r['h_low'] <= r['h_true'] <= r['h_high'] for r in rows]):.0%}; position "
           f"interval covers {np.mean([r['p_low'] <= r['p_true'] <= r['p_high'] for r in rows]):.0%}")
-    for name, true in (("ke", -30.0), ("ko", 80.0), ("kn", 30.0), ("kno", -15.0)):
+    truth = record_of(condition, 0).attrs
+    for name, true in ((k, truth[k]) for k in ("ke", "ko", "kn", "kno")):
         v = np.array([r[name] for r in rows])
         print(f"{name}: mean {v.mean():.4g} (truth {true:g}), scatter {v.std(ddof=1):.3g}")
 

@@ -10,6 +10,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
 SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.json"
+SAMPLES_SCHEMA = ROOT / "workflow" / "schemas" / "samples.schema.json"
 
 
 def _resolve(node, defs):
@@ -73,6 +74,14 @@ def render(schema):
         if isinstance(node.get("additionalProperties"), dict):
             out += list(_rows(node["additionalProperties"], defs, f"{section}.<name>"))
         out.append("")
+    samples = json.loads(SAMPLES_SCHEMA.read_text())
+    out += ["## The samples sheet (`config/samples.tsv`)", "",
+            " ".join(samples["description"].split()) + "  Each row is validated against "
+            "`workflow/schemas/samples.schema.json` (required: "
+            + ", ".join(f"`{k}`" for k in samples["required"]) + ").", "",
+            "| column | type | default | description |", "|---|---|---|---|"]
+    out += [line.replace("| `samples.", "| `", 1) for line in _rows(samples, {}, "samples")]
+    out.append("")
     return "\n".join(out)
 
 

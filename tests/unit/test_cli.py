@@ -182,10 +182,11 @@ def test_random_points_are_flagged(tmp_path):
                       "--n-nu-hat", 21, "--smoothing-degree", 0)
     assert proc.returncode == 0, proc.stderr
     lines = proc.stderr.strip().splitlines()
-    assert len(lines) == 1 and lines[0].startswith("oddehd: warning:")
-    assert "not a two-mode limit cycle" in lines[0]
+    assert all(line.startswith("oddehd: warning:") for line in lines)
+    assert any("the beat frequency is uncertain" in line for line in lines)
+    (two_mode,) = [line for line in lines if "not a two-mode limit cycle" in line]
     fraction = xr.load_dataset(out).attrs["variance_two_modes"]
-    assert fraction < 0.5 and f"{fraction:.0%}" in lines[0]
+    assert fraction < 0.5 and f"{fraction:.0%}" in two_mode
 
 
 def test_tangent_angle_arclength_outside_the_unit_interval_is_refused(tmp_path):

@@ -299,10 +299,14 @@ def _resample(points, n_out):
     curve = spline(fine)  # (time, fine, dim)
     s = np.concatenate([np.zeros((n_time, 1)), np.cumsum(
         np.linalg.norm(np.diff(curve, axis=1), axis=2), axis=1)], axis=1)
-    out = np.empty((n_time, n_out, dim))
-    for t in range(n_time):
-        at = np.interp(np.linspace(0.0, s[t, -1], n_out), s[t], fine)
-        out[t] = spline(at)[t]
+    at = np.stack([np.interp(np.linspace(0.0, s[t, -1], n_out), s[t], fine)
+                   for t in range(n_time)])  # (time, n_out): where each frame is sampled
+    # Each frame's own polynomial pieces (spline(at) would evaluate every frame at every
+    # frame's points): c[m, piece, time, dim] times (at - piece)^(3 - m).
+    piece = np.clip(at.astype(int), 0, n - 2)
+    local = (at - piece)[..., None]
+    c = spline.c[:, piece, np.arange(n_time)[:, None], :]  # (4, time, n_out, dim)
+    out = ((c[0] * local + c[1]) * local + c[2]) * local + c[3]
     return out, s[:, -1]
 
 

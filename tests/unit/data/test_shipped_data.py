@@ -17,7 +17,9 @@ def sha256(path):
 
 def test_checksums_licence_and_readme():
     sums = dict(line.split()[::-1] for line in (FOLDER / "SHA256SUMS").read_text().splitlines())
-    assert set(sums) == {"head_fixed_frame_smoothed.mat", "beat_frequencies.mat", "LICENSE-CC0"}
+    assert set(sums) == {"head_fixed_frame_smoothed.mat", "head_fixed_frame_raw.mat",
+                         "lab_frame_raw.mat", "lab_frame_smoothed.mat", "beat_frequencies.mat",
+                         "LICENSE-CC0"}
     readme = (FOLDER / "README.md").read_text()
     for name, digest in sums.items():
         assert sha256(FOLDER / name) == digest, name
@@ -38,3 +40,23 @@ def test_shipped_data_load():
     data = load_waveform(HUMAN_SPERM_DATA, frame_rate=90.0)
     assert dict(data.sizes) == {"time": 272, "point": 100}
     assert set(data.data_vars) == {"x", "y", "z"}
+    raw = load_waveform(FOLDER / "head_fixed_frame_raw.mat", frame_rate=90.0)
+    assert set(raw.data_vars) == {"x", "y", "z", "head_tangent", "head_normal",
+                                  "head_binormal", "head_roll_angle"}
+    lab = load_waveform(FOLDER / "lab_frame_raw.mat", frame_rate=90.0)
+    assert set(lab.data_vars) == {"x", "y", "z", "head_roll_angle"}
+    assert dict(load_waveform(FOLDER / "lab_frame_smoothed.mat", frame_rate=90.0).sizes) == {
+        "time": 272, "point": 100}
+
+
+def test_the_samples_sheet_pins_the_shipped_records():
+    """The default sheet's four rows are the four records shipped, with their checksums."""
+    from oddehd.config_checks import read_samples
+
+    sums = dict(line.split()[::-1] for line in (FOLDER / "SHA256SUMS").read_text().splitlines())
+    rows = read_samples(ROOT / "config" / "samples.tsv",
+                        ROOT / "workflow" / "schemas" / "samples.schema.json")
+    assert len(rows) == 4
+    for row in rows.values():
+        name = row["file"].split("/")[-1]
+        assert row["file"].startswith("data/human_sperm/") and row["sha256"] == sums[name]

@@ -70,6 +70,21 @@ def test_the_peak_is_refined_between_grid_points():
         assert height[0] == pytest.approx(5.0, rel=1e-6)
 
 
+def test_the_peak_is_the_extremum_whichever_way_the_wave_runs():
+    """A wave travelling the other way turns Im over: its maximum over nu_hat > 0 would be
+    a small positive lobe (8.8 at 3.35 here), its extremum is the peak (-1.43e4 at 0.93),
+    signed; with a sign given, the extremum of that sign (a resample's same peak)."""
+    nu_hat = 2 * np.pi * np.linspace(-4, 4, 321)
+    k = nu_hat / (2 * np.pi)
+    im = -1.43e4 * np.exp(-(k - 0.93) ** 2 / 0.1) + 8.8 * np.exp(-(k - 3.35) ** 2 / 0.01)
+    height, position = odd_peak(nu_hat, im * np.sign(k))
+    assert height[0] == pytest.approx(-1.43e4, rel=1e-3)
+    assert position[0] == pytest.approx(0.93, abs=1e-3)
+    height, position = odd_peak(nu_hat, im * np.sign(k), sign=1)
+    assert height[0] == pytest.approx(8.8, rel=1e-2) and position[0] == pytest.approx(3.35, abs=1e-2)
+    assert np.all(np.isnan(odd_peak(nu_hat, np.full(321, np.nan))))
+
+
 @pytest.fixture(scope="module")
 def record_file(tmp_path_factory):
     """A short synthetic record (90 fps, 2 s, 0.1 um of tracking noise) as NetCDF in um,
@@ -292,3 +307,55 @@ def test_the_bands_cover_the_true_modulus_over_twenty_seeds(tmp_path):
     assert band.mean() >= 0.85, band
     assert abs(ratio.mean() - 1) < 0.05, ratio
     assert where.mean() >= 0.85, where
+
+
+def test_one_seed_of_the_public_records_twin_recovers_the_true_modulus(tmp_path):
+    """The quick tier's seed of the 'twin' study: the public raw laboratory record's twin
+    (100 points on 46 um, 90 fps, 272 frames, its tracking error, outliers, uneven
+    spacing; swimming, turning, rolling, the roll angle measured with 15 degrees of
+    error) through the command's pipeline: the 95 % band covers the exact Im kappa at
+    its peak, the height within 10 % (one seed's scatter is 4 %), the length within 1 %."""
+    ds, truth, noise_um = _study().trial("twin", 1, tmp_path)
+    band, ratio, where = _covered(ds, truth)
+    assert band and where
+    assert ratio == pytest.approx(1.0, abs=0.1)
+    assert ds.attrs["frame"] == "lab" and ds.attrs["frame_roll_source"] == "head_roll_angle"
+    assert ds.attrs["flagellum_length_um"] == pytest.approx(46.0, rel=0.01)
+    assert 0.1 < noise_um < 0.2
+
+
+@pytest.mark.validation
+def test_the_bands_cover_the_truth_at_the_public_records_conditions(tmp_path):
+    """Issue 32's goal: over 20 seeds of the public raw laboratory record's twin the band
+    covers the exact Im at its peak in >= 85 % of them and the peak height's bias is
+    below 5 % (docs/odd_modulus_from_data.md has the table)."""
+    study = _study()
+    rows = [_covered(*study.trial("twin", seed, tmp_path)[:2]) for seed in range(20)]
+    band, ratio, where = (np.array(column) for column in zip(*rows))
+    assert band.mean() >= 0.85, band
+    assert abs(ratio.mean() - 1) < 0.05, ratio
+
+
+@pytest.mark.validation
+def test_the_noise_fit_of_a_record_at_the_datas_point_density(tmp_path):
+    """Issue 32's synthetic microscopy at the public record's point density (100 points
+    on 46 um; 625 fps, 10 s, 0.1 um of white tracking noise, additive D = 1.5 s^-1):
+    ``oddehd noise`` recommends an estimator whose ke, ko and D are within max(3
+    standard errors, 10 %) of the truth (D in the pipeline's scale, where the data's
+    mean orbit is the unit circle).  Before the points were denoised it recommended the
+    linear estimator at a measurement-noise ratio of 10.4, and its ke was -1674."""
+    rec = microscopy_record(frame_rate=625.0, n_frames=6250, n_points=100,
+                            tracking_noise_um=0.1, noise="additive", seed=0)
+    rec.drop_vars("q_true").to_netcdf(tmp_path / "fine.nc")
+    run = oddehd_cli("noise", tmp_path / "fine.nc", "--noise", "additive",
+                     "--no-model-selection", "-o", tmp_path / "fit.nc")
+    assert run.returncode == 0, run.stderr
+    ds = xr.load_dataset(tmp_path / "fit.nc")
+    best = ds.attrs["recommended_estimator"]
+    assert ds.attrs["measurement_noise_ratio"] < 3.0
+    scale = float(np.mean(np.hypot(rec.q_true[:, 0], rec.q_true[:, 1])))
+    truth = {"ke": -30.0, "ko": 80.0, "D": 1.5 / scale**2}
+    for name, value in truth.items():
+        fitted = float(ds[name].sel(estimator=best).squeeze())
+        stderr = float(ds[f"{name}_stderr"].sel(estimator=best).squeeze())
+        assert abs(fitted - value) <= max(3 * stderr, 0.1 * abs(value)), (name, fitted, stderr)

@@ -229,6 +229,32 @@ def test_bad_trajectories_are_refused(change, message):
         fit_normal_form(q, noise="pink")
 
 
+def test_the_recommended_estimator_follows_the_sampling_and_the_measurement_noise():
+    from oddehd.stochastic.inference import MAX_LINEAR_RATIO, recommended_estimator
+
+    assert recommended_estimator(64, 0.0) == "linear"
+    assert recommended_estimator(8.8, 0.0) == "parametric"
+    assert recommended_estimator(64, 0.99 * MAX_LINEAR_RATIO) == "linear"
+    assert recommended_estimator(64, 1.01 * MAX_LINEAR_RATIO) == "parametric"
+
+
+def test_frames_dropped_from_a_trajectory_are_gaps():
+    """A trajectory with 5 of its 800 frames NaN (a tracker's failed frames) fits as the
+    whole one does, within a fifth of a standard error: the increments that touch them
+    are left out, nothing else."""
+    q = trajectories(NoisyLimitCycle(NormalForm(-1.0, 1.0, 1.0, 0.5), "multiplicative", 0.1,
+                                     0.1), n_samples=800, sample_interval=2 * np.pi / 1.5 / 64,
+                     seed=4).isel(trajectory=0)
+    q = q.assign_coords(time=q.time.assign_attrs(units="s"))
+    gaps = q.copy()
+    gaps[[100, 101, 350, 600, 799]] = np.nan
+    whole, holed = (fit_normal_form(x, "multiplicative", "linear", select_model=False)
+                    for x in (q, gaps))
+    for name in ("ke", "ko", "kn", "kno", "D_r", "D_theta"):
+        a, b = float(whole[name].squeeze()), float(holed[name].squeeze())
+        assert abs(a - b) < 0.2 * float(whole[f"{name}_stderr"].squeeze()), name
+
+
 def _sfi_class():
     from oddehd.stochastic.inference import _sfi
 
