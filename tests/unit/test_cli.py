@@ -169,7 +169,9 @@ def test_a_still_waveform_is_no_beat(tmp_path):
 
 
 def test_random_points_are_flagged(tmp_path):
-    """Noise is accepted (it can cover 'a cycle'), but not silently."""
+    """Noise is accepted (it can cover 'a cycle'), but not silently: its beat frequency
+    is uncertain (its phase and its spectrum disagree); without the denoising, also not a
+    two-mode limit cycle (denoised, a few smooth modes of the noise hold most of it)."""
     rng = np.random.default_rng(7)
     t = np.arange(200) / 100.0
     x = np.tile(np.linspace(0, 1, 30), (200, 1))
@@ -178,12 +180,13 @@ def test_random_points_are_flagged(tmp_path):
     xr.Dataset({"x": (("time", "point"), x), "y": (("time", "point"), y)},
                coords={"time": ("time", t, {"units": "s"})}).to_netcdf(path)
     out = tmp_path / "o.nc"
-    proc = oddehd_cli("modulus", path, "-o", out, "--n-links", 20, "--n-phase", 4,
-                      "--n-nu-hat", 21, "--smoothing-degree", 0)
-    assert proc.returncode == 0, proc.stderr
-    lines = proc.stderr.strip().splitlines()
-    assert all(line.startswith("oddehd: warning:") for line in lines)
-    assert any("the beat frequency is uncertain" in line for line in lines)
+    for denoise in ("spline", "none"):
+        proc = oddehd_cli("modulus", path, "-o", out, "--n-links", 20, "--n-phase", 4,
+                          "--n-nu-hat", 21, "--smoothing-degree", 0, "--denoise", denoise)
+        assert proc.returncode == 0, proc.stderr
+        lines = proc.stderr.strip().splitlines()
+        assert lines and all(line.startswith("oddehd: warning:") for line in lines)
+        assert any("the beat frequency is uncertain" in line for line in lines)
     (two_mode,) = [line for line in lines if "not a two-mode limit cycle" in line]
     fraction = xr.load_dataset(out).attrs["variance_two_modes"]
     assert fraction < 0.5 and f"{fraction:.0%}" in two_mode

@@ -20,7 +20,8 @@ pytestmark = pytest.mark.workflow
 FIGURES = ["fig5_limit_cycle", "fig6_sinusoidal", "fig7_chlamydomonas", "fig8_human_sperm_model",
            "fig9_noise", "fig10_noise_moments", "fig3_elastic_matrix", "fig11_swimming_formula",
            "fig12_convergence", "fig8_human_sperm_data", "fig2_human_sperm_pca",
-           "fig13_noise_from_data", "fig14_hydrodynamics", "fig15_odd_modulus_from_data"]
+           "fig13_noise_from_data", "fig14_hydrodynamics", "fig15_odd_modulus_from_data",
+           "fig16_one_cell"]
 
 
 def open_result(workdir, name):
@@ -154,7 +155,7 @@ def test_changing_sperm_number_reruns_only_the_sinusoid(built_workflow, tmp_path
 #: Every plotting job of the default workflow (and the target rule).
 PLOTS = {"plot_fig2": 1, "plot_fig5": 1, "plot_model_figure": 4, "plot_noise": 1,
          "plot_verification": 1, "plot_sweep": 1, "plot_fig13": 1, "plot_fig14": 1,
-         "plot_fig15": 1, "reproduce_all": 1}
+         "plot_fig15": 1, "plot_fig16": 1, "reproduce_all": 1}
 
 
 def edit_module(workdir, module, text):
@@ -173,7 +174,8 @@ def restore_module(workdir, module):
 HYDRODYNAMIC_RULES = {"modulus", "swimming", "convergence", "elastic_matrix", "swimming_formula",
                       "hydrodynamics_moduli", "sweep_block", "sweep_combine", "plot_model_figure",
                       "plot_verification", "plot_fig14", "plot_sweep", "modulus_from_data",
-                      "plot_fig15", "reproduce_all"}
+                      "plot_fig15", "sample_modulus", "one_cell", "plot_fig16",
+                      "reproduce_all"}
 
 
 def test_a_library_change_reruns_exactly_the_jobs_that_run_it(built_workflow, tmp_path):
@@ -195,7 +197,8 @@ def test_a_library_change_reruns_exactly_the_jobs_that_run_it(built_workflow, tm
     # closed forms.
     assert planned_jobs(workdir) == {"noise_statistics": 2, "plot_noise": 1, "noise_fit": 1,
                                      "plot_fig13": 1, "modulus_from_data": 1,
-                                     "plot_fig15": 1, "reproduce_all": 1}
+                                     "plot_fig15": 1, "sample_modulus": 4, "one_cell": 1,
+                                     "plot_fig16": 1, "reproduce_all": 1}
     restore_module(workdir, "stochastic/noise")
     edit_module(workdir, "figures/plotting", "\n_CHANGED = 1\n")
     assert planned_jobs(workdir) == PLOTS
@@ -204,8 +207,10 @@ def test_a_library_change_reruns_exactly_the_jobs_that_run_it(built_workflow, tm
     # not the waveforms and bases (they need its geometry only), nor the normal-form
     # trajectory, the noise or its fit.
     expected = {rule: n for rule, n in everything.items() if rule in HYDRODYNAMIC_RULES}
-    # Four model moduli; the sweeps' 18 + 1 points in one block each (points_per_job 50).
+    # Four model moduli; the sweeps' 18 + 1 points in one block each (points_per_job 50);
+    # the four records of the samples sheet.
     assert expected["modulus"] == 4 and expected["sweep_block"] == 2
+    assert expected["sample_modulus"] == 4
     for module in ("filament/resistance", "filament/hydrodynamics"):
         edit_module(workdir, module, "\n_CHANGED = 1\n")
         assert planned_jobs(workdir) == expected, module
@@ -215,6 +220,46 @@ def test_a_library_change_reruns_exactly_the_jobs_that_run_it(built_workflow, tm
     not_filament = {"limit_cycle_trajectory", "plot_fig5", "noise_statistics", "plot_noise"}
     assert planned_jobs(workdir) == {rule: n for rule, n in everything.items()
                                      if rule not in not_filament}
+
+
+def test_fig16_one_cell_four_records(built_workflow):
+    """Issue 32's goal on the public cell: for the raw head-fixed and both laboratory
+    records the beat frequency is within 1 % of the upstream 10.26 Hz and the length
+    within 3 % of the smoothed record's; each record's band holds the reference's peak
+    (the raw records' peaks lie a few % below the reference's band: docs/raw_records.md);
+    the laboratory records were found to be so and brought into the cell's frame."""
+    ds = open_result(built_workflow, "samples/one_cell.nc")
+    assert list(ds.sample.values) == ["smoothed_head_fixed", "raw_head_fixed",
+                                      "raw_lab_frame", "smoothed_lab_frame"]
+    assert np.all(np.abs(ds.beat_frequency.values / 10.257 - 1) < 0.01)
+    reference = ds.sel(sample="smoothed_head_fixed")
+    assert np.all(np.abs(ds.flagellum_length / reference.flagellum_length - 1) < 0.03)
+    assert list(ds.frame_kind.values) == ["body", "body", "lab", "lab"]
+    assert "head_roll_angle" in str(ds.roll_source.sel(sample="raw_lab_frame").values)
+    assert "the beat" in str(ds.roll_source.sel(sample="smoothed_lab_frame").values)
+    h = float(reference.odd_peak_height)
+    assert np.all((ds.odd_peak_height_low <= h) & (h <= ds.odd_peak_height_high))
+    assert np.all(ds.tracking_noise.sel(sample=["raw_head_fixed", "raw_lab_frame"]) > 0.1)
+    assert ds.frame_x.shape[0] == 3 and np.isfinite(ds.frame_x).all()
+    modulus = open_result(built_workflow, "samples/raw_lab_frame/modulus_from_data.nc")
+    assert modulus.attrs["frame"] == "lab" and modulus.attrs["denoise_n_failed_frames"] == 0
+
+
+def test_a_samples_row_change_reruns_only_that_row(built_workflow, tmp_path):
+    """The sheet's rows are independent jobs: a row's viscosity reruns its modulus and
+    Fig. 16, not the other rows, nor their records."""
+    workdir = clone_built(built_workflow, tmp_path)
+    sheet = workdir / "config" / "samples.tsv"
+    lines = sheet.read_text().splitlines()
+    lines[2] = lines[2].replace("\t0.0007\t", "\t0.001\t")
+    sheet.write_text("\n".join(lines) + "\n")
+    assert planned_jobs(workdir) == {"sample_modulus": 1, "one_cell": 1, "plot_fig16": 1,
+                                     "reproduce_all": 1}
+    lines[2] = lines[2].replace("\tauto\t", "\tsideways\t")
+    sheet.write_text("\n".join(lines) + "\n")
+    proc = snakemake(workdir, "--dry-run", check=False)
+    assert proc.returncode != 0 and "line 3: frame: 'sideways' is not one of" in (
+        proc.stdout + proc.stderr)
 
 
 def test_figure_targets_build_only_what_they_need(tmp_path):

@@ -236,3 +236,22 @@ def sweep_base(model):
         k: v for k, v in base["waveform"].items() if k != "wavenumber_over_2pi"
     }
     return base
+
+
+def sample_data(name):
+    """A row's reading settings: human_sperm.data with the row's own."""
+    row = SAMPLES[name]
+    return config["human_sperm"]["data"] | {
+        "frame_rate": row["frame_rate"],
+        "cell": row["mat_cell"],
+        "frame": row["frame"],
+        "denoise": row["denoise"],
+    }
+
+
+def sample_settings(name):
+    """A row's fit and modulus settings: human_sperm.modulus_from_data with the row's own."""
+    row = SAMPLES[name]
+    return config["human_sperm"]["modulus_from_data"] | {
+        k: row[k] for k in ("viscosity_pa_s", "noise", "estimator")
+    }

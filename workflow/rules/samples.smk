@@ -3,25 +3,6 @@
 # records of one cell side by side).
 
 
-def sample_data(name):
-    """A row's reading settings: human_sperm.data with the row's own."""
-    row = SAMPLES[name]
-    return config["human_sperm"]["data"] | {
-        "frame_rate": row["frame_rate"],
-        "cell": row["mat_cell"],
-        "frame": row["frame"],
-        "denoise": row["denoise"],
-    }
-
-
-def sample_settings(name):
-    """A row's fit and modulus settings: human_sperm.modulus_from_data with the row's own."""
-    row = SAMPLES[name]
-    return config["human_sperm"]["modulus_from_data"] | {
-        k: row[k] for k in ("viscosity_pa_s", "noise", "estimator")
-    }
-
-
 rule sample_record:
     input:
         data=lambda w: SAMPLES[w.sample]["file"],
@@ -35,7 +16,7 @@ rule sample_record:
         "../envs/oddehd.yaml"
     params:
         code=code("sample_record"),
-        sample=lambda w: SAMPLES[w.sample],
+        sample=lambda w: w.sample,
         n_links=config["human_sperm"]["n_links"],
         data=lambda w: sample_data(w.sample),
     message:

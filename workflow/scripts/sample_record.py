@@ -25,7 +25,7 @@ def main(input, output, params, stamp):
     out.attrs = dict(record.attrs)
     out.attrs["projection_angle_deg"] = waveform.attrs.get("projection_angle_deg", 0.0)
     out.attrs["source_file"] = str(input["data"])
-    write_netcdf(stamp(out, f"record {params['sample']['sample']}, denoised, in the cell's frame"),
+    write_netcdf(stamp(out, f"record {params['sample']}, denoised, in the cell's frame"),
                  output["record"])
 
 
