@@ -72,8 +72,13 @@ def test_changed_data_file_refused_before_any_job(tmp_path):
     assert "data/human_sperm/head_fixed_frame_smoothed.mat: SHA-256" in text, text
     assert "human_sperm.data_sha256" in text
     assert not (workdir / "results").exists() and not (workdir / "figures").exists()
-    # A checksum of null turns the check off (for users' own data).
+    # A checksum of null turns the check off (for users' own data); the samples sheet
+    # pins the same file with its own checksum, named likewise.
     edit_config(workdir, lambda c: c["human_sperm"].update(data_sha256=None))
+    proc = snakemake(workdir, "--dry-run", "fig8", check=False)
+    assert proc.returncode != 0 and "config/samples.tsv: line 2 (smoothed_head_fixed)" in (
+        proc.stdout + proc.stderr)
+    edit_config(workdir, lambda c: c["samples"].update(sheet=None))
     assert snakemake(workdir, "--dry-run", "fig8").returncode == 0
 
 

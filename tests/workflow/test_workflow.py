@@ -618,8 +618,10 @@ def test_modulus_from_data_of_the_human_sperm_data(built_workflow):
     assert ds.attrs["n_bootstrap"] == settings["n_bootstrap"]
     assert ds.bootstrap_constants.shape == (settings["n_bootstrap"], 4)
     assert ds.attrs["flagellum_length_um"] == pytest.approx(46.0, rel=0.05)
+    # The same fit; the two jobs draw the tracking noise's image with their own seeds (a
+    # Lambda of 3e-8 here, which moves ke by 1e-9 of itself through the Ito correction).
     for name in ("ke", "ko", "kn", "kno"):
-        assert ds.attrs[f"{name}_per_s"] == pytest.approx(float(fit[name]), rel=1e-9)
+        assert ds.attrs[f"{name}_per_s"] == pytest.approx(float(fit[name]), rel=1e-7)
     measured = sio.loadmat(HUMAN_SPERM_DATA.parent / "beat_frequencies.mat")["HF_Freq"][0, 7]
     omega = ds.attrs["beat_angular_frequency_per_s"]
     assert omega / (2 * np.pi) == pytest.approx(measured, rel=0.1)

@@ -147,7 +147,10 @@ rule plot_fig16:
     params:
         code=code("plot_fig16"),
         dpi=config["plotting"]["dpi"],
-        note=f"cell {config['samples']['fig16']['cell']}: {PUBLIC_DATA_NOTE}",
+        note=(
+            f"cell {config['samples']['fig16']['cell']}: public CC0 data (Gadelha lab), "
+            "head-fixed and laboratory frame, raw and smoothed; not the paper's data"
+        ),
     message:
         "Fig. 16: one cell, its records side by side"
     script:

@@ -506,6 +506,10 @@ def plot_fig16(ds, note=""):
         ax.plot(k, ds.modulus_imag[i], color=colour, label=name, lw=1.2 if i else 1.8)
     ax.axhline(0, color="0.6", lw=0.5)
     ax.set_xlim(0, k.max())
+    positive = k >= 0
+    low = min(0.0, float(np.nanmin(ds.modulus_imag_low.values[:, positive])))
+    high = max(0.0, float(np.nanmax(ds.modulus_imag_high.values[:, positive])))
+    ax.set_ylim(low - 0.05 * (high - low), high + 0.05 * (high - low))
     ax.set_xlabel(r"$\hat\nu / 2\pi$")
     ax.set_ylabel(r"Im $\kappa(\hat\nu)$ (pN µm$^2$)")
     ax.set_title(f"(a) the odd part, {ds.attrs['band_level']:.0%} bands", fontsize="small")
@@ -537,15 +541,16 @@ def plot_fig16(ds, note=""):
     ax = fig.add_subplot(grid[1, :])
     ax.axis("off")
     rows = [[name, f"{ds.frame_kind.values[i]}", f"{ds.flagellum_length.values[i]:.2f}",
-             f"{ds.beat_frequency.values[i]:.3f}", f"{ds.tracking_noise.values[i]:.3g}",
-             f"{h[i]:.3g} [{ds.odd_peak_height_low.values[i]:.3g}, "
-             f"{ds.odd_peak_height_high.values[i]:.3g}]",
+             f"{ds.beat_frequency.values[i]:.3f}", f"{ds.tracking_noise.values[i]:.2g}",
+             f"{h[i]:,.0f} [{ds.odd_peak_height_low.values[i]:,.0f}, "
+             f"{ds.odd_peak_height_high.values[i]:,.0f}]",
              f"{ds.odd_peak_position.values[i]:.3f}",
              "yes" if ds.in_reference_band.values[i] else "no"]
             for i, name in enumerate(ds.sample.values)]
     table = ax.table(cellText=rows, colLabels=[
         "record", "frame", "length (µm)", "beat (Hz)", "tracking noise (µm)",
-        "odd peak (pN µm²) [95 %]", r"at ν̂/2π", "in reference band"], loc="center")
+        "odd peak (pN µm²) [95 %]", "at ν̂/2π", "in the reference's band"], loc="center",
+        colWidths=[0.16, 0.07, 0.1, 0.09, 0.13, 0.21, 0.08, 0.16])
     table.auto_set_font_size(False)
     table.set_fontsize(7.5)
     table.scale(1.0, 1.3)
