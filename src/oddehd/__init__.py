@@ -35,12 +35,13 @@ _MODULES = {
     "data.loaders": "load_waveform WaveformError",
     "data.denoise": "denoise_centrelines",
     "data.frames": "body_frame",
+    "data.record": "prepare_record",
     "data.centreline": "data_waveform",
     "data.waveforms": "travelling_wave",
     "data.shape_basis": "pca_basis basis_dataset",
     "data.synthetic": "microscopy_record",
     "figures.modulus_from_data": "modulus_from_data",
-    "records": "modulus_from_data_file prepare_record",
+    "records": "modulus_from_data_file",
 }
 _NAMES, __getattr__, __dir__ = lazy_exports(__name__, _MODULES)
 __all__ = ["__version__", *_NAMES]

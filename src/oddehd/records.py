@@ -14,16 +14,13 @@ argument parsing and no plotting here (the command, :mod:`oddehd.cli`, adds thos
 from __future__ import annotations
 
 import warnings
-from typing import NamedTuple
 
 import numpy as np
-import xarray as xr
 
 from .data.beat import MAX_FREQUENCY_DISAGREEMENT, beat_diagnostics
 from .data.centreline import data_waveform
-from .data.denoise import denoise_centrelines
-from .data.frames import body_frame
 from .data.loaders import WaveformError, WaveformWarning, load_waveform
+from .data.record import prepare_record
 from .data.shape_basis import basis_dataset
 from .filament.elasticity import MIN_PHASE_FRACTION
 from .figures.config import nu_hat_grid
@@ -32,8 +29,8 @@ from .filament.hydrodynamics import Filament
 from .stochastic.normal_form import NormalForm
 from .stochastic.trajectory import check_time
 
-__all__ = ["MIN_TWO_MODE_VARIANCE", "MIN_MOTION", "cycles_in_record", "PreparedRecord",
-           "prepare_record", "waveform_basis", "checked_basis",
+__all__ = ["MIN_TWO_MODE_VARIANCE", "MIN_MOTION", "cycles_in_record", "waveform_basis",
+           "checked_basis",
            "modulus_from_file", "tracked_record", "modulus_from_data_file",
            "noise_from_file"]
 
@@ -77,37 +74,6 @@ def cycles_in_record(q, time):
     return float(turns)
 
 
-class PreparedRecord(NamedTuple):
-    """A record on its way to the pipeline: as read, denoised (in its own frame), and in
-    the cell's frame (what the pipeline uses)."""
-
-    data: xr.Dataset
-    denoised: xr.Dataset
-    record: xr.Dataset
-
-
-def prepare_record(data, *, denoise="spline", frame="auto", path="waveform"):
-    """A record as read, denoised and in the cell's frame.
-
-    Parameters
-    ----------
-    data : xarray.Dataset
-        As :func:`oddehd.data.loaders.load_waveform` reads it.
-    denoise : {"spline", "none"}
-        :func:`oddehd.data.denoise.denoise_centrelines`.
-    frame : {"auto", "body", "lab"}
-        :func:`oddehd.data.frames.body_frame`.
-    path : str
-        Named in warnings and errors.
-
-    Returns
-    -------
-    PreparedRecord
-    """
-    denoised = denoise_centrelines(data, denoise, path)
-    return PreparedRecord(data, denoised, body_frame(denoised, frame, path))
-
-
 def waveform_basis(path, *, n_links=80, frame_rate=None, cell=None, smoothing_degree=5,
                    plane_angle=None, denoise="spline", frame="auto"):
     """PCA basis of a user's waveform file, scaled to the data's mean orbit, after the
@@ -123,7 +89,7 @@ def waveform_basis(path, *, n_links=80, frame_rate=None, cell=None, smoothing_de
     smoothing_degree, plane_angle :
         See :func:`oddehd.data.centreline.data_waveform`.
     denoise, frame :
-        See :func:`prepare_record`.
+        See :func:`oddehd.data.record.prepare_record`.
 
     Returns
     -------
@@ -147,7 +113,8 @@ def waveform_basis(path, *, n_links=80, frame_rate=None, cell=None, smoothing_de
 
 def checked_basis(data, path, n_links, smoothing_degree, plane_angle):
     """(relative angles, basis) of a record already read and prepared
-    (:func:`prepare_record`), with :func:`waveform_basis`'s checks and warning."""
+    (:func:`oddehd.data.record.prepare_record`), with :func:`waveform_basis`'s checks and
+    warning."""
     sigma = data_waveform(data, n_links, smoothing_degree, plane_angle)
     if float(np.nanmax(np.ptp(sigma.sigma.values[np.all(np.isfinite(sigma.sigma.values), axis=1)],
                                axis=0))) <= MIN_MOTION:
@@ -205,7 +172,7 @@ def modulus_from_file(path, *, n_links=80, sperm_number=3.0, drag_ratio=0.5, cla
     min_phase_fraction : float
         See :func:`oddehd.filament.elasticity.modulus_on_circles`.
     denoise, frame :
-        See :func:`prepare_record`.
+        See :func:`oddehd.data.record.prepare_record`.
 
     Returns
     -------
@@ -233,7 +200,7 @@ def modulus_from_file(path, *, n_links=80, sperm_number=3.0, drag_ratio=0.5, cla
 
 def tracked_record(path, prepared, n_links, smoothing_degree, plane_angle, seed):
     """(basis, relative angles, :func:`oddehd.data.tracking.record_noise`) of a
-    :class:`PreparedRecord`."""
+    :class:`oddehd.data.record.PreparedRecord`."""
     from .data.tracking import record_noise
 
     waveform, basis = checked_basis(prepared.record, path, n_links, smoothing_degree,

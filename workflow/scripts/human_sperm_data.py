@@ -4,7 +4,7 @@ and in the cell's frame first)."""
 from oddehd.io import write_netcdf
 from oddehd.data.loaders import load_waveform
 from oddehd.data.centreline import data_waveform
-from oddehd.records import prepare_record
+from oddehd.data.record import prepare_record
 from oddehd.script import run
 
 

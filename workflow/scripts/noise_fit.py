@@ -7,7 +7,7 @@ from oddehd.data.loaders import load_waveform
 from oddehd.data.tracking import record_noise
 from oddehd.figures.noise_fit import noise_fit_dataset
 from oddehd.io import read_netcdf, write_netcdf
-from oddehd.records import prepare_record
+from oddehd.data.record import prepare_record
 from oddehd.script import run
 
 

@@ -4,7 +4,7 @@ frame, beside its points as read (the data of Fig. 16's frame panel and table)."
 from oddehd.data.centreline import data_waveform
 from oddehd.data.loaders import load_waveform
 from oddehd.io import write_netcdf
-from oddehd.records import prepare_record
+from oddehd.data.record import prepare_record
 from oddehd.script import run
 
 

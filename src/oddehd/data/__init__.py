@@ -15,6 +15,7 @@ _MODULES = {
     "denoise": ("denoise_centrelines DENOISE_METHODS DenoiseWarning WhittakerSmoother "
                 "noise_spectrum tracking_noise_model error_spectrum"),
     "frames": "body_frame frame_evidence roll_from_beat FRAMES FrameError",
+    "record": "prepare_record PreparedRecord",
     "beat": "beat_diagnostics spectral_frequency wave_direction mode_direction",
     "centreline": ("relative_angles sigma_from_tangent project_to_plane best_projection_angle "
                    "dresdner_katz data_waveform dresdner_katz_waveform"),

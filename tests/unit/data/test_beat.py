@@ -55,7 +55,7 @@ def test_a_phase_that_does_not_advance_is_not_silent():
     spectrum does not agree: one warning naming both."""
     from helpers.workflow import HUMAN_SPERM_DATA
     from oddehd.data.loaders import load_waveform
-    from oddehd.records import prepare_record
+    from oddehd.data.record import prepare_record
 
     raw = load_waveform(HUMAN_SPERM_DATA.parent / "head_fixed_frame_raw.mat", frame_rate=90.0)
     record = prepare_record(raw, denoise="none").record

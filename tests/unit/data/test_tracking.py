@@ -9,7 +9,8 @@ from oddehd.data.shape_basis import basis_dataset, project
 from oddehd.data.synthetic import TrackerErrors, microscopy_record, public_record_twin, true_basis
 from oddehd.data.tracking import (centreline_length_um, length_scale_um, measurement_noise,
                                   record_noise, shapes_as_centrelines, tracking_noise)
-from oddehd.records import checked_basis, prepare_record
+from oddehd.data.record import prepare_record
+from oddehd.records import checked_basis
 
 
 def record(noise_um, **kwargs):
