@@ -174,8 +174,8 @@ def restore_module(workdir, module):
 HYDRODYNAMIC_RULES = {"modulus", "swimming", "convergence", "elastic_matrix", "swimming_formula",
                       "hydrodynamics_moduli", "sweep_block", "sweep_combine", "plot_model_figure",
                       "plot_verification", "plot_fig14", "plot_sweep", "modulus_from_data",
-                      "plot_fig15", "sample_modulus", "one_cell", "plot_fig16",
-                      "reproduce_all"}
+                      "plot_fig15", "sample_modulus", "sample_modulus_of_fig15", "one_cell",
+                      "plot_fig16", "reproduce_all"}
 
 
 def test_a_library_change_reruns_exactly_the_jobs_that_run_it(built_workflow, tmp_path):
@@ -197,7 +197,8 @@ def test_a_library_change_reruns_exactly_the_jobs_that_run_it(built_workflow, tm
     # closed forms.
     assert planned_jobs(workdir) == {"noise_statistics": 2, "plot_noise": 1, "noise_fit": 1,
                                      "plot_fig13": 1, "modulus_from_data": 1,
-                                     "plot_fig15": 1, "sample_modulus": 4, "one_cell": 1,
+                                     "plot_fig15": 1, "sample_modulus": 3,
+                                     "sample_modulus_of_fig15": 1, "one_cell": 1,
                                      "plot_fig16": 1, "reproduce_all": 1}
     restore_module(workdir, "stochastic/noise")
     edit_module(workdir, "figures/plotting", "\n_CHANGED = 1\n")
@@ -208,9 +209,9 @@ def test_a_library_change_reruns_exactly_the_jobs_that_run_it(built_workflow, tm
     # trajectory, the noise or its fit.
     expected = {rule: n for rule, n in everything.items() if rule in HYDRODYNAMIC_RULES}
     # Four model moduli; the sweeps' 18 + 1 points in one block each (points_per_job 50);
-    # the four records of the samples sheet.
+    # three records of the samples sheet (the fourth is Fig. 15's, not computed twice).
     assert expected["modulus"] == 4 and expected["sweep_block"] == 2
-    assert expected["sample_modulus"] == 4
+    assert expected["sample_modulus"] == 3 and expected["sample_modulus_of_fig15"] == 1
     for module in ("filament/resistance", "filament/hydrodynamics"):
         edit_module(workdir, module, "\n_CHANGED = 1\n")
         assert planned_jobs(workdir) == expected, module
@@ -243,6 +244,10 @@ def test_fig16_one_cell_four_records(built_workflow):
     assert ds.frame_x.shape[0] == 3 and np.isfinite(ds.frame_x).all()
     modulus = open_result(built_workflow, "samples/raw_lab_frame/modulus_from_data.nc")
     assert modulus.attrs["frame"] == "lab" and modulus.attrs["denoise_n_failed_frames"] == 0
+    # The smoothed head-fixed row is Fig. 15's record with Fig. 15's settings: its job.
+    shared = open_result(built_workflow, "samples/smoothed_head_fixed/modulus_from_data.nc")
+    fig15 = open_result(built_workflow, "human_sperm/data/modulus_from_data.nc")
+    xr.testing.assert_equal(shared.drop_attrs(), fig15.drop_attrs())
 
 
 def test_a_samples_row_change_reruns_only_that_row(built_workflow, tmp_path):

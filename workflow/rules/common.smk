@@ -255,3 +255,21 @@ def sample_settings(name):
     return config["human_sperm"]["modulus_from_data"] | {
         k: row[k] for k in ("viscosity_pa_s", "noise", "estimator")
     }
+
+
+def shares_fig15(name):
+    """Whether a row is the human sperm record of Fig. 15 with Fig. 15's settings: its
+    modulus is that job's, not computed twice."""
+    same_file = (
+        HUMAN_SPERM_DATA
+        and Path(SAMPLES[name]["file"]).resolve() == Path(HUMAN_SPERM_DATA).resolve()
+    )
+    return bool(
+        same_file
+        and sample_data(name) == config["human_sperm"]["data"]
+        and sample_settings(name) == config["human_sperm"]["modulus_from_data"]
+    )
+
+
+SHARED_SAMPLES = [s for s in SAMPLES if shares_fig15(s)]
+OWN_SAMPLES = [s for s in SAMPLES if s not in SHARED_SAMPLES]

@@ -34,6 +34,8 @@ rule sample_modulus:
         "logs/samples/{sample}/modulus_from_data.log",
     benchmark:
         "logs/benchmarks/samples/{sample}/modulus_from_data.tsv"
+    wildcard_constraints:
+        sample="|".join(re.escape(s) for s in OWN_SAMPLES) or "(?!)",
     conda:
         "../envs/oddehd.yaml"
     threads: 1
@@ -47,6 +49,28 @@ rule sample_modulus:
         "sample {wildcards.sample}: the odd-bending modulus in pN um2 from the record alone"
     script:
         "../scripts/modulus_from_data.py"
+
+
+rule sample_modulus_of_fig15:
+    input:
+        modulus="results/human_sperm/data/modulus_from_data.nc",
+    output:
+        modulus="results/samples/{sample}/modulus_from_data.nc",
+    log:
+        "logs/samples/{sample}/modulus_from_data.log",
+    benchmark:
+        "logs/benchmarks/samples/{sample}/modulus_from_data.tsv"
+    wildcard_constraints:
+        sample="|".join(re.escape(s) for s in SHARED_SAMPLES) or "(?!)",
+    conda:
+        "../envs/oddehd.yaml"
+    params:
+        code=code("sample_of_fig15"),
+        sample=lambda w: SAMPLES[w.sample],
+    message:
+        "sample {wildcards.sample}: Fig. 15's record and settings, its modulus"
+    script:
+        "../scripts/sample_of_fig15.py"
 
 
 rule one_cell:
