@@ -12,6 +12,8 @@ import os
 import tempfile
 from pathlib import Path
 
+from .stopping import check_stop, temporary
+
 
 def _umask():
     mask = os.umask(0)
@@ -37,7 +39,8 @@ def temporary_beside(path, suffix):
 def atomic_write(path, suffix=".tmp"):
     """Write ``path`` atomically: the block writes the temporary file it is given (a
     path beside ``path``), which is renamed to ``path`` when the block ends, and removed
-    if the block raises (anything: an error, Ctrl-C).  An interrupted run leaves no
+    if the block raises (anything: an error, Ctrl-C) or a stop was requested meanwhile
+    (:func:`oddehd.stopping.check_stop`).  An interrupted run leaves no
     truncated file under the final name.  A failed write of the file itself
     (``OSError``, or the ``RuntimeError`` by which netCDF4 reports a full disk) comes out
     as :func:`write_error`: one line, a full disk named as such."""
@@ -45,7 +48,9 @@ def atomic_write(path, suffix=".tmp"):
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = temporary_beside(path, suffix)
     try:
-        yield tmp
+        with temporary(tmp):
+            yield tmp
+        check_stop()  # the last safe point: a stop request lost in a dependency ends here
         os.replace(tmp, path)
     except (OSError, RuntimeError) as err:
         Path(tmp).unlink(missing_ok=True)

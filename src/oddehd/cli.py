@@ -18,7 +18,6 @@ from __future__ import annotations
 
 import argparse
 import os
-import signal
 import sys
 import warnings
 from pathlib import Path
@@ -259,22 +258,26 @@ def _compute(args):
 
 def main(argv=None):
     """Entry point of the ``oddehd`` command."""
-    from .script import Stopped, stop_on_signals
+    from .stopping import Stopped, stop_on_signals, stopped_status
+
+    def say(signame):
+        print(f"oddehd: stopped by {signame}", file=sys.stderr, flush=True)
 
     args = _parser().parse_args(argv)
     try:
-        with stop_on_signals():
+        with stop_on_signals(say):
             return _run(args)
     except (Stopped, KeyboardInterrupt) as err:
-        signum = err.signum if isinstance(err, Stopped) else int(signal.SIGINT)
-        print(f"oddehd: stopped by {signal.Signals(signum).name}", file=sys.stderr)
-        return 128 + signum
+        signame, status = stopped_status(err)
+        say(signame)
+        return status
 
 
 def _run(args):
     """The command, after its arguments are parsed: its exit status."""
     from .io import save_figure, write_netcdf
     from .script import EXPECTED_ERRORS, one_line
+    from .stopping import check_stop
 
     try:
         with warnings.catch_warnings(record=True) as caught:
@@ -287,6 +290,7 @@ def _run(args):
             _say_warnings(caught)
             ds, title, figure = _compute(args)
     except EXPECTED_ERRORS as err:
+        check_stop()  # an error that a stop request caused is the stop
         print(f"oddehd: error: {one_line(err)}", file=sys.stderr)
         return 2
     _say_warnings(caught)
@@ -299,6 +303,7 @@ def _run(args):
         if fig is not None:
             save_figure(fig, [args.plot])
     except OSError as err:
+        check_stop()
         print(f"oddehd: error: {one_line(err)}", file=sys.stderr)
         return 1
     return 0

@@ -13,11 +13,11 @@ import contextlib
 import json
 import logging
 import os
-import signal
 import sys
 from pathlib import Path
 
 from .provenance import git_commit, with_provenance
+from .stopping import Stopped, stop_on_signals, stopped_status
 
 
 def _pairs(items, what):
@@ -44,44 +44,6 @@ def _from_cli(argv, doc):
     if not isinstance(params, dict):
         raise SystemExit("error: --params must be a JSON object")
     return _pairs(args.input, "input"), _pairs(args.output, "output"), params, args.log
-
-
-class Stopped(BaseException):
-    """SIGINT or SIGTERM arrived: the run stops where it is, writing nothing more.
-
-    A ``BaseException``, like ``KeyboardInterrupt``, so that no ``except Exception``
-    swallows it; the atomic writers remove their temporary file on the way out.
-    """
-
-    def __init__(self, signum):
-        self.signum = int(signum)
-        super().__init__(signal.Signals(self.signum).name)
-
-
-def _raise_stopped(signum, frame):
-    raise Stopped(signum)
-
-
-@contextlib.contextmanager
-def stop_on_signals():
-    """Within the block, SIGINT and SIGTERM raise :class:`Stopped` in the main thread.
-
-    Python's default SIGTERM ends the process on the spot (a temporary file may be
-    left beside an output) and its SIGINT prints a traceback; with this, both unwind
-    the stack (the SDE kernels stop within milliseconds: :mod:`oddehd.stochastic.sde`), so that
-    the caller can say in one line what stopped it.  A SIGINT that the process was
-    started with ignored (``nohup``, a background job) stays ignored.  The previous
-    handlers are restored on leaving the block.
-    """
-    previous = {sig: signal.getsignal(sig) for sig in (signal.SIGINT, signal.SIGTERM)}
-    for sig, handler in previous.items():
-        if not (sig == signal.SIGINT and handler is signal.SIG_IGN):
-            signal.signal(sig, _raise_stopped)
-    try:
-        yield
-    finally:
-        for sig, handler in previous.items():
-            signal.signal(sig, handler)
 
 
 #: Errors that are about the input, the parameters or the machine, not a bug: reported
@@ -118,7 +80,7 @@ def run(main, snakemake=None, doc=None, argv=None):
     streams are flushed).  An error about the input, the parameters or the machine
     (:data:`EXPECTED_ERRORS`) is one line in the log and on standard error, status 1;
     SIGINT or SIGTERM stops the run within a second with one line, status 128 + the
-    signal's number (:func:`stop_on_signals`); any other exception is a bug and
+    signal's number (:func:`oddehd.stopping.stop_on_signals`); any other exception is a bug and
     propagates with its traceback.
 
     Parameters
@@ -153,13 +115,16 @@ def run(main, snakemake=None, doc=None, argv=None):
     def stamp(ds, title, params=params):
         return with_provenance(ds, params, title, commit, code)
 
+    def say(signame):
+        _say(f"{name}: stopped by {signame}; no output written", logger, echo=log is not None)
+
     try:
-        with stop_on_signals():
+        with stop_on_signals(say):
             main(inputs, outputs, params, stamp)
     except (Stopped, KeyboardInterrupt) as err:
-        signum = err.signum if isinstance(err, Stopped) else int(signal.SIGINT)
-        _end(f"{name}: stopped by {signal.Signals(signum).name}; no output written",
-             128 + signum, logger, echo=log is not None)
+        signame, status = stopped_status(err)
+        say(signame)
+        _end(None, status)
     except EXPECTED_ERRORS as err:
         message = one_line(err)
         if snakemake is not None and getattr(err, "path", None) in inputs.values():
@@ -182,13 +147,20 @@ def _end(message, status, logger=None, echo=False):
     a small one.  ``message`` goes to the log and, with ``echo`` (the log is a file),
     to standard error as well."""
     if message:
-        logger.error(message)
-        if echo:
-            print(message, file=sys.stderr)
+        _say(message, logger, echo)
     logging.shutdown()
     sys.stdout.flush()
     sys.stderr.flush()
     os._exit(status)
+
+
+def _say(message, logger, echo):
+    """``message`` to the log and, with ``echo`` (the log is a file), to standard error."""
+    logger.error(message)
+    for handler in logger.root.handlers:
+        handler.flush()
+    if echo:
+        print(message, file=sys.stderr, flush=True)
 
 
 def derive(source, target, compute, params, title, stamp):

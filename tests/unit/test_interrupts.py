@@ -1,11 +1,15 @@
 """Ctrl-C (SIGINT) and SIGTERM stop a running simulation, a workflow script, the
 ``oddehd`` command and a Snakemake job within seconds, with one line and no output."""
 
+import gc
 import os
+import random
 import signal
 import subprocess
 import sys
 import time
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
 
 import pytest
 
@@ -135,3 +139,104 @@ def test_a_signal_to_snakemake_stops_its_running_job(tmp_path, sig):
     again = subprocess.run([sys.executable, "-m", "snakemake", "--cores", "1", "--dry-run",
                             target], cwd=workdir, capture_output=True, text=True)
     assert again.returncode == 0, again.stdout + again.stderr
+
+
+def test_a_stop_lost_in_a_gc_callback_is_raised_at_the_next_safe_point(tmp_path):
+    """A signal whose handler runs inside a garbage-collection callback (where JAX's
+    ``_xla_gc_callback`` swallowed the exception: a lost SIGTERM, an output and status 0)
+    is recorded there and raised before the output is renamed into place."""
+    from oddehd.atomic import atomic_write
+    from oddehd.stopping import Stopped, stop_on_signals, stop_requested
+
+    fired = []
+
+    def callback(phase, info):
+        if phase == "start" and not fired:
+            fired.append(phase)
+            os.kill(os.getpid(), signal.SIGTERM)
+            time.sleep(0.05)  # the handler runs here, inside the callback
+
+    out = tmp_path / "out.nc"
+    gc.callbacks.append(callback)
+    try:
+        with pytest.raises(Stopped) as stopped:
+            with stop_on_signals(print):
+                gc.collect()
+                assert fired and stop_requested() == signal.SIGTERM
+                with atomic_write(out) as tmp:
+                    Path(tmp).write_text("finished")
+    finally:
+        gc.callbacks.remove(callback)
+    assert stopped.value.signum == signal.SIGTERM
+    assert list(tmp_path.iterdir()) == []
+
+
+#: Runs ``oddehd`` with a garbage collection every 100 allocations (allocation pressure:
+#: JAX's gc callback runs all the time), saying "go" once the handlers are about to be
+#: installed.
+_PRESSED = ("import gc, signal, sys; signal.signal(signal.SIGINT, signal.SIG_DFL); "
+            "gc.set_threshold(100, 1, 1); from oddehd.cli import main; "
+            "print('go', flush=True); sys.exit(main(sys.argv[1:]))")
+
+
+def _signal_a_fit(source, out, sig, after):
+    proc = subprocess.Popen([sys.executable, "-c", _PRESSED, "noise", str(source), "-o",
+                             str(out), "--noise", "additive", "--estimator", "parametric",
+                             "--no-model-selection", "--quiet"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    assert proc.stdout.readline() == "go\n"
+    time.sleep(after)
+    proc.send_signal(sig)
+    t0 = time.time()
+    try:
+        _, err = proc.communicate(timeout=120)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    return (proc.returncode, err.strip().splitlines(), out.exists(),
+            time.time() - t0 < 2 * PROMPT)
+
+
+@pytest.mark.parametrize("n_signals", [
+    3, pytest.param(50, marks=pytest.mark.validation)])
+def test_every_signal_stops_a_jax_fit_under_allocation_pressure(tmp_path, n_signals):
+    """``oddehd noise`` (SFI on JAX) gets SIGTERM or SIGINT at a random time of its fit,
+    four runs at a time: every one stops it within seconds with one line, status 128 +
+    the signal, and no output (before the stop requests were checked at safe points,
+    1 in 12 such runs wrote its output and exited 0; raised into JAX's native callbacks,
+    2 in 100 aborted the process)."""
+    from helpers.cli import trajectory_file
+
+    source = trajectory_file(tmp_path / "q.nc", n=6400)
+    rng = random.Random(n_signals)
+    runs = [(tmp_path / f"out{k}.nc", rng.choice([signal.SIGTERM, signal.SIGINT]),
+             rng.uniform(0.2, 5.0)) for k in range(n_signals)]
+    with ThreadPoolExecutor(4) as pool:
+        results = list(pool.map(lambda run: _signal_a_fit(source, *run), runs))
+    failed = [(after, sig.name, result) for (_, sig, after), result in zip(runs, results)
+              if result != (128 + sig, [f"oddehd: stopped by {sig.name}"], False, True)]
+    assert not failed, f"{len(failed)} of {n_signals}: {failed}"
+
+
+def test_a_recorded_stop_without_a_safe_point_is_ended_by_the_watchdog(tmp_path):
+    """With a library that calls Python back from native code loaded, the handler only
+    records the request; a loop that reaches no safe point is ended by the watchdog
+    within GRACE_SECONDS, with one line, status 128 + the signal, and the temporary
+    file being written removed."""
+    from oddehd.stopping import GRACE_SECONDS
+
+    tmp = tmp_path / ".out.nc.tmp"
+    code = ("import sys, types, time; sys.modules['jaxlib'] = types.ModuleType('jaxlib'); "
+            "from oddehd.stopping import stop_on_signals, temporary; "
+            "say = lambda name: print('stopped by', name, file=sys.stderr); "
+            f"open({str(tmp)!r}, 'w').close(); "
+            f"ctx = stop_on_signals(say); ctx.__enter__(); reg = temporary({str(tmp)!r}); "
+            "reg.__enter__(); print('go', flush=True)\n"
+            "while True: sum(range(1000))")
+    proc = _start([sys.executable, "-c", code])
+    assert proc.stdout.readline() == "go\n"
+    elapsed, _, err = _stop(proc, signal.SIGTERM)
+    assert GRACE_SECONDS <= elapsed < GRACE_SECONDS + PROMPT, elapsed
+    assert proc.returncode == 128 + signal.SIGTERM
+    assert err.strip() == "stopped by SIGTERM", err
+    assert not tmp.exists()

@@ -9,7 +9,8 @@ import pytest
 from helpers.workflow import ROOT
 
 PACKAGE = ROOT / "src" / "oddehd"
-#: What each part of the package may import (besides itself and ``oddehd._lazy``).
+#: What each part of the package may import (besides itself, ``oddehd._lazy`` and
+#: ``oddehd.stopping``, which every layer checks at its safe points).
 ALLOWED = {
     "filament": set(),
     "stochastic": set(),
@@ -17,7 +18,7 @@ ALLOWED = {
     "figures": {"filament", "stochastic", "data"},
     # Files and provenance: no physics.
     "atomic": set(), "io": {"atomic"}, "provenance": {"atomic"}, "budget": set(),
-    "_lazy": set(), "__init__": set(),
+    "_lazy": set(), "__init__": set(), "stopping": set(),
     # The workflow's glue and the command: anything.
     "script": None, "config_checks": None, "cli": None, "records": None,
 }
@@ -66,7 +67,7 @@ def test_no_module_imports_a_layer_above_its_own(path):
     if allowed is None:
         return
     bad = [(line, target) for line, target in _imports(path)
-           if target not in allowed | {part, "_lazy"}]
+           if target not in allowed | {part, "_lazy", "stopping"}]
     assert not bad, f"{path.relative_to(PACKAGE)} ({part}) imports {bad}"
 
 

@@ -21,6 +21,7 @@ from ..filament.hydrodynamics import Filament
 from ..filament.units import drag_coefficients, modulus_unit_pn_um2
 from ..stochastic.inference import (ELASTIC, NOISE_PARAMETERS, InferenceWarning, fit_constants,
                                    fit_normal_form)
+from ..stopping import check_stop
 
 __all__ = ["modulus_from_data", "true_modulus", "odd_peak", "BAND_LEVEL"]
 
@@ -256,6 +257,7 @@ def modulus_from_data(sigma, *, viscosity_pa_s, flagellum_length_um, flagellum_r
         dt = float(np.diff(sigma.time.values).mean())
         replicates = np.full((int(n_bootstrap), nu_hat.size), np.nan + 0j)
         for b in range(int(n_bootstrap)):
+            check_stop()  # a safe point (JAX can swallow a signal's exception)
             frames, n_blocks = _block_resample(sigma.sizes["time"], block, rng)
             resampled = waveform.isel(time=frames)
             resampled = resampled.assign_coords(time=("time", np.arange(frames.size) * dt,

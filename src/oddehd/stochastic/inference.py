@@ -59,6 +59,7 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
+from ..stopping import check_stop
 from . import _sfi_programs
 from .trajectory import check_trajectory
 
@@ -175,9 +176,13 @@ class InferenceWarning(UserWarning):
 @contextlib.contextmanager
 def _step(name):
     """Whatever SFI or JAX raises inside becomes an :class:`InferenceError` naming the
-    step: the cause is the trajectory (or a limit of SFI's), not our code."""
+    step: the cause is the trajectory (or a limit of SFI's), not our code.  A safe point
+    of a stop request before and after (:func:`oddehd.stopping.check_stop`: JAX can
+    swallow the signal's exception)."""
+    check_stop()
     try:
         yield
+        check_stop()
     except Exception as err:
         raise InferenceError(f"{name} failed ({type(err).__name__}: "
                              f"{' '.join(str(err).split())})") from err

@@ -36,6 +36,8 @@ import numba as nb
 import numpy as np
 import xarray as xr
 
+from ..stopping import check_stop, signalled
+
 NOISE_CODES = {"multiplicative": 0, "literal": 1, "additive": 2}
 N_CHUNKS = 64
 LANES = 8
@@ -362,6 +364,8 @@ def _in_threads(kernel, n_tasks, *args):
     exception) interrupts it at once; it then sets ``stop[0]``, which the kernels
     check every ``STOP_CHECK`` steps, waits the milliseconds they take to return and
     re-raises: an interrupted simulation ends within a second, not when it is done.
+    A stop request that raises nothing (JAX loaded: :mod:`oddehd.stopping`) sets
+    ``stop[0]`` itself and is raised when the kernels have returned.
     """
     blocks = np.array_split(np.arange(n_tasks), min(nb.get_num_threads(), n_tasks))
     stop = np.zeros(1, dtype=np.int64)
@@ -372,7 +376,7 @@ def _in_threads(kernel, n_tasks, *args):
                 return
             kernel(int(task), *args, stop)
 
-    with ThreadPoolExecutor(len(blocks)) as pool:
+    with signalled(stop), ThreadPoolExecutor(len(blocks)) as pool:
         futures = [pool.submit(run, block) for block in blocks]
         try:
             for future in futures:
@@ -380,6 +384,7 @@ def _in_threads(kernel, n_tasks, *args):
         except BaseException:
             stop[0] = 1
             raise
+    check_stop()  # a request whose exception was lost: the tasks left are not done
 
 
 def _check_run(dt, n_traj, min_traj):
