@@ -58,4 +58,4 @@ rule reproduce_all:
     default_target: True
     input:
         FIGURES,
-        expand("results/sweeps/{model}.nc", model=TRAVELLING_WAVE_MODELS),
+        RESULTS,

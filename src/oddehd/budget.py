@@ -14,7 +14,10 @@ allocates and from rates measured on the 2-core development machine (2026-12-17)
   on the links and the head) is held about five times (measured 4.6), and its
   Cholesky factorisation runs at about 1e10 flop/s;
 - the SDE engine advances about 3e7 trajectory-steps per second per thread with
-  all its estimators (``benchmarks/bench_sde.py``).
+  all its estimators (``benchmarks/bench_sde.py``);
+- a block-bootstrap replicate of the modulus from data takes about 1 s on the public
+  record (measured 2026-12-21 on a loaded machine: 40 replicates took 36 s more than
+  none), and each holds the modulus on ``n_nu_hat`` wavenumbers.
 
 No heavy imports: the Snakefile uses it to check the config before any job runs.
 """
@@ -25,8 +28,9 @@ import os
 import warnings
 from dataclasses import dataclass
 
-__all__ = ["Cost", "BudgetError", "WorkWarning", "available_memory", "filament_cost",
-           "simulation_cost", "check", "format_bytes", "format_seconds", "WARN_SECONDS"]
+__all__ = ["Cost", "BudgetError", "WorkWarning", "available_memory", "bootstrap_cost",
+           "filament_cost", "simulation_cost", "check", "format_bytes", "format_seconds",
+           "WARN_SECONDS"]
 
 #: A job estimated to take longer than this gives a warning (it still runs).
 WARN_SECONDS = 1800.0
@@ -35,6 +39,8 @@ _STOKESLET_COPIES = 5
 _FLOPS = 1e10
 _SDE_STEPS_PER_SECOND = 3e7
 _SDE_CHUNKS = 64  # oddehd.stochastic.sde.N_CHUNKS (not imported: that would load numba)
+#: Seconds of one block-bootstrap replicate of the public record (272 frames, 80 links).
+_SECONDS_PER_REPLICATE = 1.0
 
 
 class BudgetError(ValueError):
@@ -96,6 +102,16 @@ def simulation_cost(what, trajectory_steps, threads=1, n_r=0, n_q=0):
     memory = 8.0 * _SDE_CHUNKS * (float(n_r) + 3.0 * float(n_q) ** 2) + 1e6
     seconds = float(trajectory_steps) / (_SDE_STEPS_PER_SECOND * max(1, int(threads)))
     return Cost(what, memory, seconds)
+
+
+def bootstrap_cost(what, n_bootstrap, n_nu_hat, n_draws=0):
+    """Cost of the modulus from data's covariance draws and block-bootstrap replicates
+    (:func:`oddehd.figures.modulus_from_data.modulus_from_data`): each holds a complex
+    modulus of ``n_nu_hat`` wavenumbers (and the draws their constants); a replicate
+    costs about :data:`_SECONDS_PER_REPLICATE` (a basis, a fit and a modulus)."""
+    rows = float(n_bootstrap) + float(n_draws)
+    memory = rows * (16.0 * float(n_nu_hat) + 64.0) + 1e6
+    return Cost(what, memory, _SECONDS_PER_REPLICATE * float(n_bootstrap))
 
 
 def available_memory():

@@ -26,12 +26,13 @@ import numpy as np
 
 from . import __version__
 from .atomic import check_writable
-from .budget import WorkWarning, check, filament_cost
+from .budget import WorkWarning, bootstrap_cost, check, filament_cost
 from .data.denoise import DENOISE_METHODS, DenoiseWarning
 from .data.frames import FRAMES
 from .data.loaders import WaveformWarning
 from .filament.elasticity import GeometryWarning, SparseCircleWarning
 from .provenance import code_digests, git_commit, with_provenance
+from .figures.modulus_from_data import N_DRAWS
 from .records import modulus_from_data_file, modulus_from_file, noise_from_file
 from .stochastic.inference import InferenceWarning
 
@@ -170,9 +171,10 @@ def _check(args):
                        (args.flagellum_length is None or args.flagellum_length > 0,
                         "--flagellum-length must be positive"),
                        (args.n_bootstrap >= 0, "--n-bootstrap must be >= 0"),
+                       (args.seed >= 0, f"--seed must be >= 0, got {args.seed}"),
                        (args.bending_rigidity is None
-                        or 0 < args.bending_rigidity[0] <= args.bending_rigidity[1],
-                        "--bending-rigidity needs 0 < LOW <= HIGH")]
+                        or 0 < args.bending_rigidity[0] < args.bending_rigidity[1],
+                        "--bending-rigidity needs 0 < LOW < HIGH")]
         else:
             given = [o for o, v in (("--viscosity", args.viscosity),
                                     ("--flagellum-length", args.flagellum_length),
@@ -189,8 +191,12 @@ def _check(args):
         if path is not None:
             check_writable(path, option)
     if args.command == "modulus":
-        check([filament_cost(f"--n-links {args.n_links} with --n-phase {args.n_phase}",
-                             args.n_links, args.n_phase, None, args.n_nu_hat)])
+        costs = [filament_cost(f"--n-links {args.n_links} with --n-phase {args.n_phase}",
+                               args.n_links, args.n_phase, None, args.n_nu_hat)]
+        if args.from_data:
+            costs.append(bootstrap_cost(f"--n-bootstrap {args.n_bootstrap}", args.n_bootstrap,
+                                        args.n_nu_hat, N_DRAWS))
+        check(costs)
 
 
 def _same_file(a, b):
@@ -302,10 +308,10 @@ def _run(args):
         write_netcdf(ds, args.output)
         if fig is not None:
             save_figure(fig, [args.plot])
-    except OSError as err:
+    except OSError as err:  # a disk that filled during the run: as one full before it
         check_stop()
         print(f"oddehd: error: {one_line(err)}", file=sys.stderr)
-        return 1
+        return 2
     return 0
 
 

@@ -8,12 +8,17 @@ No heavy imports (the Snakefile loads it on every run, a no-op included).
 
 from __future__ import annotations
 
+import collections
 import itertools
 import math
+import warnings
 
-from .budget import Cost, check, filament_cost, simulation_cost
+from .atomic import free_bytes
+from .budget import (BudgetError, Cost, WorkWarning, bootstrap_cost, check, filament_cost,
+                     format_bytes, format_seconds, simulation_cost)
 
-__all__ = ["non_finite_keys", "config_costs", "check_config", "sweep_points", "read_samples"]
+__all__ = ["non_finite_keys", "config_costs", "check_config", "sweep_points", "sweep_totals",
+           "read_samples"]
 
 #: Model sections (each with a filament, a modulus and a swimming run).
 MODEL_SECTIONS = ("sinusoidal", "chlamydomonas", "human_sperm")
@@ -122,7 +127,64 @@ def config_costs(config):
         f"{fhist['n_q']})", steps, 1, fhist["n_r"], fhist["n_q"]))
     lc = config["limit_cycle_trajectory"]
     costs.append(_array("limit_cycle_trajectory.n_times", 2 * lc["n_times"]))
+    mfd = config["human_sperm"]["modulus_from_data"]
+    costs.append(bootstrap_cost(
+        f"human_sperm.modulus_from_data.n_bootstrap = {mfd['n_bootstrap']} (n_draws = "
+        f"{mfd['n_draws']}, n_nu_hat = {mfd['n_nu_hat']})", mfd["n_bootstrap"],
+        mfd["n_nu_hat"], mfd["n_draws"]))
     return costs
+
+
+def sweep_totals(config):
+    """(jobs, computing seconds, bytes of the combined files) of every sweep together."""
+    jobs = seconds = size = 0.0
+    for cost in config_costs(config):
+        if cost.what.startswith("sweeps.") and "combined file" in cost.what:
+            size += cost.memory
+    for name in SWEEP_MODELS:
+        sweeps, sec = config["sweeps"], config[name]
+        points = sweep_points(config, name)
+        jobs += math.ceil(len(points) / sweeps["points_per_job"]) + 1
+        for (n, h), count in collections.Counter((n, h) for _, n, _, h in points).items():
+            seconds += count * _modulus("", sec | {"n_links": n},
+                                        config["hydrodynamics"].get(h, {}),
+                                        sec["modulus"]).seconds
+    return jobs, seconds, size
+
+
+#: Sweeps beyond these totals are announced before the workflow plans them (their
+#: dry run alone takes about 2 ms a job).
+MAX_QUIET_SWEEP_JOBS = 1000
+MAX_QUIET_SWEEP_SECONDS = 4 * 3600.0
+
+
+def _check_sweeps(config):
+    """Announce a large sweep in one line (jobs, CPU time, size), before it is planned;
+    refuse one whose combined files cannot fit in the free disk space."""
+    jobs, seconds, size = sweep_totals(config)
+    if jobs > MAX_QUIET_SWEEP_JOBS or seconds > MAX_QUIET_SWEEP_SECONDS:
+        warnings.warn(f"sweeps: {jobs:.0f} jobs, about {format_seconds(seconds)} of computing "
+                      f"in all and {format_bytes(size)} of combined files (the sweeps "
+                      "section's lists and points_per_job)", WorkWarning, stacklevel=2)
+    free = free_bytes(".")
+    if size > free:
+        raise BudgetError(f"sweeps: the combined files would take about {format_bytes(size)}, "
+                          f"and the disk has {format_bytes(free)} free: make the sweeps "
+                          "section's lists shorter")
+
+
+#: Keys holding a range (low, high), dotted; low < high is checked, as the CLI does.
+RANGE_KEYS = ("human_sperm.modulus_from_data.bending_rigidity_pn_um2",)
+
+
+def _check_ranges(config):
+    for key in RANGE_KEYS:
+        value = config
+        for part in key.split("."):
+            value = value[part]
+        low, high = value
+        if not low < high:
+            raise ValueError(f"{key}: {list(value)} is not a range (low, high) with low < high")
 
 
 def _array(what, n_doubles):
@@ -131,8 +193,11 @@ def _array(what, n_doubles):
 
 
 def check_config(config, memory=None):
-    """Refuse a config with a NaN or infinite number, or with a job that cannot fit in
-    memory; warn about a job that will take very long (:func:`oddehd.budget.check`).
+    """Refuse a config with a NaN or infinite number, a range whose low end is not below
+    its high end, a job that cannot fit in memory or sweeps whose files cannot fit on
+    the disk; warn about a job that will take very long (:func:`oddehd.budget.check`)
+    and about sweeps large in all (:data:`MAX_QUIET_SWEEP_JOBS`,
+    :data:`MAX_QUIET_SWEEP_SECONDS`).
 
     Raises
     ------
@@ -143,7 +208,9 @@ def check_config(config, memory=None):
     if bad:
         raise ValueError(f"not a finite number: {', '.join(bad)} (NaN and infinity are "
                          "not valid parameter values)")
+    _check_ranges(config)
     check(config_costs(config), memory)
+    _check_sweeps(config)
 
 
 def read_samples(sheet, schema_path, fig16=None):

@@ -25,6 +25,7 @@ from .data.shape_basis import basis_dataset
 from .filament.elasticity import MIN_PHASE_FRACTION
 from .figures.config import nu_hat_grid
 from .figures.models import modulus_dataset
+from .figures.modulus_from_data import N_DRAWS
 from .filament.hydrodynamics import Filament
 from .stochastic.normal_form import NormalForm
 from .stochastic.trajectory import check_time
@@ -216,7 +217,7 @@ def modulus_from_data_file(path, *, viscosity_pa_s, flagellum_radius_um=0.25,
                            estimator="parametric", n_bootstrap=40, block_beats=2.0, kd=0.1,
                            n_links=80, frame_rate=None, cell=None, smoothing_degree=5,
                            plane_angle=None, n_phase=64, nu_hat_max_over_2pi=4.0, n_nu_hat=321,
-                           n_draws=400, seed=0, progress=None, denoise="spline", frame="auto"):
+                           n_draws=N_DRAWS, seed=0, progress=None, denoise="spline", frame="auto"):
     """Odd-bending modulus in pN um^2 of a waveform file from the record alone.
 
     The normal form is fitted to the record's (q1, q2) (with the tracking noise,
@@ -253,7 +254,8 @@ def modulus_from_data_file(path, *, viscosity_pa_s, flagellum_radius_um=0.25,
     data = load_waveform(path, frame_rate=frame_rate, cell=cell)
     if data.time.attrs.get("units") != "s":
         raise WaveformError(f"{path}: the time is not in seconds (units "
-                            f"{data.time.attrs.get('units')!r}): give --frame-rate, or a "
+                            f"{data.time.attrs.get('units')!r}): give the frame rate "
+                            "(--frame-rate FPS; frame_rate= in the library), or a "
                             "time coordinate in s; the fitted rates need it")
     if "x" in data:
         length_scale_um(data, path)  # a unit that is not a length fails here

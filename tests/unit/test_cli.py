@@ -57,7 +57,8 @@ def test_modulus_of_a_waveform(tmp_path):
 
 @pytest.mark.parametrize("make, message", [
     (lambda p: p / "missing.nc", "no such file"),
-    (lambda p: (p / "bad.nc").write_bytes(b"garbage") and p / "bad.nc", "not a readable NetCDF"),
+    (lambda p: (p / "bad.nc").write_bytes(b"garbage") and p / "bad.nc", "not a NetCDF file"),
+    (lambda p: (p / "empty.nc").write_bytes(b"") or p / "empty.nc", "the file is empty"),
     (lambda p: beat(p / "w.nc", dims=("frame", "s")), "dims"),
     (lambda p: beat(p / "w.nc", n_frames=5), "too few frames"),
     (lambda p: beat(p / "w.nc", nan=True), "NaN"),
@@ -227,6 +228,40 @@ def test_noise_of_a_trajectory(tmp_path):
     assert png.read_bytes().startswith(b"\x89PNG")
 
 
+def _stable_focus(ds):
+    """q of a damped rotation driven by noise: no limit cycle (ke > 0, kn about 0)."""
+    rng = np.random.default_rng(3)
+    dt = float(ds.time[1] - ds.time[0])
+    q = np.zeros((ds.sizes["time"], 2))
+    for k in range(1, q.shape[0]):
+        a, b = q[k - 1]
+        q[k] = q[k - 1] + dt * np.array([-a - 1.5 * b, 1.5 * a - b]) + np.sqrt(
+            0.2 * dt) * rng.standard_normal(2)
+    return ds.copy(data={"q": ds.q.copy(data=np.pad(q, ((0, 0), (0, ds.sizes["mode"] - 2))))})
+
+
+def test_noise_without_a_limit_cycle_warns_and_flags_it(tmp_path):
+    """A fit without a limit cycle (ke > 0) exits 0, but says so in one line for each
+    noise model and marks the NaN numbers (limit_cycle_found = 0), as it does an
+    entropy production that is NaN or negative (entropy_production_sfi_valid)."""
+    out = tmp_path / "fit.nc"
+    source = trajectory_file(tmp_path / "q.nc", focus=_stable_focus)
+    proc = oddehd_cli("noise", source, "-o", out, "--estimator", "linear",
+                      "--no-model-selection")
+    assert proc.returncode == 0, proc.stderr
+    ds = xr.load_dataset(out)
+    assert np.all(ds.ke.values > 0)
+    assert ds.limit_cycle_found.values.tolist() == [0, 0]
+    assert np.all(np.isnan(ds.limit_cycle_radius)) and np.all(np.isnan(ds.J_normal_form))
+    lines = [line for line in proc.stderr.splitlines() if "no limit cycle" in line]
+    assert len(lines) == 2 and all(line.startswith("oddehd: warning: the ") for line in lines)
+    assert "additive-noise fit (linear estimator) has no limit cycle (ke " in lines[0]
+    assert " -0 " not in proc.stderr
+    ep = float(ds.entropy_production_sfi)
+    assert int(ds.entropy_production_sfi_valid) == int(np.isfinite(ep) and ep >= 0)
+    assert ("SFI's entropy production is" in proc.stderr) == (not (np.isfinite(ep) and ep >= 0))
+
+
 @pytest.mark.parametrize("change, message", [
     ({"drop": lambda ds: ds.rename(q="p")}, "or a trajectory 'q' on (time, mode)"),
     ({"dims": lambda ds: ds.rename(mode="m")}, "dims"),
@@ -280,6 +315,30 @@ def test_sizes_that_cannot_fit_in_memory_are_refused_at_once(tmp_path):
     assert line.startswith("oddehd: error: --n-links 100000 with --n-phase 64 needs about "
                            "1.17 TiB of memory (this machine has ")
     assert not (tmp_path / "o.nc").exists()
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--n-bootstrap", "10000000"], "--n-bootstrap 10000000 needs about 48.4 GiB of memory"),
+    (["--seed", "-1"], "--seed must be >= 0, got -1"),
+    (["--bending-rigidity", "1e4", "1e3"], "--bending-rigidity needs 0 < LOW < HIGH"),
+])
+def test_from_data_sizes_and_ranges_refused_at_once(tmp_path, args, message):
+    proc = oddehd_cli("modulus", beat(tmp_path / "w.nc"), "-o", tmp_path / "o.nc",
+                      "--from-data", "--viscosity", "0.0007", *args)
+    assert proc.returncode == 2
+    line, = proc.stderr.strip().splitlines()
+    assert line.startswith(f"oddehd: error: {message}"), line
+    assert not (tmp_path / "o.nc").exists()
+
+
+def test_a_long_bootstrap_is_announced_before_it_starts(tmp_path):
+    """10^5 replicates (about a day) fit in memory: a warning with the time, then the
+    work (here it stops at the record's first check: too short for a bootstrap)."""
+    proc = oddehd_cli("modulus", beat(tmp_path / "w.nc"), "-o", tmp_path / "o.nc",
+                      "--from-data", "--viscosity", "0.0007", "--n-bootstrap", "100000")
+    first = proc.stderr.splitlines()[0]
+    assert first.startswith("oddehd: warning: --n-bootstrap 100000: about 1.16 days of "
+                            "computing"), proc.stderr
 
 
 @pytest.mark.parametrize("option", ["--output", "--plot"])
@@ -353,6 +412,16 @@ def test_a_full_disk_is_reported_as_a_full_disk(tmp_path, monkeypatch):
     proc = oddehd_cli("modulus", source, "-o", tmp_path / "o.nc")
     assert proc.returncode == 2 and "--output" in proc.stderr
     assert "no space left on device" in proc.stderr
+    # The disk fills during the run (free at the check, full at the write): status 2
+    # too, as the README says, one line, nothing written.
+    calls = []
+    monkeypatch.setattr(atomic, "free_bytes", lambda folder: calls.append(folder) or (
+        2**40 if len(calls) == 1 else 0))
+    proc = oddehd_cli("modulus", source, "-o", tmp_path / "o.nc")
+    assert len(calls) >= 2 and proc.returncode == 2, proc.stderr
+    assert proc.stderr.strip().splitlines()[-1].startswith("oddehd: error: ")
+    assert "no space left on device" in proc.stderr
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["w.nc"]
 
 
 def _with_gap(path, seconds=5.0):

@@ -2,6 +2,7 @@
 nothing half-written left behind, and a rerun completes."""
 
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -10,7 +11,7 @@ import time
 import pytest
 import xarray as xr
 
-from helpers.workflow import SMALL, copy_workflow, edit_config, snakemake
+from helpers.workflow import PLOT_RULES, ROOT, SMALL, copy_workflow, edit_config, snakemake
 from helpers.workflow import clone_built
 
 pytestmark = pytest.mark.workflow
@@ -168,3 +169,62 @@ def test_following_the_advice_for_a_truncated_intermediate_rebuilds_everything(
     assert after == before
     dry = snakemake(workdir, "--dry-run")
     assert "Nothing to be done" in dry.stdout + dry.stderr
+
+
+#: The target rules: reproduce_all and the figure aliases (figures.smk).
+TARGETS = ("reproduce_all", *re.findall(r"^rule (fig\d+|sweeps):", (
+    ROOT / "workflow" / "rules" / "figures.smk").read_text(), re.M))
+
+
+def _jobs(workdir, *args):
+    """Rule -> jobs of a dry run that write NetCDF (not plots, not targets)."""
+    out = snakemake(workdir, "--dry-run", *args)
+    block = (out.stdout + out.stderr).split("Job stats:")[1].split("\n\n")[0]
+    jobs = {m.group(1): int(m.group(2)) for m in re.finditer(r"^(\w+)\s+(\d+)\s*$", block, re.M)}
+    return {rule: n for rule, n in jobs.items()
+            if rule not in (*PLOT_RULES, *TARGETS, "total")}
+
+
+def test_every_netcdf_deliverable_is_a_target(built_workflow, tmp_path):
+    """With every results/*.nc deleted and the figures kept, the plain command and each
+    figure's alias plan every job that writes one (the same jobs as --forceall): a
+    missing deliverable is rebuilt, not passed over because the figures are newer."""
+    workdir = clone_built(built_workflow, tmp_path)
+    files = list((workdir / "results").rglob("*.nc"))
+    assert len(files) >= 40
+    for path in files:
+        path.unlink()
+    assert len(TARGETS) >= 16
+    for target in TARGETS:
+        forced = _jobs(workdir, "--forceall", target)
+        assert forced, target
+        assert _jobs(workdir, target) == forced, target
+
+
+def test_a_killed_forcerun_is_restored_by_the_plain_command(built_workflow, tmp_path):
+    """kill -9 of a ``--forcerun`` job after Snakemake removed its old output: the plain
+    ``snakemake`` (after --unlock) restores it, and every NetCDF file is byte-identical
+    to the build's; nothing is left to do."""
+    workdir = clone_built(built_workflow, tmp_path)
+    target = "results/noise/multiplicative.nc"
+    before = {p.relative_to(workdir): p.read_bytes() for p in (workdir / "results").rglob("*.nc")}
+    log = workdir / "logs" / "noise" / "multiplicative.log"
+    log.unlink(missing_ok=True)
+    proc = subprocess.Popen([sys.executable, "-m", "snakemake", "--cores", "1", "--forcerun",
+                             "noise_statistics", target], cwd=workdir,
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                            start_new_session=True)
+    deadline = time.time() + 120
+    while not (log.exists() and "inputs" in log.read_text()) and time.time() < deadline:
+        time.sleep(0.1)
+    os.killpg(proc.pid, signal.SIGKILL)
+    proc.wait()
+    assert not (workdir / target).exists(), "the job finished before it could be killed"
+    snakemake(workdir, "--unlock")
+    snakemake(workdir)
+    after = {p.relative_to(workdir): p.read_bytes() for p in (workdir / "results").rglob("*.nc")}
+    assert sorted(after) == sorted(before)
+    changed = [str(p) for p in before if after[p] != before[p]]
+    assert not changed, changed
+    dry = snakemake(workdir, "--dry-run")
+    assert "Nothing to be done" in dry.stdout + dry.stderr, dry.stdout[-2000:]

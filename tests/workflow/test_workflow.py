@@ -297,6 +297,13 @@ def test_figure_targets_build_only_what_they_need(tmp_path):
         wavenumber_over_2pi=[1.0 + i / 1e4 for i in range(5000)]),
         c["sinusoidal"]["modulus"].update(n_nu_hat=200001)),
      "sweeps.sinusoidal (the combined file) needs about"),
+    (lambda c: c["human_sperm"]["modulus_from_data"].update(n_bootstrap=10**7),
+     "human_sperm.modulus_from_data.n_bootstrap = 10000000 (n_draws = 400, n_nu_hat = 321) "
+     "needs about 48.4 GiB of memory"),
+    (lambda c: c["human_sperm"]["modulus_from_data"].update(
+        bending_rigidity_pn_um2=[1e4, 1e3]),
+     "human_sperm.modulus_from_data.bending_rigidity_pn_um2: [10000.0, 1000.0] is not a "
+     "range (low, high) with low < high"),
 ])
 def test_bad_config_refused_before_any_job(tmp_path, change, key):
     workdir = copy_workflow(tmp_path)
@@ -306,6 +313,19 @@ def test_bad_config_refused_before_any_job(tmp_path, change, key):
     assert proc.returncode != 0
     assert key in text, text
     assert not (workdir / "results").exists() and not (workdir / "figures").exists()
+
+
+def test_a_large_sweep_is_announced_before_it_is_planned(tmp_path):
+    """10^6 points: one line with its jobs, computing time and size in all, before the
+    dry run spends its minute planning them (config/README.md: the limits)."""
+    workdir = copy_workflow(tmp_path)
+    edit_config(workdir, lambda c: c["sweeps"]["sinusoidal"].update(
+        wavenumber_over_2pi=[1.0 + i / 1e6 for i in range(500000)]))  # x 2 models: 10^6
+    proc = snakemake(workdir, "fig5", "--dry-run")
+    line, = [x for x in (proc.stdout + proc.stderr).splitlines() if "config: warning: sweeps:" in x]
+    # 10^6 / 50 blocks and a combination, and the one-point chlamydomonas sweep's two.
+    assert "sweeps: 20003 jobs, about " in line, line
+    assert "of computing in all and" in line and "of combined files" in line
 
 
 def test_scripts_run_alone_with_explicit_params(built_workflow, tmp_path):

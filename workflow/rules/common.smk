@@ -157,6 +157,7 @@ FIGURE_FILES = {
 FIGURES = [path for paths in FIGURE_FILES.values() for path in paths]
 
 
+
 wildcard_constraints:
     model="|".join(re.escape(m) for m in MODELS),
     figure="|".join(MODEL_FIGURES),
@@ -273,3 +274,67 @@ def shares_fig15(name):
 
 SHARED_SAMPLES = [s for s in SAMPLES if shares_fig15(s)]
 OWN_SAMPLES = [s for s in SAMPLES if s not in SHARED_SAMPLES]
+
+
+def model_results(model):
+    return expand(
+        "results/{model}/{name}.nc",
+        model=model,
+        name=["waveform", "shape_basis", "modulus", "swimming"],
+    )
+
+
+def sample_results(samples):
+    return expand(
+        "results/samples/{sample}/{name}.nc",
+        sample=samples,
+        name=["record", "modulus_from_data"],
+    )
+
+
+# The NetCDF deliverables behind each target (the figures' data, and the data of
+# those data): targets too, so that a missing one is rebuilt by the plain command
+# (Snakemake does not rebuild a missing intermediate whose products are up to date).
+# tests/workflow/test_workflow.py checks that every NetCDF file a target's jobs write
+# is listed here.
+DATA = "data" in HUMAN_SPERM_SOURCES
+RESULT_FILES = {
+    "fig5": ["results/normal_form/trajectory.nc"],
+    "fig6": model_results("sinusoidal"),
+    "fig7": model_results("chlamydomonas"),
+    "fig8": model_results([f"human_sperm/{s}" for s in HUMAN_SPERM_SOURCES]),
+    "fig2": model_results("human_sperm/data")[:2] if DATA else [],
+    "fig9": expand("results/noise/{noise}.nc", noise=["multiplicative", "additive"]),
+    "fig3": ["results/verification/elastic_matrix.nc"],
+    "fig11": ["results/verification/swimming_formula.nc"],
+    "fig12": expand(
+        "results/verification/convergence_{model}.nc", model=TRAVELLING_WAVE_MODELS
+    ),
+    "fig14": [
+        "results/hydrodynamics/sinusoidal.nc",
+        "results/hydrodynamics/human_sperm/model.nc",
+    ],
+    "fig13": (
+        model_results("human_sperm/data")[:2]
+        + ["results/human_sperm/data/noise_fit.nc"]
+        if DATA
+        else []
+    ),
+    "fig15": ["results/human_sperm/data/modulus_from_data.nc"] if DATA else [],
+    "fig16": (
+        ["results/samples/one_cell.nc"] + sample_results(FIG16_SAMPLES)
+        if FIG16_SAMPLES
+        else []
+    ),
+    "sweeps": [
+        path
+        for model in TRAVELLING_WAVE_MODELS
+        for path in [f"results/sweeps/{model}.nc", *sweep_block_files(model)]
+    ],
+}
+RESULT_FILES["fig10"] = RESULT_FILES["fig9"]
+# Every row of the samples sheet, not only Fig. 16's cell.
+RESULTS = sorted(
+    {path for paths in RESULT_FILES.values() for path in paths}
+    | set(sample_results(list(SAMPLES)))
+)

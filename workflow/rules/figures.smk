@@ -284,74 +284,88 @@ rule plot_sweep:
 rule fig2:
     input:
         FIGURE_FILES["fig2"],
+        RESULT_FILES["fig2"],
 
 
 rule fig5:
     input:
         FIGURE_FILES["fig5"],
+        RESULT_FILES["fig5"],
 
 
 rule fig6:
     input:
         FIGURE_FILES["fig6"],
+        RESULT_FILES["fig6"],
 
 
 rule fig7:
     input:
         FIGURE_FILES["fig7"],
+        RESULT_FILES["fig7"],
 
 
 rule fig8:
     input:
         FIGURE_FILES["fig8"],
+        RESULT_FILES["fig8"],
 
 
 rule fig9:
     input:
         FIGURE_FILES["fig9"],
+        RESULT_FILES["fig9"],
 
 
 rule fig10:
     input:
         FIGURE_FILES["fig10"],
+        RESULT_FILES["fig10"],
 
 
 rule fig3:
     input:
         FIGURE_FILES["fig3"],
+        RESULT_FILES["fig3"],
 
 
 rule fig11:
     input:
         FIGURE_FILES["fig11"],
+        RESULT_FILES["fig11"],
 
 
 rule fig12:
     input:
         FIGURE_FILES["fig12"],
+        RESULT_FILES["fig12"],
 
 
 rule fig13:
     input:
         FIGURE_FILES["fig13"],
+        RESULT_FILES["fig13"],
 
 
 rule fig14:
     input:
         FIGURE_FILES["fig14"],
+        RESULT_FILES["fig14"],
 
 
 rule fig15:
     input:
         FIGURE_FILES["fig15"],
+        RESULT_FILES["fig15"],
 
 
 rule fig16:
     input:
         FIGURE_FILES["fig16"],
+        RESULT_FILES["fig16"],
 
 
 rule sweeps:
     input:
         FIGURE_FILES["sweeps"],
-        expand("results/sweeps/{model}.nc", model=TRAVELLING_WAVE_MODELS),
+        RESULT_FILES["sweeps"],

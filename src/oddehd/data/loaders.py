@@ -276,7 +276,18 @@ def _read_csv(path):
     return ds
 
 
+#: The first bytes of a NetCDF file: classic, 64-bit offset, 64-bit data, or HDF5.
+NETCDF_SIGNATURES = (b"CDF\x01", b"CDF\x02", b"CDF\x05", b"\x89HDF\r\n\x1a\n")
+
+
 def _read_netcdf(path):
+    with open(path, "rb") as f:
+        head = f.read(8)
+    if not head:
+        _fail(path, "the file is empty (0 bytes), not a NetCDF file")
+    if not head.startswith(NETCDF_SIGNATURES):
+        _fail(path, "not a NetCDF file (it begins with neither the NetCDF nor the HDF5 "
+                    "signature)")
     try:
         with xr.open_dataset(path, decode_timedelta=True) as ds:
             ds = ds.load()
@@ -296,8 +307,9 @@ def load_waveform(path, frame_rate=None, cell=None):
     ----------
     path : str or pathlib.Path
     frame_rate : float, optional
-        Frames per second; required for MATLAB files (which carry no time),
-        ignored for NetCDF and CSV, which have a ``time`` coordinate.
+        Frames per second; required for MATLAB files (which carry no time).  For
+        NetCDF and CSV, whose ``time`` coordinate without a unit of seconds counts
+        frames, it converts that to seconds (a time in seconds must agree with it).
     cell : int, optional
         Cell of a MATLAB cell array to use; needed only when several hold data.
 
@@ -311,16 +323,39 @@ def load_waveform(path, frame_rate=None, cell=None):
     suffix = path.suffix.lower()
     if suffix == ".mat":
         if frame_rate is None:
-            _fail(path, "MATLAB files carry no time axis: give frame_rate")
+            _fail(path, f"MATLAB files carry no time axis: {GIVE_FRAME_RATE}")
         ds = _read_mat(path, frame_rate, cell)
     elif suffix == ".nc":
-        ds = _read_netcdf(path)
+        ds = _at_frame_rate(_read_netcdf(path), frame_rate, path)
     elif suffix == ".csv":
-        ds = _read_csv(path)
+        ds = _at_frame_rate(_read_csv(path), frame_rate, path)
     else:
         _fail(path, f"unknown waveform format '{suffix}' (use .mat, .nc or .csv)")
     validate_waveform(ds, path)
     return ds
+
+
+#: How to give the frame rate, in the command and in the library.
+GIVE_FRAME_RATE = "give the frame rate (--frame-rate FPS; frame_rate= in the library)"
+
+
+def _at_frame_rate(ds, frame_rate, path):
+    """A time coordinate without a unit of seconds counts frames: ``frame_rate`` turns
+    it into seconds.  One in seconds must agree with ``frame_rate`` (within 1 %)."""
+    if frame_rate is None or "time" not in ds.coords or ds.sizes.get("time", 0) < 2:
+        return ds
+    if not (np.isfinite(frame_rate) and frame_rate > 0):
+        _fail(path, f"the frame rate must be positive, got {frame_rate!r}")
+    time = ds["time"]
+    if time.attrs.get("units") == "s":
+        step = float(np.median(np.diff(time.values)))
+        if abs(step * frame_rate - 1) > 0.01:
+            _fail(path, f"its time coordinate is in seconds with {1 / step:.6g} frames per "
+                        f"second, and the frame rate given is {frame_rate:g}: leave the "
+                        "frame rate out, or correct it")
+        return ds
+    seconds = np.asarray(time.values, dtype=float) / float(frame_rate)
+    return ds.assign_coords(time=("time", seconds, {"units": "s", "long_name": "time"}))
 
 
 def is_trajectory_file(path):

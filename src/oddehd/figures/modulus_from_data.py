@@ -23,10 +23,12 @@ from ..stochastic.inference import (ELASTIC, NOISE_PARAMETERS, InferenceWarning,
                                    fit_normal_form)
 from ..stopping import check_stop
 
-__all__ = ["modulus_from_data", "true_modulus", "odd_peak", "BAND_LEVEL"]
+__all__ = ["modulus_from_data", "true_modulus", "odd_peak", "BAND_LEVEL", "N_DRAWS"]
 
 #: Level of the bands and intervals.
 BAND_LEVEL = 0.95
+#: Parameter sets drawn from the fit's covariance (the covariance band), by default.
+N_DRAWS = 400
 #: Fewest blocks a record must hold for a block bootstrap (resampling fewer hardly varies).
 MIN_BLOCKS = 4
 #: Radii of the interpolation grid of the parts for the covariance draws.
@@ -158,7 +160,7 @@ def _block_resample(n_frames, block, rng):
 
 def modulus_from_data(sigma, *, viscosity_pa_s, flagellum_length_um, flagellum_radius_um,
                       noise="multiplicative", estimator="parametric", kd=0.1,
-                      measurement_noise=None, n_phase=64, nu_hat=None, n_draws=400,
+                      measurement_noise=None, n_phase=64, nu_hat=None, n_draws=N_DRAWS,
                       n_bootstrap=40, block_beats=2.0, seed=0, clamped=False,
                       alternative=None, progress=None):
     """The odd-bending modulus of a flagellum in pN um^2, from its record alone.
@@ -227,7 +229,8 @@ def modulus_from_data(sigma, *, viscosity_pa_s, flagellum_length_um, flagellum_r
     strengths = [float(fit[name].isel(estimator=0)) for name in NOISE_PARAMETERS[noise]]
     radius, omega = _limit_cycle(values)
     if not np.isfinite(radius):
-        raise ValueError(f"the fitted constants (ke {values[0]:.4g}, kn {values[2]:.4g} s-1) "
+        raise ValueError(f"the fitted constants (ke {values[0] + 0.0:.4g}, kn "
+                         f"{values[2] + 0.0:.4g} s-1) "
                          "have no limit cycle (need ke < 0 < kn): no modulus on it")
     kd_per_s = float(kd) * abs(values[1])
     n_links = sigma.sizes["s"] + 1

@@ -4,14 +4,21 @@ simulation of the inferred SDE."""
 
 from __future__ import annotations
 
+import warnings
+
 import numpy as np
 
-from ..stochastic.inference import fit_normal_form
+from ..stochastic.inference import InferenceWarning, fit_normal_form
 from ..stochastic.noise import NoisyLimitCycle
 from ..stochastic.normal_form import NormalForm
 from ..stochastic.sde import simulate
 
 __all__ = ["noise_fit_dataset"]
+
+
+def _g(value):
+    """A number for a message: three digits, and no "-0"."""
+    return f"{value + 0.0:.3g}"
 
 
 def noise_fit_dataset(q, noise=("additive", "multiplicative"),
@@ -42,7 +49,9 @@ def noise_fit_dataset(q, noise=("additive", "multiplicative"),
         (``time``, ``component``), and for the recommended estimator, on ``noise``:
         ``limit_cycle_radius``, the drift field ``f1, f2`` on (``q1``, ``q2``),
         ``radial_density_theory`` and ``radial_density_sim`` on ``r``, beside the
-        data's ``radial_density_data``.
+        data's ``radial_density_data``; ``limit_cycle_found`` on ``noise`` and
+        ``entropy_production_sfi_valid`` (with the linear estimator) flag the numbers
+        that are NaN or unphysical, each also an :class:`InferenceWarning`.
     """
     simulation = {"n_traj": 256, "n_periods": 200, "steps_per_period": 200, "seed": 0} | (
         dict(simulation or {}))
@@ -58,6 +67,7 @@ def noise_fit_dataset(q, noise=("additive", "multiplicative"),
                        int(histogram["n_q"]))
     g1, g2 = np.meshgrid(grid, grid, indexing="ij")
     n_noise = ds.sizes["noise"]
+    units = ds.ke.attrs["units"]
     theory = np.full((n_noise, r.size), np.nan)
     sim = np.full((n_noise, r.size), np.nan)
     drift = np.full((2, n_noise) + g1.shape, np.nan)
@@ -68,7 +78,17 @@ def noise_fit_dataset(q, noise=("additive", "multiplicative"),
                     (float(ds.D_r.sel(estimator=best)), float(ds.D_theta.sel(estimator=best))))
         normal_form = NormalForm.from_mapping(p)
         drift[:, i] = normal_form.planar_drift(g1, g2)
-        if not normal_form.has_limit_cycle or not (d_r > 0 and d_t > 0):
+        fit = f"the {each}-noise fit ({best} estimator)"
+        if not normal_form.has_limit_cycle:
+            warnings.warn(f"{fit} has no limit cycle (ke {_g(p['ke'])}, kn {_g(p['kn'])} "
+                          f"{units}; a limit cycle needs ke < 0 < kn): its limit_cycle_radius, "
+                          "J_normal_form, entropy_production_normal_form and densities are "
+                          "NaN (limit_cycle_found = 0)", InferenceWarning, stacklevel=2)
+            continue
+        if not (d_r > 0 and d_t > 0):
+            warnings.warn(f"{fit} has noise strengths that are not positive ({_g(d_r)}, "
+                          f"{_g(d_t)} {units}): no steady density nor simulation "
+                          "(limit_cycle_found = 0)", InferenceWarning, stacklevel=2)
             continue
         radius[i] = np.sqrt(-p["ke"] / p["kn"])
         limit_cycle = NoisyLimitCycle(normal_form, each, d_r, d_t)
@@ -98,6 +118,19 @@ def noise_fit_dataset(q, noise=("additive", "multiplicative"),
     ds["f2"] = (("noise", "q1", "q2"), drift[1], rate | {"long_name": "inferred drift, q2"})
     ds["limit_cycle_radius"] = ("noise", radius, {
         "long_name": "limit-cycle radius sqrt(-ke/kn) of the inferred model", "units": "1"})
+    ds["limit_cycle_found"] = ("noise", np.isfinite(radius).astype(np.int8), {
+        "long_name": "the inferred model (recommended estimator) has a limit cycle and "
+                     "positive noise", "units": "1"})
+    if "entropy_production_sfi" in ds:
+        value = float(ds.entropy_production_sfi)
+        valid = bool(np.isfinite(value) and value >= 0)
+        ds["entropy_production_sfi_valid"] = ((), np.int8(valid), {
+            "long_name": "SFI's entropy production is finite and not negative", "units": "1"})
+        if not valid:
+            error = float(ds.entropy_production_sfi_stderr)
+            warnings.warn(f"SFI's entropy production is {_g(value)} +- {_g(error)} {units}"
+                          f"{': negative, not a physical value' if value < 0 else ''}; "
+                          "entropy_production_sfi_valid = 0", InferenceWarning, stacklevel=2)
     ds = ds.assign_coords(
         time=("time", q["time"].values, dict(q["time"].attrs)),
         component=("component", ["q1", "q2"]),

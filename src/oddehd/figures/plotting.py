@@ -467,7 +467,7 @@ def plot_fig15(ds, note="", bending_rigidity_pn_um2=None):
     ax.legend(fontsize="x-small")
     if n == 3:
         ax = axes[2]
-        low, high = bending_rigidity_pn_um2
+        low, high = sorted(bending_rigidity_pn_um2)  # the stiff end is the high one
         # The peak's size (a wave travelling the other way turns it negative).
         sign = np.sign(float(ds.odd_peak_height)) or 1.0
         h = sign * float(ds.odd_peak_height)

@@ -398,7 +398,7 @@ def areal_velocity(x, dt, n_blocks=16):
     (float, float)
     """
     a, b = _steps(x)  # the increments that do not cross a gap (NaN row)
-    dtheta = np.angle((b[:, 0] + 1j * b[:, 1]) / (a[:, 0] + 1j * a[:, 1]))
+    dtheta = np.angle((b[:, 0] + 1j * b[:, 1]) * (a[:, 0] - 1j * a[:, 1]))
     area = 0.5 * np.hypot(*a.T) * np.hypot(*b.T) * dtheta / dt
     n_blocks = min(n_blocks, area.size)  # a short record: blocks of one step, none empty
     blocks = np.array([b.mean() for b in np.array_split(area, n_blocks)])
@@ -579,7 +579,8 @@ def fit_normal_form(q, noise=FITTED_NOISE_MODELS, estimator=ESTIMATORS, select_m
     bases = _bases()
     J, J_err = areal_velocity(x, dt)
     start, end = _steps(x)
-    phase_step = np.mean(np.angle((end[:, 0] + 1j * end[:, 1]) / (start[:, 0] + 1j * start[:, 1])))
+    phase_step = np.mean(np.angle((end[:, 0] + 1j * end[:, 1])
+                                  * (start[:, 0] - 1j * start[:, 1])))  # no 0 / 0
     samples_per_period = 2 * np.pi / max(abs(phase_step), 1e-300)
     ratio = _robust(x, dt, measurement_noise)[1]
     recommended = recommended_estimator(samples_per_period, ratio)

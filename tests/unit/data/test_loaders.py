@@ -84,11 +84,18 @@ def test_other_bad_inputs(tmp_path):
     with pytest.raises(WaveformError, match="unknown waveform format"):
         load_waveform(tmp_path / "w.txt")
     (tmp_path / "corrupt.nc").write_bytes(b"not netcdf at all")
-    with pytest.raises(WaveformError, match="not a readable NetCDF"):
+    with pytest.raises(WaveformError, match="not a NetCDF file .it begins with neither"):
         load_waveform(tmp_path / "corrupt.nc")
+    (tmp_path / "empty.nc").write_bytes(b"")
+    with pytest.raises(WaveformError) as empty:
+        load_waveform(tmp_path / "empty.nc")
+    assert str(empty.value).endswith("empty.nc: the file is empty (0 bytes), not a NetCDF file")
+    (tmp_path / "cut.nc").write_bytes(b"\x89HDF\r\n\x1a\n" + b"\0" * 40)  # a cut file
+    with pytest.raises(WaveformError, match="not a readable NetCDF"):
+        load_waveform(tmp_path / "cut.nc")
     x, y, _ = arc_frames()
     write_mat(tmp_path / "w.mat", x, y)
-    with pytest.raises(WaveformError, match="give frame_rate"):
+    with pytest.raises(WaveformError, match=r"give the frame rate \(--frame-rate FPS; frame_rate= in the library\)"):
         load_waveform(tmp_path / "w.mat")
     xr.Dataset({"x": (("time", "point"), x)}).to_netcdf(tmp_path / "nox.nc")
     with pytest.raises(WaveformError, match="missing variable"):
@@ -191,3 +198,22 @@ def test_the_public_raw_records_head_vectors_are_its_frame():
     wrapped = np.mod(head.head_roll_angle.values - angle + 180.0, 360.0) - 180.0
     assert np.abs(wrapped).max() < 1e-9
     np.testing.assert_array_equal(head.head_roll_angle.values, lab.head_roll_angle.values)
+
+
+def test_a_frame_rate_turns_frame_numbers_into_seconds(tmp_path):
+    """A NetCDF record whose time counts frames (no unit of seconds) takes the frame
+    rate given; one in seconds must agree with it."""
+    from helpers.cli import beat
+
+    path = beat(tmp_path / "w.nc")  # 100 frames per second, time in s
+    ds = xr.load_dataset(path)
+    frames = ds.assign_coords(time=("time", np.arange(ds.sizes["time"]) + 5.0))
+    frames.to_netcdf(tmp_path / "frames.nc")
+    read = load_waveform(tmp_path / "frames.nc", frame_rate=100.0)
+    assert read.time.attrs["units"] == "s"
+    np.testing.assert_allclose(np.diff(read.time.values), 0.01)
+    assert load_waveform(tmp_path / "frames.nc").time.attrs.get("units") != "s"
+    np.testing.assert_allclose(load_waveform(path, frame_rate=100.5).time, ds.time)
+    with pytest.raises(WaveformError, match="100 frames per second, and the frame rate given "
+                                            "is 90"):
+        load_waveform(path, frame_rate=90.0)
