@@ -157,7 +157,6 @@ FIGURE_FILES = {
 FIGURES = [path for paths in FIGURE_FILES.values() for path in paths]
 
 
-
 wildcard_constraints:
     model="|".join(re.escape(m) for m in MODELS),
     figure="|".join(MODEL_FIGURES),
