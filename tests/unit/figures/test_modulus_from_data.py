@@ -154,6 +154,18 @@ def test_the_command_draws_fig15(record_file, from_data):
     assert image.shape[1] > 3 * image.shape[0]  # three panels side by side (two: 2.6)
 
 
+@pytest.mark.parametrize("rigidity", [(1e3, 1e4), (1e4, 1e3)])
+def test_fig15c_calls_the_high_rigidity_the_stiff_end(from_data, rigidity):
+    """Panel (c) labels the larger rigidity "stiff end" whichever order it is given in
+    (a library call is not checked as the command and the config are)."""
+    from oddehd.figures.plotting import plot_fig15
+
+    fig = plot_fig15(from_data["um"], bending_rigidity_pn_um2=rigidity)
+    labels = [t.get_text() for t in fig.axes[2].get_xticklabels()]
+    assert labels[0].startswith("B = 10,000 pN") and labels[0].endswith("(stiff end)")
+    assert labels[1].startswith("B = 1,000 pN") and labels[1].endswith("(soft end)")
+
+
 def test_double_the_viscosity_doubles_the_modulus_and_its_bands(from_data):
     a, b = from_data["um"], from_data["viscous"]
     for name in ("modulus_imag", "modulus_real_low", "modulus_imag_high", "odd_peak_height",
