@@ -114,7 +114,7 @@ def _parser():
                    help="below this fraction of phase samples inside the model (not "
                         "self-crossing) a circle's modulus is NaN (default 0.9)")
     d = m.add_argument_group("from the record alone (--from-data): fitted constants, "
-                             "physical units (pN um2), 95 %% bands")
+                             "physical units (pN um2), 95 % bands")
     d.add_argument("--from-data", action="store_true",
                    help="fit the normal form to the record and give the modulus in pN um2")
     d.add_argument("--viscosity", type=_finite, help="viscosity of the medium, Pa s (required)")
