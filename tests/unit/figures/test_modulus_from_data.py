@@ -204,7 +204,7 @@ def test_the_paper_curve_is_fig8s_modulus_in_the_same_units(record_file, from_da
 
 @pytest.mark.parametrize("args, message", [
     ([], "--from-data needs --viscosity"),
-    (["--viscosity", "1e-3", "--bending-rigidity", "5", "1"], "0 < LOW <= HIGH"),
+    (["--viscosity", "1e-3", "--bending-rigidity", "5", "1"], "0 < LOW < HIGH"),
     (["--viscosity", "-1"], "--viscosity must be positive"),
     (["--viscosity", "1e-3", "--n-bootstrap", "-2"], "--n-bootstrap must be >= 0"),
     (["--viscosity", "1e-3", "--flagellum-radius", "0"], "--flagellum-radius must be positive"),
