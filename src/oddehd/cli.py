@@ -316,15 +316,17 @@ def _run(args):
 
 
 def _say_warnings(caught):
-    """The project's warnings as one line each on standard error (phase samples left out
-    as one line for them all; others as Python shows them); the list is emptied."""
+    """Every warning as one line on standard error (phase samples left out as one line
+    for them all; a dependency's with its category and where it was raised); the list
+    is emptied."""
     left_out = [w for w in caught if issubclass(w.category, GeometryWarning)]
     for w in caught:
         if issubclass(w.category, (WaveformWarning, WorkWarning, InferenceWarning,
                                    SparseCircleWarning, DenoiseWarning)):
             print("oddehd: warning: " + " ".join(str(w.message).split()), file=sys.stderr)
-        elif not issubclass(w.category, GeometryWarning):
-            warnings.showwarning(w.message, w.category, w.filename, w.lineno)
+        elif not issubclass(w.category, GeometryWarning):  # a dependency's: one line too
+            print(f"oddehd: warning: {' '.join(str(w.message).split())} ({w.category.__name__}"
+                  f" at {Path(w.filename).name}:{w.lineno})", file=sys.stderr)
     if left_out:
         print(f"oddehd: warning: {len(left_out)} phase samples left out of the average, the "
               f"first because {' '.join(str(left_out[0].message).split())} (counted in "

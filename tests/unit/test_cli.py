@@ -458,3 +458,25 @@ def test_an_input_that_is_no_data_file_is_named_for_what_it_is(tmp_path, make, m
     assert proc.returncode == 2
     line, = proc.stderr.strip().splitlines()
     assert line.startswith(f"oddehd: error: {source}: {message}"), line
+
+
+def test_a_dependencys_warning_is_one_line(tmp_path, monkeypatch):
+    """A warning from a dependency (SFI's RuntimeWarning of a zero force, say) is one
+    line with its category and origin, not Python's two-line form with source."""
+    import warnings
+
+    from oddehd import cli
+
+    original = cli.modulus_from_file
+
+    def warning_first(*args, **kw):
+        warnings.warn("a dependency's\n  two-line warning", RuntimeWarning, stacklevel=1)
+        return original(*args, **kw)
+
+    monkeypatch.setattr(cli, "modulus_from_file", warning_first)
+    proc = oddehd_cli("modulus", beat(tmp_path / "w.nc"), "-o", tmp_path / "o.nc", "--quiet")
+    assert proc.returncode == 0, proc.stderr
+    line, = [x for x in proc.stderr.splitlines() if "dependency" in x]
+    assert line.startswith("oddehd: warning: a dependency's two-line warning (RuntimeWarning "
+                           "at test_cli.py:"), line
+    assert all(x.startswith("oddehd: ") for x in proc.stderr.splitlines()), proc.stderr

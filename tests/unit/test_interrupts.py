@@ -13,7 +13,7 @@ from pathlib import Path
 
 import pytest
 
-from helpers.workflow import ROOT, copy_workflow, edit_config
+from helpers.workflow import HUMAN_SPERM_DATA, ROOT, copy_workflow, edit_config
 
 #: Seconds within which an interrupted run must have ended (the goal is 2 s).
 PROMPT = 3.0
@@ -240,3 +240,40 @@ def test_a_recorded_stop_without_a_safe_point_is_ended_by_the_watchdog(tmp_path)
     assert proc.returncode == 128 + signal.SIGTERM
     assert err.strip() == "stopped by SIGTERM", err
     assert not tmp.exists()
+
+
+@pytest.mark.workflow
+def test_signals_stop_the_workflows_jax_job(built_workflow, tmp_path):
+    """The noise fit's script (SFI on JAX, then the SDE), run alone on the built inputs,
+    gets SIGTERM or SIGINT at random times: each run stops with one line in the log and
+    on standard error, status 128 + the signal, no output and no temporary file."""
+    import json
+
+    import xarray as xr
+
+    results = built_workflow / "results" / "human_sperm" / "data"
+    params = json.loads(xr.open_dataset(results / "noise_fit.nc").attrs["parameters"])
+    script = ROOT / "workflow" / "scripts" / "noise_fit.py"
+    rng = random.Random(7)
+
+    def one(k):
+        sig = (signal.SIGTERM, signal.SIGINT)[k % 2]
+        folder = tmp_path / f"run{k}"
+        folder.mkdir()
+        out, log = folder / "fit.nc", folder / "fit.log"
+        proc = _start([sys.executable, str(script), "--input", f"basis={results}/shape_basis.nc",
+                       "--input", f"waveform={results}/waveform.nc", "--input",
+                       f"data={HUMAN_SPERM_DATA}", "--output", f"fit={out}",
+                       "--params", json.dumps(params), "--log", str(log)])
+        _wait_for(lambda: log.exists() and "inputs" in log.read_text(), "the script's start")
+        time.sleep(rng.uniform(0.5, 8.0))
+        elapsed, _, err = _stop(proc, sig)
+        name = signal.Signals(sig).name
+        return (proc.returncode == 128 + sig and elapsed < 2 * PROMPT
+                and err.strip().splitlines() == [f"noise_fit.py: stopped by {name}; no output "
+                                                 "written"]
+                and sorted(p.name for p in folder.iterdir()) == ["fit.log"]), (k, elapsed, err)
+
+    with ThreadPoolExecutor(2) as pool:
+        results_ = list(pool.map(one, range(4)))
+    assert all(ok for ok, _ in results_), [info for ok, info in results_ if not ok]
