@@ -463,12 +463,14 @@ def test_an_input_that_is_no_data_file_is_named_for_what_it_is(tmp_path, make, m
 def test_a_dependencys_warning_is_one_line(tmp_path, monkeypatch):
     """A warning from a dependency (SFI's RuntimeWarning of a zero force, say) is one
     line with its category and origin, not Python's two-line form with source."""
+    import functools
     import warnings
 
     from oddehd import cli
 
     original = cli.modulus_from_file
 
+    @functools.wraps(original)  # the parser reads its docstring
     def warning_first(*args, **kw):
         warnings.warn("a dependency's\n  two-line warning", RuntimeWarning, stacklevel=1)
         return original(*args, **kw)
