@@ -11,7 +11,7 @@ import time
 import pytest
 import xarray as xr
 
-from helpers.workflow import PLOT_RULES, ROOT, SMALL, copy_workflow, edit_config, snakemake
+from helpers.workflow import PLOT_RULES, SMALL, copy_workflow, edit_config, snakemake
 from helpers.workflow import clone_built
 
 pytestmark = pytest.mark.workflow
@@ -171,18 +171,19 @@ def test_following_the_advice_for_a_truncated_intermediate_rebuilds_everything(
     assert "Nothing to be done" in dry.stdout + dry.stderr
 
 
-#: The target rules: reproduce_all and the figure aliases (figures.smk).
-TARGETS = ("reproduce_all", *re.findall(r"^rule (fig\d+|sweeps):", (
-    ROOT / "workflow" / "rules" / "figures.smk").read_text(), re.M))
+def target_rules(workdir):
+    """reproduce_all and the figure targets (one per entry of FIGURE_FILES)."""
+    rules = snakemake(workdir, "--list-rules").stdout.split()
+    return [r for r in rules if r == "reproduce_all" or re.fullmatch(r"fig\d+|sweeps", r)]
 
 
-def _jobs(workdir, *args):
+def _jobs(workdir, targets, *args):
     """Rule -> jobs of a dry run that write NetCDF (not plots, not targets)."""
     out = snakemake(workdir, "--dry-run", *args)
     block = (out.stdout + out.stderr).split("Job stats:")[1].split("\n\n")[0]
     jobs = {m.group(1): int(m.group(2)) for m in re.finditer(r"^(\w+)\s+(\d+)\s*$", block, re.M)}
     return {rule: n for rule, n in jobs.items()
-            if rule not in (*PLOT_RULES, *TARGETS, "total")}
+            if rule not in (*PLOT_RULES, *targets, "total")}
 
 
 def test_every_netcdf_deliverable_is_a_target(built_workflow, tmp_path):
@@ -194,11 +195,12 @@ def test_every_netcdf_deliverable_is_a_target(built_workflow, tmp_path):
     assert len(files) >= 40
     for path in files:
         path.unlink()
-    assert len(TARGETS) >= 16
-    for target in TARGETS:
-        forced = _jobs(workdir, "--forceall", target)
+    targets = target_rules(workdir)
+    assert len(targets) >= 16
+    for target in targets:
+        forced = _jobs(workdir, targets, "--forceall", target)
         assert forced, target
-        assert _jobs(workdir, target) == forced, target
+        assert _jobs(workdir, targets, target) == forced, target
 
 
 def test_a_killed_forcerun_is_restored_by_the_plain_command(built_workflow, tmp_path):
@@ -228,3 +230,35 @@ def test_a_killed_forcerun_is_restored_by_the_plain_command(built_workflow, tmp_
     assert not changed, changed
     dry = snakemake(workdir, "--dry-run")
     assert "Nothing to be done" in dry.stdout + dry.stderr, dry.stdout[-2000:]
+
+
+#: Snakemake options followed by a value that is not a target.
+VALUE_OPTIONS = {"--cores", "-c", "--jobs", "-j", "--configfile", "--profile", "--report",
+                 "--directory", "--executor"}
+
+
+def test_every_target_the_docs_name_is_a_rule_and_runs_locally(tmp_path):
+    """Each `snakemake NAME` of the README and docs/ names a rule (README promised
+    `snakemake fig15` when there was none); each entry of FIGURE_FILES has its target
+    rule; the plots, Fig. 16's table and the targets run on the submitting node."""
+    from helpers.workflow import ROOT
+
+    workdir = copy_workflow(tmp_path)
+    rules = set(snakemake(workdir, "--list-rules").stdout.split())
+    texts = [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md"))]
+    named = set()
+    for path in texts:  # the commands in code spans and code blocks
+        for args in re.findall(r"(?:`|^)snakemake ([^`\n#|>&;]*)", path.read_text(), re.M):
+            words = args.split()
+            named |= {w for k, w in enumerate(words) if re.fullmatch(r"[a-z_][a-z0-9_]*", w)
+                      and not (k and words[k - 1] in VALUE_OPTIONS)}
+    assert {"fig15", "fig16", "reproduce_all", "sweeps"} <= named, named
+    assert not named - rules, named - rules
+    common = (ROOT / "workflow" / "rules" / "common.smk").read_text()
+    figures = re.search(r"^FIGURE_FILES = \{(.*?)^\}", common, re.M | re.S).group(1)
+    assert set(re.findall(r'^    "(\w+)":', figures, re.M)) <= rules
+    for name in ("figures.smk", "samples.smk"):
+        text = (ROOT / "workflow" / "rules" / name).read_text()
+        for rule, body in re.findall(r"^rule (plot_\w+|one_cell):\n(.*?)(?=^rule |^\S|\Z)",
+                                     text, re.M | re.S):
+            assert "    localrule: True" in body, rule

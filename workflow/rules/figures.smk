@@ -12,6 +12,7 @@ rule plot_fig5:
         "logs/figures/fig5_limit_cycle.log",
     benchmark:
         "logs/benchmarks/figures/fig5_limit_cycle.tsv"
+    localrule: True  # on a cluster, on the submitting node: a few seconds
     conda:
         "../envs/oddehd.yaml"
     params:
@@ -38,6 +39,7 @@ rule plot_model_figure:
         "logs/figures/{figure}.log",
     benchmark:
         "logs/benchmarks/figures/{figure}.tsv"
+    localrule: True  # on a cluster, on the submitting node: a few seconds
     conda:
         "../envs/oddehd.yaml"
     params:
@@ -64,6 +66,7 @@ rule plot_fig2:
         "logs/figures/fig2_human_sperm_pca.log",
     benchmark:
         "logs/benchmarks/figures/fig2_human_sperm_pca.tsv"
+    localrule: True  # on a cluster, on the submitting node: a few seconds
     conda:
         "../envs/oddehd.yaml"
     params:
@@ -90,6 +93,7 @@ rule plot_fig13:
         "logs/figures/fig13_noise_from_data.log",
     benchmark:
         "logs/benchmarks/figures/fig13_noise_from_data.tsv"
+    localrule: True  # on a cluster, on the submitting node: a few seconds
     conda:
         "../envs/oddehd.yaml"
     params:
@@ -116,6 +120,7 @@ rule plot_fig15:
         "logs/figures/fig15_odd_modulus_from_data.log",
     benchmark:
         "logs/benchmarks/figures/fig15_odd_modulus_from_data.tsv"
+    localrule: True  # on a cluster, on the submitting node: a few seconds
     conda:
         "../envs/oddehd.yaml"
     params:
@@ -142,6 +147,7 @@ rule plot_fig16:
         "logs/figures/fig16_one_cell.log",
     benchmark:
         "logs/benchmarks/figures/fig16_one_cell.tsv"
+    localrule: True  # on a cluster, on the submitting node: a few seconds
     conda:
         "../envs/oddehd.yaml"
     params:
@@ -172,6 +178,7 @@ rule plot_fig14:
         "logs/figures/fig14_hydrodynamics.log",
     benchmark:
         "logs/benchmarks/figures/fig14_hydrodynamics.tsv"
+    localrule: True  # on a cluster, on the submitting node: a few seconds
     conda:
         "../envs/oddehd.yaml"
     params:
@@ -204,6 +211,7 @@ rule plot_noise:
         "logs/figures/noise.log",
     benchmark:
         "logs/benchmarks/figures/noise.tsv"
+    localrule: True  # on a cluster, on the submitting node: a few seconds
     conda:
         "../envs/oddehd.yaml"
     params:
@@ -244,6 +252,7 @@ rule plot_verification:
         "logs/figures/verification.log",
     benchmark:
         "logs/benchmarks/figures/verification.tsv"
+    localrule: True  # on a cluster, on the submitting node: a few seconds
     conda:
         "../envs/oddehd.yaml"
     params:
@@ -269,6 +278,7 @@ rule plot_sweep:
         "logs/figures/sweep_sinusoidal.log",
     benchmark:
         "logs/benchmarks/figures/sweep_sinusoidal.tsv"
+    localrule: True  # on a cluster, on the submitting node: a few seconds
     conda:
         "../envs/oddehd.yaml"
     params:
@@ -281,91 +291,14 @@ rule plot_sweep:
         "../scripts/plot_sweep.py"
 
 
-rule fig2:
-    input:
-        FIGURE_FILES["fig2"],
-        RESULT_FILES["fig2"],
+# One target rule per entry of FIGURE_FILES (common.smk): its figures and their
+# NetCDF deliverables.  A new figure gets its target by its entry there.
+for target in FIGURE_FILES:
 
-
-rule fig5:
-    input:
-        FIGURE_FILES["fig5"],
-        RESULT_FILES["fig5"],
-
-
-rule fig6:
-    input:
-        FIGURE_FILES["fig6"],
-        RESULT_FILES["fig6"],
-
-
-rule fig7:
-    input:
-        FIGURE_FILES["fig7"],
-        RESULT_FILES["fig7"],
-
-
-rule fig8:
-    input:
-        FIGURE_FILES["fig8"],
-        RESULT_FILES["fig8"],
-
-
-rule fig9:
-    input:
-        FIGURE_FILES["fig9"],
-        RESULT_FILES["fig9"],
-
-
-rule fig10:
-    input:
-        FIGURE_FILES["fig10"],
-        RESULT_FILES["fig10"],
-
-
-rule fig3:
-    input:
-        FIGURE_FILES["fig3"],
-        RESULT_FILES["fig3"],
-
-
-rule fig11:
-    input:
-        FIGURE_FILES["fig11"],
-        RESULT_FILES["fig11"],
-
-
-rule fig12:
-    input:
-        FIGURE_FILES["fig12"],
-        RESULT_FILES["fig12"],
-
-
-rule fig13:
-    input:
-        FIGURE_FILES["fig13"],
-        RESULT_FILES["fig13"],
-
-
-rule fig14:
-    input:
-        FIGURE_FILES["fig14"],
-        RESULT_FILES["fig14"],
-
-
-rule fig15:
-    input:
-        FIGURE_FILES["fig15"],
-        RESULT_FILES["fig15"],
-
-
-rule fig16:
-    input:
-        FIGURE_FILES["fig16"],
-        RESULT_FILES["fig16"],
-
-
-rule sweeps:
-    input:
-        FIGURE_FILES["sweeps"],
-        RESULT_FILES["sweeps"],
+    rule:
+        name:
+            target
+        input:
+            FIGURE_FILES[target],
+            RESULT_FILES[target],
+        localrule: True

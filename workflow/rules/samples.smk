@@ -85,6 +85,7 @@ rule one_cell:
         "logs/samples/one_cell.log",
     benchmark:
         "logs/benchmarks/samples/one_cell.tsv"
+    localrule: True  # on a cluster, on the submitting node: a few seconds
     conda:
         "../envs/oddehd.yaml"
     params:
