@@ -28,10 +28,10 @@ def main():
         f = Filament(n, 3.0)
         sigma = 0.2 * np.sin(3 * np.pi * joint_positions(n))
         a = rng.normal(size=(n - 1, n - 1)) + n * np.eye(n - 1)
-        t_inv = best(lambda: np.linalg.inv(a))
-        t_free = best(lambda: f.shape_mobility(sigma))
-        t_clamped = best(lambda: f.shape_mobility(sigma, clamped=True))
-        t_m = best(lambda: f.resistance(sigma))
+        t_inv = best(lambda a=a: np.linalg.inv(a))
+        t_free = best(lambda f=f, sigma=sigma: f.shape_mobility(sigma))
+        t_clamped = best(lambda f=f, sigma=sigma: f.shape_mobility(sigma, clamped=True))
+        t_m = best(lambda f=f, sigma=sigma: f.resistance(sigma))
         print(f"{n:>7} {1e3 * t_inv:>9.3f} {1e3 * t_free:>11.3f} {t_free / t_inv:>6.2f} "
               f"{1e3 * t_clamped:>14.3f} {t_clamped / t_inv:>6.2f} {1e3 * t_m:>11.3f}")
 

@@ -112,7 +112,8 @@ def suite_times():
     """Wall seconds of the whole test suite and of its quick tier (in this checkout)."""
     out = {}
     quick = "not workflow and not validation"
-    for name, extra in (("python -m pytest", []), (f'python -m pytest -m "{quick}"', ["-m", quick])):
+    tiers = (("python -m pytest", []), (f'python -m pytest -m "{quick}"', ["-m", quick]))
+    for name, extra in tiers:
         start = time.perf_counter()
         subprocess.run([sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider", *extra],
                        cwd=ROOT, check=True, capture_output=True)

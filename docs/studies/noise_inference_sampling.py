@@ -41,7 +41,8 @@ def study(fit, model, seeds):
     d_r, d_t = (d["D"], d["D"]) if model == "additive" else (d["D_r"], d["D_theta"])
     period = 2 * np.pi / abs(p["ko"] + p["kno"] * (-p["ke"] / p["kn"]))
     q = trajectories(NoisyLimitCycle(NormalForm(*p.values()), model, d_r, d_t),
-                     n_samples=int(FRAMES_PER_BEAT * BEATS), sample_interval=period / FRAMES_PER_BEAT,
+                     n_samples=int(FRAMES_PER_BEAT * BEATS),
+                     sample_interval=period / FRAMES_PER_BEAT,
                      n_traj=seeds, seed=20261215, steps_per_sample=40)
     q = q.assign_coords(time=q.time.assign_attrs(units="s"))
     names = list(p) + list(d)

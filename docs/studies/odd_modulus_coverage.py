@@ -79,18 +79,21 @@ def main(condition, n_seeds):
                    h_low=float(ds.odd_peak_height_low), h_high=float(ds.odd_peak_height_high),
                    position=float(ds.odd_peak_position), p_true=p_true,
                    p_low=float(ds.odd_peak_position_low), p_high=float(ds.odd_peak_position_high),
-                   band_covers=bool(ds.modulus_imag_low[i] <= truth.imag[i] <= ds.modulus_imag_high[i]),
+                   band_covers=bool(ds.modulus_imag_low[i] <= truth.imag[i]
+                                    <= ds.modulus_imag_high[i]),
                    ke=ds.attrs["ke_per_s"], ko=ds.attrs["ko_per_s"], kn=ds.attrs["kn_per_s"],
                    kno=ds.attrs["kno_per_s"], noise_um=noise_um)
         rows.append(row)
         print(" ".join(f"{k}={v:.4g}" if isinstance(v, float) else f"{k}={v}"
                        for k, v in row.items()), flush=True)
-    h = np.array([r["height"] for r in rows]); t = np.array([r["h_true"] for r in rows])
+    h = np.array([r["height"] for r in rows])
+    t = np.array([r["h_true"] for r in rows])
     print(f"\n{condition}: {n_seeds} seeds; band covers the true Im at its peak in "
           f"{np.mean([r['band_covers'] for r in rows]):.0%}; peak height bias "
           f"{np.mean(h / t - 1):+.1%} (scatter {np.std(h / t):.1%}); height interval covers "
           f"{np.mean([r['h_low'] <= r['h_true'] <= r['h_high'] for r in rows]):.0%}; position "
-          f"interval covers {np.mean([r['p_low'] <= r['p_true'] <= r['p_high'] for r in rows]):.0%}")
+          "interval covers "
+          f"{np.mean([r['p_low'] <= r['p_true'] <= r['p_high'] for r in rows]):.0%}")
     truth = record_of(condition, 0).attrs
     for name, true in ((k, truth[k]) for k in ("ke", "ko", "kn", "kno")):
         v = np.array([r[name] for r in rows])

@@ -287,7 +287,8 @@ def read_samples(sheet, schema_path, fig16=None):
         members = [name for name, row in samples.items() if row["cell"] == fig16["cell"]]
         if not members:
             raise ValueError(f"samples.fig16.cell: no row of {sheet} is of cell "
-                             f"{fig16['cell']!r} (cells: {sorted({r['cell'] for r in samples.values()})})")
+                             f"{fig16['cell']!r} (cells: "
+                             f"{sorted({r['cell'] for r in samples.values()})})")
         for key in ("reference", "frame_sample"):
             if fig16[key] not in members:
                 raise ValueError(f"samples.fig16.{key}: {fig16[key]!r} is not a sample of cell "

@@ -9,7 +9,6 @@ parameters (``python workflow/scripts/<script>.py --help``).
 from __future__ import annotations
 
 import argparse
-import contextlib
 import json
 import logging
 import os

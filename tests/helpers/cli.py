@@ -50,7 +50,7 @@ def trajectory_file(path, n=3200, **change):
     q = trajectories(limit_cycle, n_samples=n, sample_interval=period / 64,
                      seed=2).isel(trajectory=0)
     ds = xr.Dataset({"q": q.assign_coords(time=q.time.assign_attrs(units="s"))})
-    for name, fn in change.items():
+    for fn in change.values():
         ds = fn(ds)
     ds.to_netcdf(path)
     return path

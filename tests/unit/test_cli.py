@@ -394,7 +394,8 @@ def test_a_full_disk_is_reported_as_a_full_disk(tmp_path, monkeypatch):
             "p = os.environ['FULL'] + '/big.nc'\n"
             "ds = xr.Dataset({'v': ('x', np.random.default_rng(0).random(200000))})\n"
             "try:\n    write_netcdf(ds, p)\n"
-            "except OSError as e:\n    print(e.errno == errno.ENOSPC, e, sorted(os.listdir(os.environ['FULL'])))\n")
+            "except OSError as e:\n"
+            "    print(e.errno == errno.ENOSPC, e, sorted(os.listdir(os.environ['FULL'])))\n")
     real = _in_a_full_file_system(code)
     if real is not None:
         assert real.stdout.startswith("True ") and "no space left on device" in real.stdout, (

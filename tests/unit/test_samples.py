@@ -39,7 +39,8 @@ def test_rows_with_defaults(tmp_path, record):
 
 @pytest.mark.parametrize("line, message", [
     ("a\t{path}\t{digest}\tc1\t-90\tauto\t0.001", r"line 2: frame_rate: -90.0 is less than"),
-    ("a\t{path}\t{digest}\tc1\tninety\tauto\t0.001", r"line 2: frame_rate: 'ninety' is not a number"),
+    ("a\t{path}\t{digest}\tc1\tninety\tauto\t0.001",
+     r"line 2: frame_rate: 'ninety' is not a number"),
     ("a\t{path}\t{digest}\tc1\tnan\tauto\t0.001", r"line 2: frame_rate: nan is not finite"),
     ("a\t{path}\t{digest}\tc1\t90\tsideways\t0.001", r"line 2: frame: 'sideways' is not one of"),
     ("a b\t{path}\t{digest}\tc1\t90\tauto\t0.001", r"line 2: sample: 'a b' does not match"),

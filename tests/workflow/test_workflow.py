@@ -385,6 +385,8 @@ def test_lint_and_format_clean():
     assert lint.returncode == 0 and "Lints for" not in lint.stdout + lint.stderr, lint.stdout
     fmt = subprocess.run(["snakefmt", "--check", "."], cwd=ROOT, capture_output=True, text=True)
     assert fmt.returncode == 0, fmt.stderr
+    ruff = subprocess.run(["ruff", "check", "."], cwd=ROOT, capture_output=True, text=True)
+    assert ruff.returncode == 0, ruff.stdout
 
 
 def test_fig7_chlamydomonas_matches_the_papers_description(built_workflow):
@@ -701,9 +703,11 @@ def test_fig14_hydrodynamics(built_workflow):
     for ds in (cycle, sperm.isel(r=0)):
         height = ds.odd_height.to_series()
         assert height["stokeslets"] > 1.2 * height["rft"], height
-        assert height["rft_head"] > height["rft"] and height["stokeslets_head"] > height["stokeslets"]
+        assert height["rft_head"] > height["rft"]
+        assert height["stokeslets_head"] > height["stokeslets"]
         assert np.ptp(ds.odd_position.values) <= 0.1 + 1e-9
     # The RFT column is Fig. 6's modulus (32 phase samples there 64, nu_hat every other).
-    fig6 = open_result(built_workflow, "sinusoidal/modulus.nc").isel(r=1, nu_hat=slice(None, None, 2))
+    fig6 = open_result(built_workflow, "sinusoidal/modulus.nc").isel(
+        r=1, nu_hat=slice(None, None, 2))
     np.testing.assert_allclose(cycle.sel(hydrodynamics="rft").modulus_imag, fig6.modulus_imag,
                                rtol=1e-6, atol=1e-9 * float(np.abs(fig6.modulus_imag).max()))

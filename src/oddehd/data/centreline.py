@@ -115,7 +115,8 @@ def sigma_from_tangent(psi, s, n_links, time, degree=None):
 
 
 def relative_angles(x, y, n_links, time, degree=None):
-    """Relative angles of the N-link filament fitted to planar centrelines ``x, y (time, point)``."""
+    """Relative angles of the N-link filament fitted to planar centrelines
+    ``x, y (time, point)``."""
     return sigma_from_tangent(*tangent_angle(x, y), n_links, time, degree)
 
 

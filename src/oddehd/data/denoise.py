@@ -37,7 +37,6 @@ from __future__ import annotations
 import warnings
 
 import numpy as np
-import xarray as xr
 from scipy.fft import dct
 from scipy.interpolate import CubicSpline
 from scipy.optimize import nnls

@@ -183,7 +183,8 @@ def frame_evidence(data):
     roll = roll_from_beat(points, np.where(ok[:, None], _proximal_axis(
         np.nan_to_num(points), scale), np.nan), time)
     turns = np.nan if roll is None else roll["rate_hz"] * float(time[-1] - time[0])
-    lab = travel > JUNCTION_TRAVEL_UM or turn > AXIS_TURN_DEG or abs(np.nan_to_num(turns)) > ROLL_TURNS
+    lab = (travel > JUNCTION_TRAVEL_UM or turn > AXIS_TURN_DEG
+           or abs(np.nan_to_num(turns)) > ROLL_TURNS)
     return {"junction_travel_um": travel, "axis_turn_deg": turn, "roll_turns": float(turns),
             "kind": "lab" if lab else "body"}
 

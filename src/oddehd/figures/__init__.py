@@ -17,8 +17,8 @@ _MODULES = {
     "noise_fit": "noise_fit_dataset",
     "limit_cycle": "trajectory_dataset",
     "plotting": ("plot_model_figure plot_modulus plot_waveforms plot_fig2 plot_fig3 plot_fig5 "
-                 "plot_fig9 plot_fig10 plot_fig11 plot_fig12 plot_fig13 plot_fig14 plot_fig15 plot_fig16 "
-                 "plot_sweep"),
+                 "plot_fig9 plot_fig10 plot_fig11 plot_fig12 plot_fig13 plot_fig14 plot_fig15 "
+                 "plot_fig16 plot_sweep"),
     "one_cell": "one_cell_dataset TABLE",
     "modulus_from_data": "modulus_from_data true_modulus odd_peak BAND_LEVEL",
 }

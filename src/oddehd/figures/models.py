@@ -164,10 +164,11 @@ def sweep_point_dataset(model, wavenumber_over_2pi, n_links, hydrodynamics=("rft
 
     ``model`` is the config section (its own values of the swept parameters, if
     present, are replaced; ``drag_ratio`` None keeps the section's); ``hydrodynamics``
-    is ``(name, mapping)`` of the hydrodynamic model (:func:`build_filament`).  The sperm number is not a sweep axis
-    of the computation: at a prescribed waveform the shape resistance, hence the
-    modulus, is proportional to ``xi_perp = Sp^4`` for every hydrodynamic model (RFT,
-    Stokeslets and a head: each drag is linear in the viscosity), so a point is
+    is ``(name, mapping)`` of the hydrodynamic model (:func:`build_filament`).  The sperm
+    number is not a sweep axis of the computation: at a prescribed waveform the shape
+    resistance, hence the modulus, is proportional to ``xi_perp = Sp^4`` for every
+    hydrodynamic model (RFT, Stokeslets and a head: each drag is linear in the
+    viscosity), so a point is
     computed once, at ``sperm_number``, and :func:`at_sperm_numbers` gives the others.
 
     Returns

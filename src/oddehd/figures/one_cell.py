@@ -3,7 +3,8 @@ smoothed by its authors and raw from the tracker), each through the modulus from
 record alone (:func:`oddehd.records.modulus_from_data_file`), side by side.
 
 The dataset (:func:`one_cell_dataset`; the plot is
-:func:`oddehd.figures.plotting.plot_fig16`) lays the records' moduli with their 95 % bands on one ``sample`` axis,
+:func:`oddehd.figures.plotting.plot_fig16`) lays the records' moduli with their 95 % bands
+on one ``sample`` axis,
 with a table (length, beat frequency, tracking noise, odd peak and its interval, whether
 the peak lies in the reference record's band) and one frame of one record drawn raw,
 denoised and as the reference has it.  No computation beyond arranging: every number
@@ -93,7 +94,8 @@ def one_cell_dataset(moduli, records, reference, frame_sample, frame, descriptio
     ref = moduli[reference]
     inside = []
     for n in names:
-        i = int(np.argmin(np.abs(grid.values / (2 * np.pi) - _value(moduli[n], "odd_peak_position"))))
+        position = _value(moduli[n], "odd_peak_position")
+        i = int(np.argmin(np.abs(grid.values / (2 * np.pi) - position)))
         height = _value(moduli[n], "odd_peak_height")
         inside.append(float(ref.modulus_imag_low[i]) <= height <= float(ref.modulus_imag_high[i]))
     data["in_reference_band"] = ("sample", np.array(inside, dtype=np.int8), {

@@ -208,7 +208,8 @@ def plot_fig11(formula):
 def plot_fig12(convergence):
     """Convergence of the modulus with n_links (fixed physical waveform) and phase samples.
 
-    ``convergence`` maps a title to a Dataset of :func:`oddehd.figures.verification.convergence_dataset`.
+    ``convergence`` maps a title to a Dataset of
+    :func:`oddehd.figures.verification.convergence_dataset`.
     """
     fig, axes = subplots(2, len(convergence), figsize=(4.2 * len(convergence), 6.4),
                              layout="constrained", squeeze=False)
@@ -519,7 +520,7 @@ def plot_fig16(ds, note=""):
     h = ds.odd_peak_height.values
     ax.axhspan(ds.odd_peak_height_low[ref], ds.odd_peak_height_high[ref], color="0.85",
                label=f"{ds.attrs['reference']}'s interval")
-    for i, name in enumerate(ds.sample.values):
+    for i in range(ds.sizes["sample"]):
         ax.errorbar([i], [h[i]], yerr=[[h[i] - ds.odd_peak_height_low[i]],
                                        [ds.odd_peak_height_high[i] - h[i]]], fmt="o",
                     color=colours[i % len(colours)], capsize=4)

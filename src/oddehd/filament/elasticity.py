@@ -190,7 +190,8 @@ def modulus_on_circles(filament, basis, normal_form, radii, n_phase, nu_hat, cla
             "r": ("r", np.asarray(radii, float),
                   {"long_name": "radius in the (q1, q2) plane", "units": "1"}),
             "nu_hat": ("nu_hat", nu_hat,
-                       {"long_name": "wavenumber across the diagonal (radians per flagellum length)",
+                       {"long_name": "wavenumber across the diagonal "
+                                     "(radians per flagellum length)",
                         "units": "rad"}),
             "s": basis.s,
             "s_prime": ("s_prime", s, {"long_name": "arclength of the joint", "units": "1"}),

@@ -361,7 +361,8 @@ def _fit(x, dt, estimator, noise, bases, measurement_noise=None):
             d = d - shift
             var = var + (MEASUREMENT_NOISE_RTOL * shift) ** 2  # Lambda is an estimate
             if not np.all(d > 0):
-                warnings.warn(f"the measurement noise (ratio {_robust(x, dt, measurement_noise)[1]:.3g} "
+                ratio = _robust(x, dt, measurement_noise)[1]
+                warnings.warn(f"the measurement noise (ratio {ratio:.3g} "
                               f"to the process noise per step) leaves no positive {each} noise "
                               f"strength ({estimator} estimator): its strengths are NaN",
                               InferenceWarning, stacklevel=2)

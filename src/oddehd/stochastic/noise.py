@@ -142,7 +142,8 @@ class NoisyLimitCycle:
             return 2.0 * np.pi * r * self.areal_density(r)
         a, b = self._ab()
         with np.errstate(divide="ignore"):
-            log_p = np.log(2.0) + 0.5 * a * np.log(b) - gammaln(a / 2) + (a - 1) * np.log(r) - b * r**2
+            log_p = (np.log(2.0) + 0.5 * a * np.log(b) - gammaln(a / 2) + (a - 1) * np.log(r)
+                     - b * r**2)
         p = np.exp(log_p)
         if a < 1 and np.any(r == 0):
             warnings.warn("radial density is singular at r = 0 (D_r > |ke|)", stacklevel=2)

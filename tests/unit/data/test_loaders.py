@@ -95,7 +95,8 @@ def test_other_bad_inputs(tmp_path):
         load_waveform(tmp_path / "cut.nc")
     x, y, _ = arc_frames()
     write_mat(tmp_path / "w.mat", x, y)
-    with pytest.raises(WaveformError, match=r"give the frame rate \(--frame-rate FPS; frame_rate= in the library\)"):
+    given = r"give the frame rate \(--frame-rate FPS; frame_rate= in the library\)"
+    with pytest.raises(WaveformError, match=given):
         load_waveform(tmp_path / "w.mat")
     xr.Dataset({"x": (("time", "point"), x)}).to_netcdf(tmp_path / "nox.nc")
     with pytest.raises(WaveformError, match="missing variable"):

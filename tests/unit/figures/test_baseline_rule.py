@@ -12,8 +12,8 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from helpers.figure_data import (BASELINE, FAMILY_ATOL, FIGURES, RTOL, Exact, compare, family_scales,
-                         tolerances)
+from helpers.figure_data import (BASELINE, FAMILY_ATOL, FIGURES, RTOL, Exact, compare,
+                                 family_scales, tolerances)
 
 #: Noise that rounding may put on a deterministic value, as a fraction of its family's scale.
 ROUNDING = 1e-12

@@ -81,7 +81,8 @@ def test_the_peak_is_the_extremum_whichever_way_the_wave_runs():
     assert height[0] == pytest.approx(-1.43e4, rel=1e-3)
     assert position[0] == pytest.approx(0.93, abs=1e-3)
     height, position = odd_peak(nu_hat, im * np.sign(k), sign=1)
-    assert height[0] == pytest.approx(8.8, rel=1e-2) and position[0] == pytest.approx(3.35, abs=1e-2)
+    assert height[0] == pytest.approx(8.8, rel=1e-2)
+    assert position[0] == pytest.approx(3.35, abs=1e-2)
     assert np.all(np.isnan(odd_peak(nu_hat, np.full(321, np.nan))))
 
 

@@ -169,7 +169,8 @@ def continuum_rigid_velocity(kappa, kappa_dot, xi_par, xi_perp, n_quad=4000):
             np.stack([-x[:, 1], x[:, 0]], -1), udef]
 
     def force(u):
-        f = -(xi_par * np.sum(u * t, -1)[:, None] * t + xi_perp * np.sum(u * nrm, -1)[:, None] * nrm)
+        f = -(xi_par * np.sum(u * t, -1)[:, None] * t
+              + xi_perp * np.sum(u * nrm, -1)[:, None] * nrm)
         return np.array([w @ f[:, 0], w @ f[:, 1], w @ (x[:, 0] * f[:, 1] - x[:, 1] * f[:, 0])])
 
     a = np.stack([force(c) for c in cols[:3]], -1)

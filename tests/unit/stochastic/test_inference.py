@@ -166,8 +166,8 @@ def test_entropy_production_of_the_normal_form(record):
 def test_sfi_entropy_production_converges_at_first_order():
     """SFI's estimate (Stratonovich velocity moments projected on the normal-form basis,
     contracted with the mean diffusion) is biased low, and the bias falls at least as
-    fast as the sampling interval (to 3 % at 128 samples per period).  For multiplicative noise it is the
-    constant-diffusion quantity <r^2 f_theta^2> / D_mean, not the closed form
+    fast as the sampling interval (to 3 % at 128 samples per period).  For multiplicative
+    noise it is the constant-diffusion quantity <r^2 f_theta^2> / D_mean, not the closed form
     <f_theta^2> / D_theta."""
     long_records = {key: long_record(*key) for key in LONG_RECORDS}
     bias = {}

@@ -56,7 +56,7 @@ def test_apparent_elasticity_blocks():
 
 def test_no_limit_cycle_is_an_error():
     with pytest.raises(ValueError, match="ke < 0 < kn"):
-        NormalForm(ke=1.0).limit_cycle_radius
+        _ = NormalForm(ke=1.0).limit_cycle_radius
     with pytest.raises(ValueError, match="kd"):
         NormalForm(kd=-1.0)
     with pytest.raises(ValueError, match="length >= 2"):
