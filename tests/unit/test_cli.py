@@ -483,3 +483,8 @@ def test_a_dependencys_warning_is_one_line(tmp_path, monkeypatch):
     assert line.startswith("oddehd: warning: a dependency's two-line warning (RuntimeWarning "
                            "at test_cli.py:"), line
     assert all(x.startswith("oddehd: ") for x in proc.stderr.splitlines()), proc.stderr
+
+
+def test_help_prints_no_doubled_percent():
+    proc = oddehd_cli("modulus", "--help")
+    assert proc.returncode == 0 and "95 % bands" in proc.stdout and "%%" not in proc.stdout
