@@ -19,7 +19,7 @@ import numpy as np
 
 from .data.beat import MAX_FREQUENCY_DISAGREEMENT, beat_diagnostics
 from .data.centreline import data_waveform
-from .data.loaders import WaveformError, WaveformWarning, load_waveform
+from .data.loaders import GIVE_FRAME_RATE, WaveformError, WaveformWarning, load_waveform
 from .data.record import prepare_record
 from .data.shape_basis import basis_dataset
 from .filament.elasticity import MIN_PHASE_FRACTION
@@ -252,11 +252,12 @@ def modulus_from_data_file(path, *, viscosity_pa_s, flagellum_radius_um=0.25,
     from .figures.modulus_from_data import modulus_from_data
 
     data = load_waveform(path, frame_rate=frame_rate, cell=cell)
-    if data.time.attrs.get("units") != "s":
-        raise WaveformError(f"{path}: the time is not in seconds (units "
-                            f"{data.time.attrs.get('units')!r}): give the frame rate "
-                            "(--frame-rate FPS; frame_rate= in the library), or a "
-                            "time coordinate in s; the fitted rates need it")
+    units = data.time.attrs.get("units")
+    if units != "s":
+        raise WaveformError(f"{path}: the time is not in seconds "
+                            f"({f'units {units!r}' if units else 'no units'}): "
+                            f"{GIVE_FRAME_RATE}, or a time coordinate in s; the fitted rates "
+                            "need it")
     if "x" in data:
         length_scale_um(data, path)  # a unit that is not a length fails here
     elif flagellum_length_um is None:

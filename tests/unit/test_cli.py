@@ -488,3 +488,21 @@ def test_a_dependencys_warning_is_one_line(tmp_path, monkeypatch):
 def test_help_prints_no_doubled_percent():
     proc = oddehd_cli("modulus", "--help")
     assert proc.returncode == 0 and "95 % bands" in proc.stdout and "%%" not in proc.stdout
+
+
+def test_a_record_counting_frames_takes_the_frame_rate(tmp_path):
+    """A tangent-angle NetCDF whose time counts frames (no units) is told to give the
+    frame rate, naming the option; given, it is used (the run goes on to the fit)."""
+    ds = xr.load_dataset(beat(tmp_path / "w.nc"))
+    frames = tmp_path / "frames.nc"
+    ds.assign_coords(time=("time", np.arange(ds.sizes["time"]) * 1.0)).to_netcdf(frames)
+    args = ["modulus", frames, "-o", tmp_path / "o.nc", "--from-data", "--viscosity", "0.0007",
+            "--flagellum-length", "46", "--n-links", "20", "--n-phase", "8", "--quiet"]
+    proc = oddehd_cli(*args)
+    assert proc.returncode == 2
+    assert proc.stderr.strip() == (
+        f"oddehd: error: {frames}: the time is not in seconds (no units): give the frame rate "
+        "(--frame-rate FPS; frame_rate= in the library), or a time coordinate in s; the "
+        "fitted rates need it")
+    given = oddehd_cli(*args, "--frame-rate", "100")
+    assert "not in seconds" not in given.stderr
