@@ -17,6 +17,7 @@ output file is replaced atomically, and never one that is the input.
 from __future__ import annotations
 
 import argparse
+import inspect
 import os
 import sys
 import warnings
@@ -32,9 +33,8 @@ from .data.frames import FRAMES
 from .data.loaders import WaveformWarning
 from .filament.elasticity import GeometryWarning, SparseCircleWarning
 from .provenance import code_digests, git_commit, with_provenance
-from .figures.modulus_from_data import N_DRAWS
-from .records import modulus_from_data_file, modulus_from_file, noise_from_file
-from .stochastic.inference import InferenceWarning
+from .records import modulus_from_data_file, modulus_from_file, noise_from_file, waveform_basis
+from .stochastic.inference import ESTIMATORS, FITTED_NOISE_MODELS, InferenceWarning
 
 
 def _progress_bar(stream, what="phase samples"):
@@ -66,22 +66,25 @@ def _waveform_options(parser):
                              "(never the input: that is an error)")
     parser.add_argument("--plot", type=Path,
                         help="also write a PNG/PDF figure (replaced likewise)")
-    parser.add_argument("--n-links", type=int, default=80,
-                        help="links of the filament (default 80)")
+    parser.add_argument("--n-links", type=int, default=_default(waveform_basis, "n_links"),
+                        help="links of the filament (default %(default)s)")
     parser.add_argument("--frame-rate", type=_finite, help="frames per second (MATLAB input)")
     parser.add_argument("--cell", type=int, help="MATLAB cell index (when several hold data)")
-    parser.add_argument("--smoothing-degree", type=int, default=5,
-                        help="Legendre degree of the tangent-angle fit, 0 for none (default 5)")
+    parser.add_argument("--smoothing-degree", type=int,
+                        default=_default(waveform_basis, "smoothing_degree"),
+                        help="Legendre degree of the tangent-angle fit, 0 for none "
+                             "(default %(default)s)")
     parser.add_argument("--plane-angle", type=_finite,
                         help="3-D data: projection plane direction in (y, z), degrees "
                              "(default: the most two-dimensional plane)")
-    parser.add_argument("--denoise", choices=DENOISE_METHODS, default="spline",
+    parser.add_argument("--denoise", choices=DENOISE_METHODS,
+                        default=_default(waveform_basis, "denoise"),
                         help="centrelines: smooth the tracker's points along the flagellum "
-                             "first (default spline; none to use them as they are)")
-    parser.add_argument("--frame", choices=FRAMES, default="auto",
+                             "first (default %(default)s; none to use them as they are)")
+    parser.add_argument("--frame", choices=FRAMES, default=_default(waveform_basis, "frame"),
                         help="centrelines: the record's frame; auto detects a laboratory "
                              "frame (the junction moves, the axis turns, the beat rolls) and "
-                             "brings it into the cell's (default auto)")
+                             "brings it into the cell's (default %(default)s)")
     parser.add_argument("--quiet", action="store_true",
                         help="no progress bar (shown only on a terminal anyway)")
 
@@ -93,7 +96,19 @@ class _Parser(argparse.ArgumentParser):
         self.exit(2, f"oddehd: error: {' '.join(message.split())} (see {self.prog} --help)\n")
 
 
+def _default(function, name):
+    """The default of ``function``'s parameter ``name``: the library owns each default,
+    the command shows it."""
+    return inspect.signature(function).parameters[name].default
+
+
 def _parser():
+    def modulus(name):
+        return _default(modulus_from_file, name)
+
+    def from_data(name):
+        return _default(modulus_from_data_file, name)
+
     parser = _Parser(prog="oddehd", description=__doc__.split("\n\n")[0])
     parser.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
     sub = parser.add_subparsers(dest="command", required=True)
@@ -101,34 +116,39 @@ def _parser():
                        description=modulus_from_file.__doc__.split("\n\n")[0])
     m.add_argument("input", type=Path, help="waveform file (.mat, .nc or .csv)")
     _waveform_options(m)
-    m.add_argument("--sperm-number", type=_finite, default=3.0, help="Sp (default 3)")
-    m.add_argument("--drag-ratio", type=_finite, default=0.5,
-                   help="xi_par / xi_perp (default 0.5)")
+    m.add_argument("--sperm-number", type=_finite, default=modulus("sperm_number"),
+                   help="Sp (default %(default)s)")
+    m.add_argument("--drag-ratio", type=_finite, default=modulus("drag_ratio"),
+                   help="xi_par / xi_perp (default %(default)s)")
     m.add_argument("--clamped", action="store_true", help="clamped base instead of free")
-    m.add_argument("--kd", type=_finite, default=0.1, help="damping of other modes (default 0.1)")
-    m.add_argument("--n-phase", type=int, default=64, help="phase samples (default 64)")
-    m.add_argument("--nu-hat-max", type=_finite, default=4.0,
-                   help="largest nu_hat / 2 pi (default 4)")
-    m.add_argument("--n-nu-hat", type=int, default=321, help="nu_hat samples (default 321)")
-    m.add_argument("--min-phase-fraction", type=_finite, default=0.9,
+    m.add_argument("--kd", type=_finite, default=modulus("kd"),
+                   help="damping of other modes (default %(default)s)")
+    m.add_argument("--n-phase", type=int, default=modulus("n_phase"),
+                   help="phase samples (default %(default)s)")
+    m.add_argument("--nu-hat-max", type=_finite, default=modulus("nu_hat_max_over_2pi"),
+                   help="largest nu_hat / 2 pi (default %(default)s)")
+    m.add_argument("--n-nu-hat", type=int, default=modulus("n_nu_hat"),
+                   help="nu_hat samples (default %(default)s)")
+    m.add_argument("--min-phase-fraction", type=_finite, default=modulus("min_phase_fraction"),
                    help="below this fraction of phase samples inside the model (not "
-                        "self-crossing) a circle's modulus is NaN (default 0.9)")
+                        "self-crossing) a circle's modulus is NaN (default %(default)s)")
     d = m.add_argument_group("from the record alone (--from-data): fitted constants, "
                              "physical units (pN um2), 95 % bands")
     d.add_argument("--from-data", action="store_true",
                    help="fit the normal form to the record and give the modulus in pN um2")
     d.add_argument("--viscosity", type=_finite, help="viscosity of the medium, Pa s (required)")
-    d.add_argument("--flagellum-radius", type=_finite, default=0.25,
-                   help="flagellum radius, um (default 0.25)")
+    d.add_argument("--flagellum-radius", type=_finite, default=from_data("flagellum_radius_um"),
+                   help="flagellum radius, um (default %(default)s)")
     d.add_argument("--flagellum-length", type=_finite,
                    help="flagellum length, um (default: measured from the centrelines)")
-    d.add_argument("--noise", choices=["additive", "multiplicative"], default="multiplicative",
-                   help="noise model (default multiplicative)")
-    d.add_argument("--estimator", choices=["linear", "parametric"], default="parametric",
-                   help="SFI estimator family (default parametric)")
-    d.add_argument("--n-bootstrap", type=int, default=40,
-                   help="block-bootstrap replicates (default 40; 0 for none)")
-    d.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
+    d.add_argument("--noise", choices=FITTED_NOISE_MODELS, default=from_data("noise"),
+                   help="noise model (default %(default)s)")
+    d.add_argument("--estimator", choices=ESTIMATORS, default=from_data("estimator"),
+                   help="SFI estimator family (default %(default)s)")
+    d.add_argument("--n-bootstrap", type=int, default=from_data("n_bootstrap"),
+                   help="block-bootstrap replicates (default %(default)s; 0 for none)")
+    d.add_argument("--seed", type=int, default=from_data("seed"),
+                   help="random seed (default %(default)s)")
     d.add_argument("--bending-rigidity", type=_finite, nargs=2, metavar=("LOW", "HIGH"),
                    help="a range of the flagellum's bending rigidity, pN um2: recorded, and "
                         "the odd peak drawn as a ratio to it in --plot")
@@ -138,9 +158,9 @@ def _parser():
     n.add_argument("input", type=Path,
                    help="NetCDF with q on (time, mode), or a waveform file (.mat, .nc, .csv)")
     _waveform_options(n)
-    n.add_argument("--noise", choices=["additive", "multiplicative"],
+    n.add_argument("--noise", choices=FITTED_NOISE_MODELS,
                    help="noise model (default: both)")
-    n.add_argument("--estimator", choices=["linear", "parametric"],
+    n.add_argument("--estimator", choices=ESTIMATORS,
                    help="SFI estimator family (default: both)")
     n.add_argument("--no-model-selection", action="store_true",
                    help="skip the PASTIS selection among general cubic drifts")
@@ -195,7 +215,8 @@ def _check(args):
                                args.n_links, args.n_phase, None, args.n_nu_hat)]
         if args.from_data:
             costs.append(bootstrap_cost(f"--n-bootstrap {args.n_bootstrap}", args.n_bootstrap,
-                                        args.n_nu_hat, N_DRAWS))
+                                        args.n_nu_hat, _default(modulus_from_data_file,
+                                                                "n_draws")))
         check(costs)
 
 

@@ -40,6 +40,14 @@ __all__ = ["MIN_TWO_MODE_VARIANCE", "MIN_MOTION", "cycles_in_record", "waveform_
 MIN_TWO_MODE_VARIANCE = 0.5
 #: Smallest change of a relative angle over the record (rad) that counts as motion.
 MIN_MOTION = 1e-9
+# The defaults of the functions below, each written once (the command reads them from
+# the signatures).
+N_LINKS = 80
+SMOOTHING_DEGREE = 5
+KD = 0.1
+N_PHASE = 64
+NU_HAT_MAX_OVER_2PI = 4.0
+N_NU_HAT = 321
 
 
 def cycles_in_record(q, time):
@@ -75,8 +83,9 @@ def cycles_in_record(q, time):
     return float(turns)
 
 
-def waveform_basis(path, *, n_links=80, frame_rate=None, cell=None, smoothing_degree=5,
-                   plane_angle=None, denoise="spline", frame="auto"):
+def waveform_basis(path, *, n_links=N_LINKS, frame_rate=None, cell=None,
+                   smoothing_degree=SMOOTHING_DEGREE, plane_angle=None, denoise="spline",
+                   frame="auto"):
     """PCA basis of a user's waveform file, scaled to the data's mean orbit, after the
     checks that a beat needs.
 
@@ -145,10 +154,11 @@ def checked_basis(data, path, n_links, smoothing_degree, plane_angle):
     return sigma, basis
 
 
-def modulus_from_file(path, *, n_links=80, sperm_number=3.0, drag_ratio=0.5, clamped=False,
-                      kd=0.1, frame_rate=None, cell=None, smoothing_degree=5, plane_angle=None,
-                      n_phase=64, nu_hat_max_over_2pi=4.0, n_nu_hat=321, progress=None,
-                      min_phase_fraction=MIN_PHASE_FRACTION, denoise="spline", frame="auto"):
+def modulus_from_file(path, *, n_links=N_LINKS, sperm_number=3.0, drag_ratio=0.5, clamped=False,
+                      kd=KD, frame_rate=None, cell=None, smoothing_degree=SMOOTHING_DEGREE,
+                      plane_angle=None, n_phase=N_PHASE, nu_hat_max_over_2pi=NU_HAT_MAX_OVER_2PI,
+                      n_nu_hat=N_NU_HAT, progress=None, min_phase_fraction=MIN_PHASE_FRACTION,
+                      denoise="spline", frame="auto"):
     """Odd-bending modulus on the limit cycle of a user's waveform file.
 
     The limit cycle is the unit circle of the PCA plane scaled to the data's mean
@@ -214,9 +224,10 @@ def tracked_record(path, prepared, n_links, smoothing_degree, plane_angle, seed)
 
 def modulus_from_data_file(path, *, viscosity_pa_s, flagellum_radius_um=0.25,
                            flagellum_length_um=None, noise="multiplicative",
-                           estimator="parametric", n_bootstrap=40, block_beats=2.0, kd=0.1,
-                           n_links=80, frame_rate=None, cell=None, smoothing_degree=5,
-                           plane_angle=None, n_phase=64, nu_hat_max_over_2pi=4.0, n_nu_hat=321,
+                           estimator="parametric", n_bootstrap=40, block_beats=2.0, kd=KD,
+                           n_links=N_LINKS, frame_rate=None, cell=None,
+                           smoothing_degree=SMOOTHING_DEGREE, plane_angle=None, n_phase=N_PHASE,
+                           nu_hat_max_over_2pi=NU_HAT_MAX_OVER_2PI, n_nu_hat=N_NU_HAT,
                            n_draws=N_DRAWS, seed=0, progress=None, denoise="spline", frame="auto"):
     """Odd-bending modulus in pN um^2 of a waveform file from the record alone.
 
@@ -298,9 +309,9 @@ def record_attributes(record):
 
 
 def noise_from_file(path, *, noise=("additive", "multiplicative"),
-                    estimator=("linear", "parametric"), select_model=True, n_links=80,
-                    frame_rate=None, cell=None, smoothing_degree=5, plane_angle=None,
-                    denoise="spline", frame="auto"):
+                    estimator=("linear", "parametric"), select_model=True, n_links=N_LINKS,
+                    frame_rate=None, cell=None, smoothing_degree=SMOOTHING_DEGREE,
+                    plane_angle=None, denoise="spline", frame="auto"):
     """The noisy limit cycle inferred from a trajectory or waveform file (Fig. 13 data).
 
     For a centreline record the tracking noise is estimated from the points and the
