@@ -34,7 +34,7 @@ from .data.loaders import WaveformWarning
 from .filament.elasticity import GeometryWarning, SparseCircleWarning
 from .provenance import code_digests, git_commit, with_provenance
 from .records import modulus_from_data_file, modulus_from_file, noise_from_file, waveform_basis
-from .stochastic.inference import ESTIMATORS, FITTED_NOISE_MODELS, InferenceWarning
+from .stochastic.inference import ESTIMATORS, FITTED_NOISE_MODELS, InferenceWarning, prefer_cpu
 
 
 def _progress_bar(stream, what="phase samples"):
@@ -236,7 +236,7 @@ def _compute(args):
     if args.command == "noise":
         from .figures.plotting import plot_fig13
 
-        os.environ.setdefault("JAX_PLATFORMS", "cpu")  # no accelerator probing: a small fit
+        prefer_cpu()
 
         ds = noise_from_file(
             args.input, noise=args.noise or ("additive", "multiplicative"),
@@ -246,7 +246,7 @@ def _compute(args):
             lambda: plot_fig13(ds, note=args.input.name))
     show = not args.quiet and sys.stderr.isatty()
     if args.from_data:
-        os.environ.setdefault("JAX_PLATFORMS", "cpu")
+        prefer_cpu()
         ds = modulus_from_data_file(
             args.input, viscosity_pa_s=args.viscosity, flagellum_radius_um=args.flagellum_radius,
             flagellum_length_um=args.flagellum_length, noise=args.noise,

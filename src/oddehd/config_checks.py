@@ -84,7 +84,7 @@ def config_costs(config):
     costs.append(filament_cost("verification.swimming_formula", sin["n_links"],
                                4 * sf["n_steps"] * len(sf["radii"]), sin_h))
     conv = ver["convergence"]
-    for name in ("sinusoidal", "chlamydomonas"):
+    for name in SWEEP_MODELS:  # the convergence studies are of the travelling waves
         sec = config[name]
         h = hydro.get(sec["hydrodynamics"], {})
         what = f"verification.convergence ({name}, n_links up to {max(conv['n_links'])})"

@@ -8,7 +8,13 @@ from snakemake.exceptions import WorkflowError
 from snakemake.logging import logger
 from snakemake.utils import validate
 
-from oddehd.config_checks import check_config, read_samples, sweep_points
+from oddehd.config_checks import (
+    MODEL_SECTIONS,
+    SWEEP_MODELS,
+    check_config,
+    read_samples,
+    sweep_points,
+)
 from oddehd.figures.config import FILAMENT_KEYS
 from oddehd.provenance import code_digests, read_digest_memo, write_digest_memo
 
@@ -83,15 +89,12 @@ FIG16_SAMPLES = [
 ]
 
 # Models whose PCA input is a generated travelling wave (each has a sweep).
-TRAVELLING_WAVE_MODELS = ["sinusoidal", "chlamydomonas"]
+TRAVELLING_WAVE_MODELS = list(SWEEP_MODELS)
 
 # Named hydrodynamic models; every reference to one must name an entry.
 HYDRO = config["hydrodynamics"]
 for where, names in [
-    *[
-        (f"{m}.hydrodynamics", [config[m]["hydrodynamics"]])
-        for m in ("sinusoidal", "chlamydomonas", "human_sperm")
-    ],
+    *[(f"{m}.hydrodynamics", [config[m]["hydrodynamics"]]) for m in MODEL_SECTIONS],
     ("fig14.models", config["fig14"]["models"]),
     *[
         (f"sweeps.{m}.hydrodynamics", config["sweeps"][m]["hydrodynamics"])

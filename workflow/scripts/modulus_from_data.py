@@ -1,15 +1,14 @@
 """The odd-bending modulus of a record's flagellum in pN um2, from the record alone (the
 human sperm data of Fig. 15, and each row of the samples sheet)."""
 
-import os
-
 from oddehd.records import modulus_from_data_file
 from oddehd.io import write_netcdf
 from oddehd.script import run
+from oddehd.stochastic.inference import prefer_cpu
 
 
 def main(input, output, params, stamp):
-    os.environ.setdefault("JAX_PLATFORMS", "cpu")  # no accelerator probing: a small fit
+    prefer_cpu()
     s, data = params["settings"], params["data"]
     ds = modulus_from_data_file(
         input["data"], viscosity_pa_s=s["viscosity_pa_s"],

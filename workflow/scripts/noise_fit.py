@@ -1,18 +1,17 @@
 """The noisy limit cycle inferred from the data's q(t) (StochasticForceInference),
 corrected for the record's tracking noise (estimated from its points)."""
 
-import os
-
 from oddehd.data.loaders import load_waveform
 from oddehd.data.tracking import record_noise
 from oddehd.figures.noise_fit import noise_fit_dataset
 from oddehd.io import read_netcdf, write_netcdf
 from oddehd.data.record import prepare_record
 from oddehd.script import run
+from oddehd.stochastic.inference import prefer_cpu
 
 
 def main(input, output, params, stamp):
-    os.environ.setdefault("JAX_PLATFORMS", "cpu")  # no accelerator probing: a small fit
+    prefer_cpu()
     s, d = params["settings"], params["data"]
     basis = read_netcdf(input["basis"])
     waveform = read_netcdf(input["waveform"])

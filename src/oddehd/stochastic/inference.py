@@ -94,12 +94,19 @@ COMPLEMENT_TERMS = ("1 ey", "1 ex", "x ey", "y ey", "x2 ex", "xy ex", "y2 ex", "
                     "xy ey", "y2 ey", "xy2 ex", "y3 ex", "x3 ey", "x2y ey", "xy2 ey", "y3 ey")
 
 
+def prefer_cpu():
+    """Ask JAX for the CPU unless ``$JAX_PLATFORMS`` says otherwise: a fit of two
+    coordinates gains nothing from an accelerator, and probing for one costs seconds.
+    Call it before the first fit (JAX reads the variable when it starts); the command
+    and the workflow's fitting scripts do."""
+    os.environ.setdefault("JAX_PLATFORMS", "cpu")
+
+
 def _sfi():
     """Import SFI (the ``inference`` extra) with double precision and JAX's persistent
     compilation cache (most of a small fit's time is XLA compilation; $ODDEHD_JAX_CACHE,
     default ~/.cache/oddehd/jax, empty to turn it off), at the first fit, not on import.
-    The platform is JAX's choice ($JAX_PLATFORMS: the workflow's noise-fit script and
-    ``oddehd noise`` ask for the CPU)."""
+    The platform is JAX's choice ($JAX_PLATFORMS: :func:`prefer_cpu`)."""
     try:
         import jax
         import SFI
