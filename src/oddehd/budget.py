@@ -15,9 +15,10 @@ allocates and from rates measured on the 2-core development machine (2026-12-17)
   Cholesky factorisation runs at about 1e10 flop/s;
 - the SDE engine advances about 3e7 trajectory-steps per second per thread with
   all its estimators (``benchmarks/bench_sde.py``);
-- a block-bootstrap replicate of the modulus from data takes about 1 s on the public
-  record (measured 2026-12-21 on a loaded machine: 40 replicates took 36 s more than
-  none), and each holds the modulus on ``n_nu_hat`` wavenumbers.
+- a block-bootstrap replicate of the modulus from data takes 0.3 s on the public record
+  on an idle machine and 0.9 s on a loaded one (measured 2026-12-21: 40 replicates took
+  12.7 s, and 36 s, more than none); the estimate takes 1 s.  Each holds the modulus
+  on ``n_nu_hat`` wavenumbers.
 
 No heavy imports: the Snakefile uses it to check the config before any job runs.
 """
