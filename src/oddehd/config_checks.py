@@ -105,11 +105,8 @@ def config_costs(config):
                 point = _modulus(f"sweeps.{name} (a block of n_links = {n}, {h})",
                                  sec | {"n_links": n}, hydro.get(h, {}), sec["modulus"])
                 costs.append(sum([point] * (size - 1), point))
-        # The combined file in memory: the modulus of every point (and its K on request).
-        per_point = [len(sec["modulus"]["radii"]) * (2 * sec["modulus"]["n_nu_hat"] + (
-            (n - 1) ** 2 if sweeps["elastic_matrices"] else 0)) for n in grid["n_links"]]
         costs.append(_array(f"sweeps.{name} (the combined file)",
-                            n_points // len(grid["n_links"]) * sum(per_point)))
+                            _combined_doubles(config, name, n_points)))
     noise = config["noise"]
     sim, hist = noise["simulation"], noise["histogram"]
     steps = sim["n_traj"] * (sim["t_burn"] + sim["t_run"]) / sim["dt"]
@@ -135,15 +132,23 @@ def config_costs(config):
     return costs
 
 
+def _combined_doubles(config, name, n_points):
+    """Doubles of a sweep's combined file of ``n_points`` points: the modulus of every
+    point (and its K on request)."""
+    sweeps, sec = config["sweeps"], config[name]
+    grid = sweeps[name]
+    per_point = [len(sec["modulus"]["radii"]) * (2 * sec["modulus"]["n_nu_hat"] + (
+        (n - 1) ** 2 if sweeps["elastic_matrices"] else 0)) for n in grid["n_links"]]
+    return n_points // len(grid["n_links"]) * sum(per_point)
+
+
 def sweep_totals(config):
     """(jobs, computing seconds, bytes of the combined files) of every sweep together."""
     jobs = seconds = size = 0.0
-    for cost in config_costs(config):
-        if cost.what.startswith("sweeps.") and "combined file" in cost.what:
-            size += cost.memory
     for name in SWEEP_MODELS:
         sweeps, sec = config["sweeps"], config[name]
         points = sweep_points(config, name)
+        size += 8.0 * _combined_doubles(config, name, len(points))
         jobs += math.ceil(len(points) / sweeps["points_per_job"]) + 1
         for (n, h), count in collections.Counter((n, h) for _, n, _, h in points).items():
             seconds += count * _modulus("", sec | {"n_links": n},
