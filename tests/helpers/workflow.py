@@ -4,6 +4,7 @@ import multiprocessing
 import os
 import re
 import shutil
+import signal
 import subprocess
 import sys
 import tempfile
@@ -82,6 +83,20 @@ def snakemake(workdir, *args, check=True):
     if check and proc.returncode != 0:
         raise AssertionError(f"snakemake {args} failed:\n{proc.stdout}\n{proc.stderr}")
     return proc
+
+
+def end_group(proc, sig, timeout=120):
+    """Send ``sig`` to the process group of ``proc`` (started with
+    ``start_new_session=True``) and wait for it, at most ``timeout`` seconds: a group
+    still running then is killed and the test fails naming it, instead of hanging."""
+    os.killpg(proc.pid, sig)
+    try:
+        return proc.wait(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        os.killpg(proc.pid, signal.SIGKILL)
+        proc.wait(timeout=timeout)
+        raise AssertionError(f"{proc.args} did not end within {timeout} s of "
+                             f"{signal.Signals(sig).name}") from None
 
 
 def edit_config(workdir, change):

@@ -373,7 +373,7 @@ def _in_a_full_file_system(code, size="256k"):
     if shutil.which("unshare") is None:
         return None
     proc = subprocess.run(["unshare", "--user", "--map-root-user", "--mount", "sh", "-c",
-                           script, code], capture_output=True, text=True)
+                           script, code], capture_output=True, text=True, timeout=600)
     if "mount:" in proc.stderr or "unshare:" in proc.stderr:
         return None
     return proc

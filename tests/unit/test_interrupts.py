@@ -4,6 +4,7 @@
 import gc
 import os
 import random
+import select
 import signal
 import subprocess
 import sys
@@ -29,9 +30,37 @@ _LAUNCH = ("import os, signal, sys; signal.signal(signal.SIGINT, signal.SIG_DFL)
            "os.execvp(sys.argv[1], sys.argv[1:])")
 
 
+#: The processes a test started (killed at its end if still running: an endless
+#: simulation left behind would take a core for the rest of the run).
+_STARTED = []
+
+
+@pytest.fixture(autouse=True)
+def _no_process_left_behind():
+    yield
+    while _STARTED:
+        proc = _STARTED.pop()
+        if proc.poll() is None:
+            try:  # its group, if it leads one (start_new_session: Snakemake and its jobs)
+                os.killpg(proc.pid, signal.SIGKILL)
+            except ProcessLookupError:
+                proc.kill()
+            proc.communicate(timeout=60)
+
+
 def _start(args, **kw):
-    return subprocess.Popen([sys.executable, "-c", _LAUNCH, *map(str, args)],
+    proc = subprocess.Popen([sys.executable, "-c", _LAUNCH, *map(str, args)],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, **kw)
+    _STARTED.append(proc)
+    return proc
+
+
+def _first_line(stream, timeout=120):
+    """The first line a started process writes to ``stream`` (its stdout or stderr),
+    waiting at most ``timeout`` seconds."""
+    if not select.select([stream], [], [], timeout)[0]:
+        raise AssertionError(f"no line within {timeout} s")
+    return stream.readline()
 
 
 def _wait_for(condition, what, timeout=120):
@@ -61,7 +90,7 @@ def test_sigint_stops_a_library_simulation():
             "lc = NoisyLimitCycle(NormalForm(-1, 1, 1, 1), 'multiplicative', 0.3, 0.3); "
             f"simulate(lc, **{ENDLESS!r})")
     proc = _start([sys.executable, "-c", code])
-    assert proc.stdout.readline() == "go\n"
+    assert _first_line(proc.stdout) == "go\n"
     time.sleep(1.0)  # inside the kernels
     elapsed, _, err = _stop(proc, signal.SIGINT)
     assert elapsed < PROMPT, elapsed
@@ -104,7 +133,7 @@ def test_a_signal_stops_the_command_line(tmp_path, sig):
     out = tmp_path / "out.nc"
     proc = _start(["oddehd", "modulus", str(source), "-o", str(out), "--n-links", "20",
                    "--n-phase", "100000000", "--quiet"])
-    first = proc.stderr.readline()
+    first = _first_line(proc.stderr)
     assert first.startswith("oddehd: warning: --n-links 20 with --n-phase 100000000: about")
     time.sleep(0.5)  # into the phase samples
     elapsed, _, err = _stop(proc, sig)
@@ -137,16 +166,21 @@ def test_a_signal_to_snakemake_stops_its_running_job(tmp_path, sig):
     assert not (workdir / target).exists()
     assert not [p for p in (workdir / "results").rglob(".*tmp*")]
     again = subprocess.run([sys.executable, "-m", "snakemake", "--cores", "1", "--dry-run",
-                            target], cwd=workdir, capture_output=True, text=True)
+                            target], cwd=workdir, capture_output=True, text=True,
+                           timeout=600)
     assert again.returncode == 0, again.stdout + again.stderr
 
 
-def test_a_stop_lost_in_a_gc_callback_is_raised_at_the_next_safe_point(tmp_path):
+def test_a_stop_lost_in_a_gc_callback_is_raised_at_the_next_safe_point(tmp_path, monkeypatch):
     """A signal whose handler runs inside a garbage-collection callback (where JAX's
     ``_xla_gc_callback`` swallowed the exception: a lost SIGTERM, an output and status 0)
     is recorded there and raised before the output is renamed into place."""
+    from oddehd import stopping
     from oddehd.atomic import atomic_write
     from oddehd.stopping import Stopped, stop_on_signals, stop_requested
+
+    # The watchdog would end this worker on a slow machine (its own test runs in a child).
+    monkeypatch.setattr(stopping, "_hard_stop", lambda *args: None)
 
     fired = []
 
@@ -157,16 +191,18 @@ def test_a_stop_lost_in_a_gc_callback_is_raised_at_the_next_safe_point(tmp_path)
             time.sleep(0.05)  # the handler runs here, inside the callback
 
     out = tmp_path / "out.nc"
-    gc.callbacks.append(callback)
-    try:
-        with pytest.raises(Stopped) as stopped:
-            with stop_on_signals(print):
+    with pytest.raises(Stopped) as stopped:
+        with stop_on_signals(print):
+            # Only within the block: a collection outside it would send SIGTERM to this
+            # worker with the default handler (a crashed worker hangs xdist's loadgroup).
+            gc.callbacks.append(callback)
+            try:
                 gc.collect()
-                assert fired and stop_requested() == signal.SIGTERM
-                with atomic_write(out) as tmp:
-                    Path(tmp).write_text("finished")
-    finally:
-        gc.callbacks.remove(callback)
+            finally:
+                gc.callbacks.remove(callback)
+            assert fired and stop_requested() == signal.SIGTERM
+            with atomic_write(out) as tmp:
+                Path(tmp).write_text("finished")
     assert stopped.value.signum == signal.SIGTERM
     assert list(tmp_path.iterdir()) == []
 
@@ -184,7 +220,8 @@ def _signal_a_fit(source, out, sig, after):
                              str(out), "--noise", "additive", "--estimator", "parametric",
                              "--no-model-selection", "--quiet"],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    assert proc.stdout.readline() == "go\n"
+    _STARTED.append(proc)
+    assert _first_line(proc.stdout) == "go\n"
     time.sleep(after)
     proc.send_signal(sig)
     t0 = time.time()
@@ -234,7 +271,7 @@ def test_a_recorded_stop_without_a_safe_point_is_ended_by_the_watchdog(tmp_path)
             "reg.__enter__(); print('go', flush=True)\n"
             "while True: sum(range(1000))")
     proc = _start([sys.executable, "-c", code])
-    assert proc.stdout.readline() == "go\n"
+    assert _first_line(proc.stdout) == "go\n"
     elapsed, _, err = _stop(proc, signal.SIGTERM)
     assert GRACE_SECONDS <= elapsed < GRACE_SECONDS + PROMPT, elapsed
     assert proc.returncode == 128 + signal.SIGTERM

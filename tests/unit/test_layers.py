@@ -95,5 +95,5 @@ def test_importing_the_package_switches_nothing_for_the_process():
             "from oddehd import Filament; "
             "print(raw() is before, 'jax' in sys.modules, 'matplotlib.pyplot' in sys.modules)")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                         check=True).stdout.split()
+                         check=True, timeout=120).stdout.split()
     assert out == ["True", "False", "False"], out

@@ -104,21 +104,22 @@ def test_plain_install_gives_a_working_command_outside_the_repository(tmp_path):
     target = tmp_path / "target"
     subprocess.run([sys.executable, "-m", "pip", "install", "--quiet", "--no-deps",
                     "--no-build-isolation", "--target", str(target), str(source)],
-                   check=True, capture_output=True, text=True)
+                   check=True, capture_output=True, text=True, timeout=600)
     assert not (target / "oddehd" / "__init__.py").is_symlink()
     env = dict(os.environ, PYTHONPATH=str(target))
     elsewhere = tmp_path / "elsewhere"
     elsewhere.mkdir()
     version = subprocess.run([str(target / "bin" / "oddehd"), "--version"], cwd=elsewhere,
-                             env=env, capture_output=True, text=True, check=True)
+                             env=env, capture_output=True, text=True, check=True, timeout=120)
     assert version.stdout.strip() == f"oddehd {pyproject()['version']}"
     where = subprocess.run([sys.executable, "-c", "import oddehd; print(oddehd.__file__)"],
-                           cwd=elsewhere, env=env, capture_output=True, text=True, check=True)
+                           cwd=elsewhere, env=env, capture_output=True, text=True, check=True,
+                           timeout=120)
     assert where.stdout.startswith(str(target))
     waveform = ROOT / "data" / "human_sperm" / "head_fixed_frame_smoothed.mat"
     run = subprocess.run([str(target / "bin" / "oddehd"), "modulus", str(waveform),
                           "--frame-rate", "90", "-o", "m.nc", "--n-links", "20", "--n-phase",
                           "4", "--n-nu-hat", "21"], cwd=elsewhere, env=env,
-                         capture_output=True, text=True)
+                         capture_output=True, text=True, timeout=600)
     assert run.returncode == 0, run.stderr
     assert (elsewhere / "m.nc").stat().st_size > 0

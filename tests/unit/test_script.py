@@ -44,7 +44,7 @@ def test_run_ends_the_process_with_its_output_and_log_complete(tmp_path, fail):
     env = {k: v for k, v in os.environ.items() if k != "PYTHONUNBUFFERED"}  # buffered pipes
     proc = subprocess.run([sys.executable, str(script), "--output", f"out={out}",
                            "--params", params, "--log", str(log)],
-                          capture_output=True, text=True, env=env)
+                          capture_output=True, text=True, env=env, timeout=600)
     lines = log.read_text().splitlines()
     if fail:
         assert proc.returncode == 1 and "RuntimeError: asked to fail" in proc.stderr

@@ -1,7 +1,6 @@
 """Interrupted runs, missing and corrupt files: refused with a message naming the file,
 nothing half-written left behind, and a rerun completes."""
 
-import os
 import re
 import signal
 import subprocess
@@ -12,7 +11,7 @@ import pytest
 import xarray as xr
 
 from helpers.workflow import PLOT_RULES, SMALL, copy_workflow, edit_config, snakemake
-from helpers.workflow import clone_built
+from helpers.workflow import clone_built, end_group
 
 pytestmark = pytest.mark.workflow
 
@@ -36,8 +35,7 @@ def test_killed_run_completes_on_rerun(tmp_path, sig):
     while time.time() < deadline and not list((workdir / "results").rglob("*.nc")):
         time.sleep(0.2)
     time.sleep(1.0)  # let a later job start writing
-    os.killpg(proc.pid, sig)
-    proc.wait()
+    end_group(proc, sig)
     assert proc.returncode != 0, "the run finished before it could be killed"
     if sig == signal.SIGKILL:
         snakemake(workdir, "--unlock")
@@ -219,8 +217,7 @@ def test_a_killed_forcerun_is_restored_by_the_plain_command(built_workflow, tmp_
     deadline = time.time() + 120
     while not (log.exists() and "inputs" in log.read_text()) and time.time() < deadline:
         time.sleep(0.1)
-    os.killpg(proc.pid, signal.SIGKILL)
-    proc.wait()
+    end_group(proc, signal.SIGKILL)
     assert not (workdir / target).exists(), "the job finished before it could be killed"
     snakemake(workdir, "--unlock")
     snakemake(workdir)

@@ -337,13 +337,13 @@ def test_scripts_run_alone_with_explicit_params(built_workflow, tmp_path):
         [sys.executable, str(ROOT / "workflow" / "scripts" / "modulus.py"),
          "--input", f"basis={basis}", "--output", f"modulus={out}",
          "--params", json.dumps(params)],
-        check=True, capture_output=True, text=True,
+        check=True, capture_output=True, text=True, timeout=600,
     )
     with xr.open_dataset(out) as ds:
         xr.testing.assert_identical(ds.drop_attrs(), ref.drop_attrs())
     bad = subprocess.run(
         [sys.executable, str(ROOT / "workflow" / "scripts" / "modulus.py"), "--params", "{"],
-        capture_output=True, text=True,
+        capture_output=True, text=True, timeout=600,
     )
     assert bad.returncode != 0 and "--params is not valid JSON" in bad.stderr
 
@@ -381,11 +381,13 @@ def test_rerun_gives_identical_data(small_workflow, tmp_path):
 
 def test_lint_and_format_clean():
     lint = subprocess.run([sys.executable, "-m", "snakemake", "--lint"], cwd=ROOT,
-                          capture_output=True, text=True)
+                          capture_output=True, text=True, timeout=600)
     assert lint.returncode == 0 and "Lints for" not in lint.stdout + lint.stderr, lint.stdout
-    fmt = subprocess.run(["snakefmt", "--check", "."], cwd=ROOT, capture_output=True, text=True)
+    fmt = subprocess.run(["snakefmt", "--check", "."], cwd=ROOT, capture_output=True, text=True,
+                         timeout=600)
     assert fmt.returncode == 0, fmt.stderr
-    ruff = subprocess.run(["ruff", "check", "."], cwd=ROOT, capture_output=True, text=True)
+    ruff = subprocess.run(["ruff", "check", "."], cwd=ROOT, capture_output=True, text=True,
+                          timeout=600)
     assert ruff.returncode == 0, ruff.stdout
 
 
@@ -510,7 +512,7 @@ def test_committed_rule_graph_is_current():
     -o docs/rulegraph.svg
     """
     out = subprocess.run([sys.executable, "-m", "snakemake", "--rulegraph"], cwd=ROOT,
-                         capture_output=True, text=True, check=True).stdout
+                         capture_output=True, text=True, check=True, timeout=600).stdout
     # Snakemake orders the edges differently from run to run: compare as sets of lines.
     assert sorted(out.splitlines()) == sorted((ROOT / "docs" / "rulegraph.dot").read_text()
                                               .splitlines())
