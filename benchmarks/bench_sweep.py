@@ -8,7 +8,7 @@ sperm numbers, which cost nothing) and each ``sweeps.points_per_job``, in a fres
 the workflow: the wall time of a dry run of ``results/sweeps/sinusoidal.nc`` (median of
 three), then the wall and CPU time (this process's children: Snakemake and every job) of
 building it, the jobs run and the combined file's size.  Beside it, the kernel: the CPU
-time per point of :func:`oddehd.figures.models.sweep_point_dataset` in one warm process
+time per point of :func:`oddehd.analysis.models.sweep_point_dataset` in one warm process
 (a sample of the same points), and the ratio of the workflow's CPU per point to it
 (goal <= 1.3 at 10^3 points).  A dry run of 10^4 points is always timed (goal <= 5 s);
 ``--full`` also builds it (about 10 CPU-minutes).
@@ -104,7 +104,7 @@ def kernel_cpu_per_point():
 def _kernel(n_sample=60):
     """CPU seconds per point of the kernel in one warm process, for a sample of the
     wavenumbers of the sweeps (first point not counted: imports and compilation)."""
-    from oddehd.figures.models import sweep_point_dataset
+    from oddehd.analysis.models import sweep_point_dataset
 
     config = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
     hydro = ("rft", config["hydrodynamics"]["rft"])

@@ -7,7 +7,7 @@
 Each seed: a record (:func:`oddehd.data.synthetic.microscopy_record`) written as
 NetCDF, the pipeline of ``oddehd modulus --from-data`` (reader -> denoising -> the
 cell's frame -> tracking-noise estimate -> smoothing -> PCA -> fit -> modulus with
-bands), and the exact modulus (:func:`oddehd.figures.modulus_from_data.true_modulus`).
+bands), and the exact modulus (:func:`oddehd.analysis.modulus_from_data.true_modulus`).
 ``twin`` is the public raw laboratory record's twin
 (:func:`oddehd.data.synthetic.public_record_twin`: 100 points on 46 um, 90 fps, 272
 frames, its tracking error, a few outliers, uneven spacing; swimming, turning and
@@ -24,9 +24,9 @@ from pathlib import Path
 
 import numpy as np
 
-from oddehd.records import modulus_from_data_file
+from oddehd.analysis.records import modulus_from_data_file
 from oddehd.data.synthetic import LabMotion, microscopy_record, public_record_twin
-from oddehd.figures.modulus_from_data import odd_peak, true_modulus
+from oddehd.analysis.modulus_from_data import odd_peak, true_modulus
 
 CONDITIONS = {
     "fine": dict(frame_rate=680.0, n_frames=6500, tracking_noise_um=0.1, noise="additive",

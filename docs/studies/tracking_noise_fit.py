@@ -19,7 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
-from oddehd.records import noise_from_file
+from oddehd.analysis.records import noise_from_file
 from oddehd.data.synthetic import microscopy_record
 
 CONDITIONS = [(625.0, 6250, 0.0), (625.0, 6250, 0.1), (625.0, 6250, 0.3), (90.0, 279, 0.0),
@@ -35,8 +35,8 @@ def fits(frame_rate, n_frames, noise_um, seed, folder):
     path = Path(folder) / "record.nc"
     rec.drop_vars("q_true").to_netcdf(path)
     corrected = noise_from_file(path, noise="additive", select_model=False)
-    from oddehd.records import waveform_basis
-    from oddehd.figures.noise_fit import noise_fit_dataset
+    from oddehd.data.record import waveform_basis
+    from oddehd.analysis.noise_fit import noise_fit_dataset
 
     raw = noise_fit_dataset(waveform_basis(path).q, "additive", ("linear", "parametric"), False)
     scale = float(np.mean(np.hypot(*rec.q_true.values.T)))

@@ -9,13 +9,15 @@ Subpackages, by layer (each imports only those above it in this list):
   its SDE simulator, the SFI fit (the ``inference`` extra);
 - :mod:`oddehd.data` - users' waveforms, centrelines, prescribed waveforms, the PCA
   shape basis, synthetic microscopy records;
-- :mod:`oddehd.figures` - the datasets behind each figure and the plots.
+- :mod:`oddehd.analysis` - the datasets behind each figure: the model's modulus,
+  swimming and sweeps, the checks, the noise statistics and fits, the modulus from a
+  record with its bands, and the ``*_from_file`` functions behind the command;
+- :mod:`oddehd.figures` - the plots, and the arrangement of datasets into figures.
 
 Beside them: :mod:`oddehd.io`, :mod:`oddehd.atomic`, :mod:`oddehd.provenance` (files
 and their provenance), :mod:`oddehd.budget` (memory and time of a job),
 :mod:`oddehd.script` and :mod:`oddehd.config_checks` (the workflow's glue),
-:mod:`oddehd.records` (from a waveform file to the library's results) and
-:mod:`oddehd.cli` (the ``oddehd`` command).  The names a user needs are exported here,
+and :mod:`oddehd.cli` (the ``oddehd`` command).  The names a user needs are exported here,
 imported on first use.
 """
 
@@ -32,7 +34,8 @@ _MODULES = {
     "stochastic.noise": "NoisyLimitCycle",
     "stochastic.sde": "simulate trajectories",
     "stochastic.inference": "fit_normal_form",
-    "data.loaders": "load_waveform WaveformError",
+    "data.loaders": "load_waveform",
+    "errors": "WaveformError",
     "data.denoise": "denoise_centrelines",
     "data.frames": "body_frame",
     "data.record": "prepare_record",
@@ -40,8 +43,8 @@ _MODULES = {
     "data.waveforms": "travelling_wave",
     "data.shape_basis": "pca_basis basis_dataset",
     "data.synthetic": "microscopy_record",
-    "figures.modulus_from_data": "modulus_from_data",
-    "records": "modulus_from_data_file",
+    "analysis.modulus_from_data": "modulus_from_data",
+    "analysis.records": "modulus_from_data_file",
 }
 _NAMES, __getattr__, __dir__ = lazy_exports(__name__, _MODULES)
 __all__ = ["__version__", *_NAMES]

@@ -13,15 +13,15 @@ import importlib
 
 def lazy_exports(package, modules):
     """``(__all__, __getattr__, __dir__)`` for ``package``, whose ``modules`` map each
-    module (relative to ``package``) to the public names it defines, separated by
-    spaces."""
+    module (relative to ``package``; ``.errors`` is one level up) to the public names it
+    defines, separated by spaces."""
     exports = {name: module for module, names in modules.items() for name in names.split()}
 
     def __getattr__(name):
         module = exports.get(name)
         if module is None:
             raise AttributeError(f"module {package!r} has no attribute {name!r}")
-        return getattr(importlib.import_module(f"{package}.{module}"), name)
+        return getattr(importlib.import_module(f".{module}", package), name)
 
     def __dir__():
         return sorted(exports)

@@ -28,10 +28,10 @@ from __future__ import annotations
 import os
 import warnings
 from dataclasses import dataclass
+from .errors import BudgetError, WorkWarning
 
-__all__ = ["Cost", "BudgetError", "WorkWarning", "available_memory", "bootstrap_cost",
-           "filament_cost", "simulation_cost", "check", "format_bytes", "format_seconds",
-           "WARN_SECONDS"]
+__all__ = ["Cost", "available_memory", "bootstrap_cost", "filament_cost", "simulation_cost",
+           "check", "format_bytes", "format_seconds", "WARN_SECONDS"]
 
 #: A job estimated to take longer than this gives a warning (it still runs).
 WARN_SECONDS = 1800.0
@@ -42,14 +42,6 @@ _SDE_STEPS_PER_SECOND = 3e7
 _SDE_CHUNKS = 64  # oddehd.stochastic.sde.N_CHUNKS (not imported: that would load numba)
 #: Seconds of one block-bootstrap replicate of the public record (272 frames, 80 links).
 _SECONDS_PER_REPLICATE = 1.0
-
-
-class BudgetError(ValueError):
-    """A job would need more memory than the machine has."""
-
-
-class WorkWarning(UserWarning):
-    """A job will take very long (it still runs; Ctrl-C stops it)."""
 
 
 @dataclass(frozen=True)
@@ -107,7 +99,7 @@ def simulation_cost(what, trajectory_steps, threads=1, n_r=0, n_q=0):
 
 def bootstrap_cost(what, n_bootstrap, n_nu_hat, n_draws=0):
     """Cost of the modulus from data's covariance draws and block-bootstrap replicates
-    (:func:`oddehd.figures.modulus_from_data.modulus_from_data`): each holds a complex
+    (:func:`oddehd.analysis.modulus_from_data.modulus_from_data`): each holds a complex
     modulus of ``n_nu_hat`` wavenumbers (and the draws their constants); a replicate
     costs about :data:`_SECONDS_PER_REPLICATE` (a basis, a fit and a modulus)."""
     rows = float(n_bootstrap) + float(n_draws)

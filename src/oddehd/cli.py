@@ -27,14 +27,18 @@ import numpy as np
 
 from . import __version__
 from .atomic import check_writable
-from .budget import WorkWarning, bootstrap_cost, check, filament_cost
-from .data.denoise import DENOISE_METHODS, DenoiseWarning
+from .budget import bootstrap_cost, check, filament_cost
+from .errors import WorkWarning
+from .data.denoise import DENOISE_METHODS
+from .errors import DenoiseWarning
 from .data.frames import FRAMES
-from .data.loaders import WaveformWarning
-from .filament.elasticity import GeometryWarning, SparseCircleWarning
+from .errors import WaveformWarning
+from .errors import GeometryWarning, SparseCircleWarning
 from .provenance import code_digests, git_commit, with_provenance
-from .records import modulus_from_data_file, modulus_from_file, noise_from_file, waveform_basis
-from .stochastic.inference import ESTIMATORS, FITTED_NOISE_MODELS, InferenceWarning, prefer_cpu
+from .analysis.records import modulus_from_data_file, modulus_from_file, noise_from_file
+from .data.record import waveform_basis
+from .stochastic.inference import ESTIMATORS, FITTED_NOISE_MODELS, prefer_cpu
+from .errors import InferenceWarning
 
 
 def _progress_bar(stream, what="phase samples"):

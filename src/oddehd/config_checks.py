@@ -14,8 +14,9 @@ import math
 import warnings
 
 from .atomic import free_bytes
-from .budget import (BudgetError, Cost, WorkWarning, bootstrap_cost, check, filament_cost,
-                     format_bytes, format_seconds, simulation_cost)
+from .budget import (Cost, bootstrap_cost, check, filament_cost, format_bytes, format_seconds,
+                     simulation_cost)
+from .errors import BudgetError, WorkWarning
 
 __all__ = ["non_finite_keys", "config_costs", "check_config", "sweep_points", "sweep_totals",
            "read_samples"]
@@ -30,7 +31,7 @@ def sweep_points(config, model):
     """The points of a model's sweep: ``(wavenumber_over_2pi, n_links, drag_ratio,
     hydrodynamics)``, the product of its lists in their order (no ``drag_ratio`` list:
     the model section's).  The sperm numbers are not points: they follow from one
-    computation (:func:`oddehd.figures.models.at_sperm_numbers`)."""
+    computation (:func:`oddehd.analysis.models.at_sperm_numbers`)."""
     grid = config["sweeps"][model]
     return list(itertools.product(grid["wavenumber_over_2pi"], grid["n_links"],
                                   grid.get("drag_ratio", [config[model]["drag_ratio"]]),

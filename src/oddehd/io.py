@@ -7,6 +7,7 @@ from pathlib import Path
 import xarray as xr
 
 from .atomic import atomic_write
+from .errors import UnreadableFileError
 
 
 def write_netcdf(ds, path):
@@ -19,15 +20,6 @@ def write_netcdf(ds, path):
                 if ds[name].dtype.kind in "fiu" and ds[name].ndim}
     with atomic_write(path) as tmp:
         ds.to_netcdf(tmp, engine="netcdf4", encoding=encoding)
-
-
-class UnreadableFileError(OSError):
-    """A file that is missing or not readable NetCDF; ``path`` names it (so that the
-    workflow's scripts can say how to rebuild it)."""
-
-    def __init__(self, path, err):
-        self.path = str(path)
-        super().__init__(f"{path}: not a readable NetCDF file ({' '.join(str(err).split())})")
 
 
 def read_netcdf(path):

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from oddehd.data.synthetic import LabMotion, TrackerErrors, public_record_twin
-from oddehd.records import modulus_from_file
+from oddehd.analysis.records import modulus_from_file
 
 SMALL = dict(n_links=30, n_phase=16, n_nu_hat=81)
 CLEAN = dict(tracking_noise_um=0.0, errors=TrackerErrors())
@@ -55,7 +55,7 @@ def test_the_wave_the_other_way_turns_the_odd_elasticity_over(twin, reference, t
     scale = float(np.abs(forward_odd.modulus_imag).max())
     for part in ("modulus_real", "modulus_imag"):
         assert np.abs(backward_odd[part] + forward_odd[part]).max() < 1e-9 * scale, part
-    from oddehd.figures.modulus_from_data import odd_peak
+    from oddehd.analysis.modulus_from_data import odd_peak
 
     h_forward, p_forward = odd_peak(reference.nu_hat.values, reference.modulus_imag.values[0])
     h_back, p_back = odd_peak(out.nu_hat.values, out.modulus_imag.values[0])

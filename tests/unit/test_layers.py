@@ -9,18 +9,21 @@ import pytest
 from helpers.workflow import ROOT
 
 PACKAGE = ROOT / "src" / "oddehd"
-#: What each part of the package may import (besides itself, ``oddehd._lazy`` and
-#: ``oddehd.stopping``, which every layer checks at its safe points).
+#: What each part of the package may import (besides itself, ``oddehd._lazy``,
+#: ``oddehd.stopping``, which every layer checks at its safe points, and
+#: ``oddehd.errors``, the errors every layer raises).
 ALLOWED = {
     "filament": set(),
     "stochastic": set(),
     "data": {"filament", "stochastic"},
-    "figures": {"filament", "stochastic", "data"},
+    "analysis": {"filament", "stochastic", "data"},
+    # Datasets in, figures out: nothing computed, so nothing imported (no SFI, no fit).
+    "figures": set(),
     # Files and provenance: no physics.
     "atomic": set(), "io": {"atomic"}, "provenance": {"atomic"}, "budget": set(),
-    "_lazy": set(), "__init__": set(), "stopping": set(),
+    "_lazy": set(), "__init__": set(), "stopping": set(), "errors": set(),
     # The workflow's glue and the command: anything.
-    "script": None, "config_checks": None, "cli": None, "records": None,
+    "script": None, "config_checks": None, "cli": None,
 }
 
 
@@ -67,7 +70,7 @@ def test_no_module_imports_a_layer_above_its_own(path):
     if allowed is None:
         return
     bad = [(line, target) for line, target in _imports(path)
-           if target not in allowed | {part, "_lazy", "stopping"}]
+           if target not in allowed | {part, "_lazy", "stopping", "errors"}]
     assert not bad, f"{path.relative_to(PACKAGE)} ({part}) imports {bad}"
 
 
@@ -76,7 +79,8 @@ def test_the_readme_example_imports_from_the_package():
 
 
 @pytest.mark.parametrize("package", ["oddehd", "oddehd.filament", "oddehd.stochastic",
-                                     "oddehd.data", "oddehd.figures"])
+                                     "oddehd.data", "oddehd.analysis",
+                                     "oddehd.figures"])
 def test_every_exported_name_resolves(package):
     import importlib
 

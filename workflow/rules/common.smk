@@ -15,7 +15,7 @@ from oddehd.config_checks import (
     read_samples,
     sweep_points,
 )
-from oddehd.figures.config import FILAMENT_KEYS
+from oddehd.analysis.config import FILAMENT_KEYS
 from oddehd.provenance import code_digests, read_digest_memo, write_digest_memo
 
 # Refuse a bad config before any job runs; fills in the schema's defaults.  Then what

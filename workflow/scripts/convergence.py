@@ -1,7 +1,7 @@
 """Fig. 12 data: the modulus against n_links and the number of phase samples."""
 
 from oddehd.io import write_netcdf
-from oddehd.figures.verification import convergence_dataset
+from oddehd.analysis.verification import convergence_dataset
 from oddehd.script import run
 
 

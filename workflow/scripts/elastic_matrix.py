@@ -1,9 +1,9 @@
 """Fig. 3 data: intrinsic elastic matrix of the sinusoidal model at a small n_links."""
 
 from oddehd.io import write_netcdf
-from oddehd.figures.config import filament_of
-from oddehd.figures.models import travelling_wave_basis
-from oddehd.figures.verification import elastic_matrix_dataset
+from oddehd.analysis.config import filament_of
+from oddehd.analysis.models import travelling_wave_basis
+from oddehd.analysis.verification import elastic_matrix_dataset
 from oddehd.script import run
 
 

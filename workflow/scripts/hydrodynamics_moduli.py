@@ -3,8 +3,8 @@
 import xarray as xr
 
 from oddehd.io import read_netcdf, write_netcdf
-from oddehd.figures.config import modulus_arguments
-from oddehd.figures.models import modulus_dataset, modulus_peaks
+from oddehd.analysis.config import modulus_arguments
+from oddehd.analysis.models import modulus_dataset, modulus_peaks
 from oddehd.script import run
 
 

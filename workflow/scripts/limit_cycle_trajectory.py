@@ -1,7 +1,7 @@
 """Trajectory of the normal form from a point near the origin (Fig. 5 inset)."""
 
 from oddehd.io import write_netcdf
-from oddehd.figures.limit_cycle import trajectory_dataset
+from oddehd.analysis.limit_cycle import trajectory_dataset
 from oddehd.script import run
 
 

@@ -1,7 +1,7 @@
 """Odd-bending modulus averaged over circles in the (q1, q2) plane."""
 
-from oddehd.figures.config import modulus_arguments
-from oddehd.figures.models import modulus_dataset
+from oddehd.analysis.config import modulus_arguments
+from oddehd.analysis.models import modulus_dataset
 from oddehd.script import derive, run
 
 

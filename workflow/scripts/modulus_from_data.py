@@ -1,7 +1,7 @@
 """The odd-bending modulus of a record's flagellum in pN um2, from the record alone (the
 human sperm data of Fig. 15, and each row of the samples sheet)."""
 
-from oddehd.records import modulus_from_data_file
+from oddehd.analysis.records import modulus_from_data_file
 from oddehd.io import write_netcdf
 from oddehd.script import run
 from oddehd.stochastic.inference import prefer_cpu

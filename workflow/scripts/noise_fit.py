@@ -3,7 +3,7 @@ corrected for the record's tracking noise (estimated from its points)."""
 
 from oddehd.data.loaders import load_waveform
 from oddehd.data.tracking import record_noise
-from oddehd.figures.noise_fit import noise_fit_dataset
+from oddehd.analysis.noise_fit import noise_fit_dataset
 from oddehd.io import read_netcdf, write_netcdf
 from oddehd.data.record import prepare_record
 from oddehd.script import run

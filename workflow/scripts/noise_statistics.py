@@ -1,7 +1,7 @@
 """Closed forms and SDE statistics of the noisy limit cycle (Figs 9 and 10)."""
 
 from oddehd.io import write_netcdf
-from oddehd.figures.noise_statistics import noise_dataset
+from oddehd.analysis.noise_statistics import noise_dataset
 from oddehd.script import run
 
 

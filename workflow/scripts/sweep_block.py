@@ -2,7 +2,7 @@
 peaks at each (wavenumber, n_links, hydrodynamic model), on a 'point' dimension."""
 
 from oddehd.io import write_netcdf
-from oddehd.figures.models import sweep_block_dataset
+from oddehd.analysis.models import sweep_block_dataset
 from oddehd.script import run
 
 

@@ -3,7 +3,7 @@ hydrodynamics); the sperm numbers follow from one computation by the exact Sp^4 
 
 import json
 
-from oddehd.figures.models import at_sperm_numbers, sweep_grid
+from oddehd.analysis.models import at_sperm_numbers, sweep_grid
 from oddehd.io import read_netcdf, write_netcdf
 from oddehd.script import run
 

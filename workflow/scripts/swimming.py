@@ -1,7 +1,7 @@
 """Free swimming of the filament along its limit cycle over whole beats."""
 
-from oddehd.figures.config import swimming_arguments
-from oddehd.figures.models import swimming_dataset
+from oddehd.analysis.config import swimming_arguments
+from oddehd.analysis.models import swimming_dataset
 from oddehd.script import derive, run
 
 

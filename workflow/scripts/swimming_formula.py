@@ -1,6 +1,6 @@
 """Fig. 11 data: the swimming formula (Eq. M05d) against free swimming."""
 
-from oddehd.figures.verification import swimming_formula_dataset
+from oddehd.analysis.verification import swimming_formula_dataset
 from oddehd.script import derive, run
 
 

@@ -10,11 +10,11 @@ from .._lazy import lazy_exports
 
 #: Each module and the public names it defines (imported on first use).
 _MODULES = {
-    "loaders": ("load_waveform load_trajectory validate_waveform WaveformError "
-                "MissingVariableError WaveformWarning HEAD_VECTORS"),
-    "denoise": ("denoise_centrelines DENOISE_METHODS DenoiseWarning WhittakerSmoother "
-                "noise_spectrum tracking_noise_model error_spectrum"),
-    "frames": "body_frame frame_evidence roll_from_beat FRAMES FrameError",
+    "loaders": "load_waveform load_trajectory validate_waveform HEAD_VECTORS",
+    ".errors": "WaveformError MissingVariableError FrameError WaveformWarning DenoiseWarning",
+    "denoise": ("denoise_centrelines DENOISE_METHODS WhittakerSmoother noise_spectrum "
+                "tracking_noise_model error_spectrum"),
+    "frames": "body_frame frame_evidence roll_from_beat FRAMES",
     "record": "prepare_record PreparedRecord",
     "beat": "beat_diagnostics spectral_frequency wave_direction mode_direction",
     "centreline": ("relative_angles sigma_from_tangent project_to_plane best_projection_angle "

@@ -42,12 +42,12 @@ from scipy.interpolate import CubicSpline
 from scipy.optimize import nnls
 from scipy.stats import chi2
 
-from ..stochastic.trajectory import WaveformError
+from ..errors import WaveformError
+from ..errors import DenoiseWarning
 
 __all__ = ["DENOISE_METHODS", "NOISE_SCALE_UM", "FAILED_LENGTH", "OUTLIER_PROBABILITY",
-           "DenoiseWarning", "WhittakerSmoother", "noise_spectrum", "tracking_noise_model",
-           "error_spectrum", "angle_error", "tangent_risk", "MAX_ANGLE_ERROR",
-           "denoise_centrelines", "coordinates"]
+           "WhittakerSmoother", "noise_spectrum", "tracking_noise_model", "error_spectrum",
+           "angle_error", "tangent_risk", "MAX_ANGLE_ERROR", "denoise_centrelines", "coordinates"]
 
 #: Ways of denoising a centreline record.
 DENOISE_METHODS = ("spline", "none")
@@ -88,10 +88,6 @@ MAX_ANGLE_ERROR = 0.05
 LAMBDA_RANGE = (1e-4, 1e6)
 #: Evaluation points per point interval for the arclength of the smoothed curve.
 ARCLENGTH_SUBDIVISIONS = 8
-
-
-class DenoiseWarning(UserWarning):
-    """A record denoised with a caveat (outliers, dropped frames, a weak noise estimate)."""
 
 
 def coordinates(data):

@@ -34,12 +34,12 @@ import warnings
 
 import numpy as np
 
-from ..stochastic.trajectory import WaveformError
 from .denoise import coordinates
-from .loaders import WaveformWarning
+from ..errors import WaveformWarning
+from ..errors import FrameError
 
 __all__ = ["FRAMES", "PROXIMAL_UM", "JUNCTION_TRAVEL_UM", "AXIS_TURN_DEG", "ROLL_TURNS",
-           "FrameError", "frame_evidence", "roll_from_beat", "body_frame"]
+           "frame_evidence", "roll_from_beat", "body_frame"]
 
 #: How a record's frame is taken: detected, or given.
 FRAMES = ("auto", "body", "lab")
@@ -59,11 +59,6 @@ PADDING = 8
 N_PEAKS = 6
 #: The triplet's middle peak must stand this far above the spectrum's median.
 MIN_PEAK_RATIO = 5.0
-
-
-class FrameError(WaveformError):
-    """A record whose frame cannot be brought to the cell's (the reason says which
-    variables would make it possible)."""
 
 
 def _points(data):

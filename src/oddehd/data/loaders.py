@@ -34,8 +34,10 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from ..stochastic.trajectory import WaveformError, check_real, check_time, check_trajectory
+from ..stochastic.trajectory import check_real, check_time, check_trajectory
+from ..errors import WaveformError
 from ..stochastic.trajectory import fail as _fail
+from ..errors import MissingVariableError
 
 #: Fewest frames accepted: the PCA and the phase-speed estimate need several beats' samples.
 MIN_FRAMES = 8
@@ -47,14 +49,6 @@ S_TOLERANCE = 1e-9
 HEAD_VECTORS = ("head_tangent", "head_normal", "head_binormal")
 #: Departure from unit length or orthogonality allowed of the head vectors.
 HEAD_VECTOR_TOLERANCE = 1e-3
-
-
-class MissingVariableError(WaveformError):
-    """A file without the variables a waveform needs."""
-
-
-class WaveformWarning(UserWarning):
-    """A waveform that can be used, but whose results need care (the reason says why)."""
 
 
 def check_input_file(path):

@@ -1,16 +1,26 @@
 """A record on its way to the pipeline: as read, denoised along the flagellum
-(:mod:`oddehd.data.denoise`), and in the cell's frame (:mod:`oddehd.data.frames`)."""
+(:mod:`oddehd.data.denoise`), in the cell's frame (:mod:`oddehd.data.frames`), and
+checked for what a beat needs on its way to the PCA basis (:func:`waveform_basis`)."""
 
 from __future__ import annotations
 
+import warnings
 from typing import NamedTuple
 
+import numpy as np
 import xarray as xr
 
+from .beat import MAX_FREQUENCY_DISAGREEMENT, beat_diagnostics
+from .centreline import data_waveform
 from .denoise import denoise_centrelines
 from .frames import body_frame
+from .loaders import load_waveform
+from ..errors import WaveformError, WaveformWarning
+from .shape_basis import basis_dataset
 
-__all__ = ["PreparedRecord", "prepare_record"]
+__all__ = ["PreparedRecord", "prepare_record", "MIN_TWO_MODE_VARIANCE", "MIN_MOTION",
+           "N_LINKS", "SMOOTHING_DEGREE", "cycles_in_record", "waveform_basis",
+           "checked_basis", "tracked_record", "record_attributes"]
 
 
 class PreparedRecord(NamedTuple):
@@ -42,3 +52,137 @@ def prepare_record(data, *, denoise="spline", frame="auto", path="waveform"):
     """
     denoised = denoise_centrelines(data, denoise, path)
     return PreparedRecord(data, denoised, body_frame(denoised, frame, path))
+
+
+#: Below this fraction of the shape variance in the two leading PCA modes the beat is
+#: not a two-mode limit cycle (a warning; the fraction is recorded in the output).
+MIN_TWO_MODE_VARIANCE = 0.5
+#: Smallest change of a relative angle over the record (rad) that counts as motion.
+MIN_MOTION = 1e-9
+# The defaults of the functions below, each written once (the command and
+# :mod:`oddehd.analysis.records` read them from the signatures).
+N_LINKS = 80
+SMOOTHING_DEGREE = 5
+
+
+def cycles_in_record(q, time):
+    """Beat cycles a record covers in the (q1, q2) plane.
+
+    For uniformly sampled time the interval from the last sample back to the first
+    counts too (a period sampled with the end point left out is one whole cycle)
+    when its phase step is that of one sampling interval: at most 1.5 times the
+    larger of the first and last steps of the record.
+
+    Parameters
+    ----------
+    q : xarray.DataArray
+        Apparent coordinates on (``time``, ``mode``).
+    time : array_like
+
+    Returns
+    -------
+    float
+    """
+    q1, q2 = q.sel(mode=1).values, q.sel(mode=2).values
+    ok = np.isfinite(q1) & np.isfinite(q2)  # frames dropped as failed are NaN
+    phase = np.unwrap(np.arctan2(q2[ok], q1[ok]))
+    time = np.asarray(time, dtype=float)[ok]
+    travel = phase[-1] - phase[0]
+    turns = abs(travel) / (2 * np.pi)
+    dt = np.diff(np.asarray(time, dtype=float))
+    if np.allclose(dt, dt.mean(), rtol=1e-6, atol=0):
+        closing = np.mod(np.sign(travel) * (phase[0] - phase[-1]), 2 * np.pi)
+        steps = np.abs(np.diff(phase))
+        if closing <= 1.5 * max(steps[0], steps[-1]):
+            turns += closing / (2 * np.pi)
+    return float(turns)
+
+
+def waveform_basis(path, *, n_links=N_LINKS, frame_rate=None, cell=None,
+                   smoothing_degree=SMOOTHING_DEGREE, plane_angle=None, denoise="spline",
+                   frame="auto"):
+    """PCA basis of a user's waveform file, scaled to the data's mean orbit, after the
+    checks that a beat needs.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        Waveform file (see :func:`oddehd.data.loaders.load_waveform`).
+    n_links : int
+    frame_rate, cell :
+        For MATLAB files.
+    smoothing_degree, plane_angle :
+        See :func:`oddehd.data.centreline.data_waveform`.
+    denoise, frame :
+        See :func:`oddehd.data.record.prepare_record`.
+
+    Returns
+    -------
+    xarray.Dataset
+        As :func:`oddehd.data.shape_basis.basis_dataset`, with ``cycles_in_record``.
+
+    Raises
+    ------
+    oddehd.errors.WaveformError
+        For unusable data: no motion, or a record shorter than one beat cycle.
+
+    Warns
+    -----
+    oddehd.errors.WaveformWarning
+        When the two leading modes hold less than half of the shape variance.
+    """
+    data = load_waveform(path, frame_rate=frame_rate, cell=cell)
+    record = prepare_record(data, denoise=denoise, frame=frame, path=path).record
+    return checked_basis(record, path, n_links, smoothing_degree, plane_angle)[1]
+
+
+def checked_basis(data, path, n_links, smoothing_degree, plane_angle):
+    """(relative angles, basis) of a record already read and prepared
+    (:func:`oddehd.data.record.prepare_record`), with :func:`waveform_basis`'s checks and
+    warning."""
+    sigma = data_waveform(data, n_links, smoothing_degree, plane_angle)
+    if float(np.nanmax(np.ptp(sigma.sigma.values[np.all(np.isfinite(sigma.sigma.values), axis=1)],
+                               axis=0))) <= MIN_MOTION:
+        raise WaveformError(f"{path}: no beat: the shape does not change in time")
+    basis = basis_dataset(sigma, scale_to_data_orbit=True)
+    turns = cycles_in_record(basis.q, sigma.time.values)
+    if turns < 1 - 1e-6:
+        raise WaveformError(f"{path}: not periodic: the record covers {turns:.2f} of a beat "
+                            "cycle in the (q1, q2) plane (need at least one)")
+    basis.attrs["cycles_in_record"] = turns
+    beat = beat_diagnostics(sigma.sigma, basis)
+    basis.attrs |= beat
+    if not beat["beat_consistent"]:
+        units = basis.attrs["phase_frequency_units"].replace("cycles per s", "Hz")
+        warnings.warn(
+            f"{path}: the beat frequency is uncertain: the phase of (q1, q2) advances at "
+            f"{beat['beat_frequency']:.4g} {units}, the spectrum of q1 peaks at "
+            f"{beat['beat_frequency_spectrum']:.4g} {units} (limit "
+            f"{MAX_FREQUENCY_DISAGREEMENT:.0%}); the wave travels {beat['wave_direction']} in "
+            f"the kymograph, {beat['mode_wave_direction']} by the modes (recorded as "
+            "beat_consistent = 0)", WaveformWarning, stacklevel=3)
+    fraction = basis.attrs["variance_two_modes"]
+    if fraction < MIN_TWO_MODE_VARIANCE:
+        warnings.warn(f"{path}: the two leading PCA modes hold only {fraction:.0%} of the "
+                      "shape variance: the beat is not a two-mode limit cycle "
+                      "(recorded as variance_two_modes)", WaveformWarning, stacklevel=3)
+    return sigma, basis
+
+
+def tracked_record(path, prepared, n_links, smoothing_degree, plane_angle, seed):
+    """(basis, relative angles, :func:`oddehd.data.tracking.record_noise`) of a
+    :class:`oddehd.data.record.PreparedRecord`."""
+    from .tracking import record_noise
+
+    waveform, basis = checked_basis(prepared.record, path, n_links, smoothing_degree,
+                                    plane_angle)
+    return basis, waveform, record_noise(
+        prepared.data, prepared.denoised, waveform.sigma, basis, smoothing_degree, seed, path,
+        prepared.record.attrs.get("frame", "body"),
+        waveform.attrs.get("projection_angle_deg", plane_angle))
+
+
+def record_attributes(record):
+    """The choices made on the way from the file (denoising, frame) as attributes."""
+    return {k: v for k, v in record.attrs.items()
+            if k.startswith(("denoise_", "frame", "tracking_noise_"))}

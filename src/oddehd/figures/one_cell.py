@@ -1,6 +1,6 @@
 """Fig. 16: one cell, several records (the public cell: head-fixed and laboratory frame,
 smoothed by its authors and raw from the tracker), each through the modulus from the
-record alone (:func:`oddehd.records.modulus_from_data_file`), side by side.
+record alone (:func:`oddehd.analysis.records.modulus_from_data_file`), side by side.
 
 The dataset (:func:`one_cell_dataset`; the plot is
 :func:`oddehd.figures.plotting.plot_fig16`) lays the records' moduli with their 95 % bands
@@ -53,7 +53,7 @@ def one_cell_dataset(moduli, records, reference, frame_sample, frame, descriptio
     Parameters
     ----------
     moduli : mapping
-        ``{sample: modulus Dataset}`` (:func:`oddehd.records.modulus_from_data_file`), all
+        ``{sample: modulus Dataset}`` (:func:`oddehd.analysis.records.modulus_from_data_file`), all
         on one ``nu_hat`` grid.
     records : mapping
         ``{sample: record Dataset}``: the prepared record (``x, y[, z]`` in the cell's

@@ -209,7 +209,7 @@ def plot_fig12(convergence):
     """Convergence of the modulus with n_links (fixed physical waveform) and phase samples.
 
     ``convergence`` maps a title to a Dataset of
-    :func:`oddehd.figures.verification.convergence_dataset`.
+    :func:`oddehd.analysis.verification.convergence_dataset`.
     """
     fig, axes = subplots(2, len(convergence), figsize=(4.2 * len(convergence), 6.4),
                              layout="constrained", squeeze=False)
@@ -318,7 +318,7 @@ def plot_fig13(fit, note=""):
     simulations; (c) the elastic constants with standard errors, by noise model and
     estimator; (d) the noise strengths and the entropy production, SFI's estimate and
     the normal form's closed form.  ``fit`` is
-    :func:`oddehd.figures.noise_fit.noise_fit_dataset`.
+    :func:`oddehd.analysis.noise_fit.noise_fit_dataset`.
     """
     fig, axes = subplots(1, 4, figsize=(15.0, 3.6), layout="constrained")
     best = fit.attrs["figure_estimator"]
@@ -436,7 +436,7 @@ def plot_fig15(ds, note="", bending_rigidity_pn_um2=None):
     peak's height with its interval, as a ratio to a range of the flagellar bending
     rigidity (``bending_rigidity_pn_um2 = (low, high)``, default the dataset's
     ``bending_rigidity_low_pn_um2``/``_high_`` attributes; panel omitted without
-    one).  ``ds`` is :func:`oddehd.figures.modulus_from_data.modulus_from_data`.
+    one).  ``ds`` is :func:`oddehd.analysis.modulus_from_data.modulus_from_data`.
     """
     if bending_rigidity_pn_um2 is None and "bending_rigidity_low_pn_um2" in ds.attrs:
         bending_rigidity_pn_um2 = (ds.attrs["bending_rigidity_low_pn_um2"],

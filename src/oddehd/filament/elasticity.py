@@ -19,14 +19,7 @@ import warnings
 
 import numpy as np
 import xarray as xr
-
-
-class GeometryWarning(UserWarning):
-    """Phase samples left out of an average because the shape is outside the model."""
-
-
-class SparseCircleWarning(UserWarning):
-    """A circle's modulus is NaN: too few of its phase samples are inside the model."""
+from ..errors import GeometryWarning, SparseCircleWarning
 
 
 #: Smallest fraction of a circle's phase samples that must describe shapes the model

@@ -12,8 +12,8 @@ _MODULES = {
     "noise": ("NoisyLimitCycle NOISE_MODELS check_noise small_noise_areal_velocity "
               "literal_tensor_radial_drift"),
     "sde": "simulate trajectories normal_draws",
-    "trajectory": "WaveformError check_trajectory check_time",
-    "inference": ("fit_normal_form fit_constants areal_velocity recommended_estimator "
-                  "InferenceError InferenceWarning"),
+    "trajectory": "check_trajectory check_time",
+    ".errors": "WaveformError InferenceError InferenceWarning",
+    "inference": "fit_normal_form fit_constants areal_velocity recommended_estimator",
 }
 __all__, __getattr__, __dir__ = lazy_exports(__name__, _MODULES)

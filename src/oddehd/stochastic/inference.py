@@ -62,6 +62,7 @@ import xarray as xr
 from ..stopping import check_stop
 from . import _sfi_programs
 from .trajectory import check_trajectory
+from ..errors import InferenceError, InferenceWarning
 
 #: The noise models a fit can infer (the literal A02 tensor is simulated only).
 FITTED_NOISE_MODELS = ("additive", "multiplicative")
@@ -170,14 +171,6 @@ def _elastic_from_drift(c, cov_c, noise, diff, diff_var):
         values[0] += diff[0] - diff[1]
         cov[0, 0] += diff_var[0] + diff_var[1]
     return values, cov
-
-
-class InferenceError(ValueError):
-    """SFI or JAX failed on a trajectory: the step and the cause, in one line."""
-
-
-class InferenceWarning(UserWarning):
-    """An estimate that cannot be formed from this trajectory (it is NaN)."""
 
 
 @contextlib.contextmanager

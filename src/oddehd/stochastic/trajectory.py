@@ -9,9 +9,9 @@ from __future__ import annotations
 
 import numpy as np
 import xarray as xr
+from ..errors import WaveformError
 
-__all__ = ["WaveformError", "MIN_SAMPLES", "MAX_GAP", "UNIFORM_RTOL", "MAX_DROPPED", "fail",
-           "check_real",
+__all__ = ["MIN_SAMPLES", "MAX_GAP", "UNIFORM_RTOL", "MAX_DROPPED", "fail", "check_real",
            "check_time", "check_trajectory"]
 
 #: Fewest samples of a q(t) trajectory for the noise fit.
@@ -22,10 +22,6 @@ MAX_GAP = 1.5
 UNIFORM_RTOL = 1e-6
 #: Largest fraction of a trajectory's frames that may be NaN (dropped frames).
 MAX_DROPPED = 0.2
-
-
-class WaveformError(ValueError):
-    """A waveform or trajectory that cannot be used, with its source and the reason."""
 
 
 def fail(source, message, error=WaveformError):

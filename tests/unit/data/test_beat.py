@@ -5,10 +5,10 @@ import pytest
 import xarray as xr
 
 from oddehd.data.beat import beat_diagnostics, mode_direction, spectral_frequency, wave_direction
-from oddehd.data.loaders import WaveformWarning
+from oddehd.errors import WaveformWarning
 from oddehd.data.shape_basis import basis_dataset
 from oddehd.data.synthetic import public_record_twin
-from oddehd.records import checked_basis
+from oddehd.data.record import checked_basis
 
 
 def kymograph(direction=1, frequency=10.26, n_frames=272, frame_rate=90.0):

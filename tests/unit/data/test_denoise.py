@@ -8,7 +8,7 @@ from scipy.fft import dct
 
 from oddehd.data.denoise import (MAX_ANGLE_ERROR, WhittakerSmoother, denoise_centrelines,
                                  noise_spectrum, tracking_noise_model)
-from oddehd.data.loaders import WaveformError
+from oddehd.errors import WaveformError
 from oddehd.data.synthetic import TrackerErrors, microscopy_record, public_record_twin
 from oddehd.data.tracking import centreline_length_um, simulated_error, tracking_noise
 

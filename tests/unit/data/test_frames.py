@@ -5,10 +5,11 @@ import numpy as np
 import pytest
 
 from oddehd.data.centreline import data_waveform
-from oddehd.data.frames import FrameError, body_frame, frame_evidence, roll_from_beat
-from oddehd.data.loaders import WaveformWarning
+from oddehd.data.frames import body_frame, frame_evidence, roll_from_beat
+from oddehd.errors import FrameError
+from oddehd.errors import WaveformWarning
 from oddehd.data.synthetic import LabMotion, TrackerErrors, public_record_twin
-from oddehd.records import checked_basis
+from oddehd.data.record import checked_basis
 
 CLEAN = dict(tracking_noise_um=0.0, errors=TrackerErrors())
 

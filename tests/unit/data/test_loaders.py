@@ -6,7 +6,8 @@ import pytest
 import scipy.io as sio
 import xarray as xr
 
-from oddehd.data.loaders import WaveformError, load_waveform
+from oddehd.data.loaders import load_waveform
+from oddehd.errors import WaveformError
 
 
 def arc_frames(n_frames=12, n_points=30):

@@ -10,7 +10,7 @@ from oddehd.data.synthetic import TrackerErrors, microscopy_record, public_recor
 from oddehd.data.tracking import (centreline_length_um, length_scale_um, measurement_noise,
                                   record_noise, shapes_as_centrelines, tracking_noise)
 from oddehd.data.record import prepare_record
-from oddehd.records import checked_basis
+from oddehd.data.record import checked_basis
 
 
 def record(noise_um, **kwargs):

@@ -7,7 +7,7 @@ import xarray as xr
 from oddehd.data.loaders import load_waveform
 from oddehd.data.shape_basis import basis_dataset
 from oddehd.data.centreline import data_waveform
-from oddehd.figures.models import modulus_dataset
+from oddehd.analysis.models import modulus_dataset
 from oddehd.filament.hydrodynamics import Filament
 from oddehd.stochastic.normal_form import NormalForm
 

@@ -142,9 +142,9 @@ def test_a_circle_mostly_outside_the_model_has_no_modulus():
     of K follow the same rule."""
     import warnings
 
-    from oddehd.figures.models import travelling_wave_basis
-    from oddehd.filament.elasticity import (SparseCircleWarning, elastic_parts_on_circles,
-                                            modulus_on_circles)
+    from oddehd.analysis.models import travelling_wave_basis
+    from oddehd.filament.elasticity import elastic_parts_on_circles, modulus_on_circles
+    from oddehd.errors import SparseCircleWarning
     from oddehd.filament.hydrodynamics import Filament
     from oddehd.stochastic.normal_form import NormalForm
 

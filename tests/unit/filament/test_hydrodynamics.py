@@ -82,7 +82,7 @@ def test_sperm_number_sets_drag():
 
 def test_the_config_adapter_puts_the_sperm_number_in_the_normal_forms_units():
     """xi_perp = Sp**4 |ke| / |ko| (the paper's units: force |ke|, time 1/|ko|)."""
-    from oddehd.figures.config import build_filament
+    from oddehd.analysis.config import build_filament
 
     f = build_filament({"n_links": 10, "sperm_number": 3.0, "drag_ratio": 0.5},
                        {"ke": -2.0, "ko": 0.5})

@@ -208,12 +208,8 @@ def test_geometry_guard():
 def test_the_circle_of_radius_zero_is_the_mean_shape():
     """r = 0 is one shape at every phase (computed once): its K is the intrinsic
     elasticity at q = 0, computed directly, and its excluded samples count every phase."""
-    from oddehd.filament.elasticity import (
-        GeometryWarning,
-        SparseCircleWarning,
-        intrinsic_elasticity,
-        modulus_on_circles,
-    )
+    from oddehd.filament.elasticity import intrinsic_elasticity, modulus_on_circles
+    from oddehd.errors import GeometryWarning, SparseCircleWarning
     from oddehd.stochastic.normal_form import NormalForm
     from oddehd.data.shape_basis import pca_basis
     from oddehd.data.waveforms import travelling_wave
@@ -239,8 +235,8 @@ def test_the_circle_of_radius_zero_is_the_mean_shape():
 def test_excluded_phase_samples_are_counted_not_averaged():
     """modulus_on_circles leaves shapes outside the model out of the average, counts them
     and warns."""
-    from oddehd.filament.elasticity import (GeometryWarning, SparseCircleWarning,
-                                            modulus_on_circles)
+    from oddehd.filament.elasticity import modulus_on_circles
+    from oddehd.errors import GeometryWarning, SparseCircleWarning
     from oddehd.stochastic.normal_form import NormalForm
     from oddehd.data.shape_basis import pca_basis
     from oddehd.data.waveforms import travelling_wave

@@ -265,7 +265,7 @@ def test_an_entropy_production_sfi_cannot_form_is_nan_with_a_warning(monkeypatch
     """SFI's error bar is sqrt(2 DeltaS + (2 N_b)^2), complex when an ill-conditioned
     Gram matrix makes DeltaS very negative (seen with strong tracking noise): float()
     then raises TypeError inside SFI.  The estimate becomes NaN, the fit goes on."""
-    from oddehd.stochastic.inference import InferenceWarning
+    from oddehd.errors import InferenceWarning
 
     def negative_delta_s(self, *args, **kwargs):
         return float((2.0 * -50.0 + (2.0 * 4) ** 2) ** 0.5)  # what SFI computes
@@ -284,7 +284,7 @@ def test_an_entropy_production_sfi_cannot_form_is_nan_with_a_warning(monkeypatch
                                "(RuntimeError: XLA ran out"),
 ])
 def test_whatever_sfi_raises_is_one_line_naming_the_step(monkeypatch, method, step):
-    from oddehd.stochastic.inference import InferenceError
+    from oddehd.errors import InferenceError
 
     def fail(self, *args, **kwargs):
         raise RuntimeError("XLA ran out of memory\n  (a multi-line message)")

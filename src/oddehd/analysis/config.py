@@ -57,7 +57,7 @@ def nu_hat_grid(nu_hat_max_over_2pi, n_nu_hat):
 
 
 def modulus_arguments(filament, clamped, elasticity, modulus):
-    """Arguments of :func:`oddehd.figures.models.modulus_dataset` from a model's config:
+    """Arguments of :func:`oddehd.analysis.models.modulus_dataset` from a model's config:
     its filament mapping, ``clamped``, ``elasticity`` (``ke, ko, kn, kno, kd``) and
     ``modulus`` (``radii`` in units of the limit cycle, ``n_phase``,
     ``nu_hat_max_over_2pi``, ``n_nu_hat``, ``min_phase_fraction``, default
@@ -74,7 +74,7 @@ def modulus_arguments(filament, clamped, elasticity, modulus):
 
 
 def swimming_arguments(filament, clamped, elasticity, swimming):
-    """Arguments of :func:`oddehd.figures.models.swimming_dataset` from a model's config
+    """Arguments of :func:`oddehd.analysis.models.swimming_dataset` from a model's config
     (``swimming``: ``n_beats``, ``n_steps``, ``n_snapshots``, ``initial_angle``)."""
     from ..stochastic.normal_form import NormalForm
 

@@ -4,7 +4,7 @@ units, and 95 % bands from the fit's covariance and from a block bootstrap.
 
 No I/O: the record arrives as relative angles (and, for the tracking-noise
 correction, the covariance of that noise in (q1, q2)); see
-:func:`oddehd.records.modulus_from_data_file` for a file and docs/odd_modulus_from_data.md
+:func:`oddehd.analysis.records.modulus_from_data_file` for a file and docs/odd_modulus_from_data.md
 for the method.
 """
 
@@ -19,8 +19,8 @@ from ..data.shape_basis import basis_dataset, project
 from ..filament.elasticity import elastic_parts_on_circles, odd_elastic_modulus
 from ..filament.hydrodynamics import Filament
 from ..filament.units import drag_coefficients, modulus_unit_pn_um2
-from ..stochastic.inference import (ELASTIC, NOISE_PARAMETERS, InferenceWarning, fit_constants,
-                                   fit_normal_form)
+from ..stochastic.inference import ELASTIC, NOISE_PARAMETERS, fit_constants, fit_normal_form
+from ..errors import InferenceWarning
 from ..stopping import check_stop
 
 __all__ = ["modulus_from_data", "true_modulus", "odd_peak", "BAND_LEVEL", "N_DRAWS"]

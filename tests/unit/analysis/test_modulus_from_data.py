@@ -1,4 +1,4 @@
-"""The odd-bending modulus from a record alone (oddehd.figures.modulus_from_data and
+"""The odd-bending modulus from a record alone (oddehd.analysis.modulus_from_data and
 ``oddehd modulus --from-data``): the parts of K against the direct modulus, the
 interpolation of the draws, the peak, the units' scalings, the paper's curve against an
 independent path, and one seed of the synthetic twin (the coverage study over many seeds
@@ -10,8 +10,8 @@ import xarray as xr
 from helpers.cli import beat, oddehd_cli
 
 from oddehd.data.synthetic import microscopy_record
-from oddehd.figures.models import travelling_wave_basis
-from oddehd.figures.modulus_from_data import odd_peak
+from oddehd.analysis.models import travelling_wave_basis
+from oddehd.analysis.modulus_from_data import odd_peak
 from oddehd.filament.elasticity import (elastic_parts_on_circles, modulus_on_circles,
                                         odd_elastic_modulus)
 from oddehd.filament.hydrodynamics import Filament
@@ -186,9 +186,9 @@ def test_a_record_in_metres_gives_the_same_pn_um2(from_data):
 
 def test_the_paper_curve_is_fig8s_modulus_in_the_same_units(record_file, from_data):
     """modulus_*_paper against the paper's computation in its own units
-    (:func:`oddehd.records.modulus_from_file`: ke = -1, ko = kn = 1, kno = 0, Sp = 1),
+    (:func:`oddehd.analysis.records.modulus_from_file`: ke = -1, ko = kn = 1, kno = 0, Sp = 1),
     times the time unit (the data's beat frequency) and xi_perp L^4."""
-    from oddehd.records import modulus_from_file
+    from oddehd.analysis.records import modulus_from_file
 
     _, folder = record_file
     ds = from_data["um"]

@@ -8,7 +8,8 @@ import warnings
 
 import numpy as np
 
-from ..stochastic.inference import InferenceWarning, fit_normal_form
+from ..stochastic.inference import fit_normal_form
+from ..errors import InferenceWarning
 from ..stochastic.noise import NoisyLimitCycle
 from ..stochastic.normal_form import NormalForm
 from ..stochastic.sde import simulate

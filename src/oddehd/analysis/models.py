@@ -2,7 +2,7 @@
 swimming, peaks, sweep points.
 
 The functions take typed objects (``Filament``, ``NormalForm``); config sections become
-those in :mod:`oddehd.figures.config`.  They do no I/O, so that users can call them on
+those in :mod:`oddehd.analysis.config`.  They do no I/O, so that users can call them on
 their own waveforms.
 """
 
@@ -13,7 +13,8 @@ import warnings
 import numpy as np
 import xarray as xr
 
-from ..filament.elasticity import MIN_PHASE_FRACTION, GeometryWarning, modulus_on_circles
+from ..filament.elasticity import MIN_PHASE_FRACTION, modulus_on_circles
+from ..errors import GeometryWarning
 from ..data.shape_basis import basis_dataset
 from ..filament.swimming import CircleGait, rotate, swim
 from ..data.waveforms import travelling_wave

@@ -4,7 +4,7 @@
 A record is read (:func:`oddehd.data.loaders.load_waveform`), denoised along the
 flagellum (:func:`oddehd.data.denoise.denoise_centrelines`), brought into the cell's
 frame (:func:`oddehd.data.frames.body_frame`), checked for what a beat needs, turned
-into its PCA basis (:func:`waveform_basis`), and handed to the physics:
+into its PCA basis (:func:`oddehd.data.record.waveform_basis`), and handed to the physics:
 the modulus with assumed constants (:func:`modulus_from_file`, the paper's Fig. 8), the
 noisy limit cycle fitted to it (:func:`noise_from_file`, Fig. 13), and the modulus in
 physical units from the record alone (:func:`modulus_from_data_file`, Fig. 15).  No
@@ -13,145 +13,32 @@ argument parsing and no plotting here (the command, :mod:`oddehd.cli`, adds thos
 
 from __future__ import annotations
 
-import warnings
 
 import numpy as np
 
-from .data.beat import MAX_FREQUENCY_DISAGREEMENT, beat_diagnostics
-from .data.centreline import data_waveform
-from .data.loaders import GIVE_FRAME_RATE, WaveformError, WaveformWarning, load_waveform
-from .data.record import prepare_record
-from .data.shape_basis import basis_dataset
-from .filament.elasticity import MIN_PHASE_FRACTION
-from .figures.config import nu_hat_grid
-from .figures.models import modulus_dataset
-from .figures.modulus_from_data import N_DRAWS
-from .filament.hydrodynamics import Filament
-from .stochastic.normal_form import NormalForm
-from .stochastic.trajectory import check_time
+from ..data.centreline import data_waveform
+from ..data.loaders import GIVE_FRAME_RATE, load_waveform
+from ..errors import WaveformError
+from ..data.record import (N_LINKS, SMOOTHING_DEGREE, prepare_record, record_attributes,
+                           tracked_record, waveform_basis)
+from ..filament.elasticity import MIN_PHASE_FRACTION
+from ..filament.hydrodynamics import Filament
+from ..stochastic.normal_form import NormalForm
+from ..stochastic.trajectory import check_time
+from .config import nu_hat_grid
+from .models import modulus_dataset
+from .modulus_from_data import N_DRAWS
 
-__all__ = ["MIN_TWO_MODE_VARIANCE", "MIN_MOTION", "cycles_in_record", "waveform_basis",
-           "checked_basis",
-           "modulus_from_file", "tracked_record", "modulus_from_data_file",
-           "noise_from_file"]
+__all__ = ["KD", "N_PHASE", "NU_HAT_MAX_OVER_2PI", "N_NU_HAT", "modulus_from_file",
+           "modulus_from_data_file", "noise_from_file"]
 
-#: Below this fraction of the shape variance in the two leading PCA modes the beat is
-#: not a two-mode limit cycle (a warning; the fraction is recorded in the output).
-MIN_TWO_MODE_VARIANCE = 0.5
-#: Smallest change of a relative angle over the record (rad) that counts as motion.
-MIN_MOTION = 1e-9
 # The defaults of the functions below, each written once (the command reads them from
-# the signatures).
-N_LINKS = 80
-SMOOTHING_DEGREE = 5
+# the signatures; the record's own, N_LINKS and SMOOTHING_DEGREE, are in
+# oddehd.data.record).
 KD = 0.1
 N_PHASE = 64
 NU_HAT_MAX_OVER_2PI = 4.0
 N_NU_HAT = 321
-
-
-def cycles_in_record(q, time):
-    """Beat cycles a record covers in the (q1, q2) plane.
-
-    For uniformly sampled time the interval from the last sample back to the first
-    counts too (a period sampled with the end point left out is one whole cycle)
-    when its phase step is that of one sampling interval: at most 1.5 times the
-    larger of the first and last steps of the record.
-
-    Parameters
-    ----------
-    q : xarray.DataArray
-        Apparent coordinates on (``time``, ``mode``).
-    time : array_like
-
-    Returns
-    -------
-    float
-    """
-    q1, q2 = q.sel(mode=1).values, q.sel(mode=2).values
-    ok = np.isfinite(q1) & np.isfinite(q2)  # frames dropped as failed are NaN
-    phase = np.unwrap(np.arctan2(q2[ok], q1[ok]))
-    time = np.asarray(time, dtype=float)[ok]
-    travel = phase[-1] - phase[0]
-    turns = abs(travel) / (2 * np.pi)
-    dt = np.diff(np.asarray(time, dtype=float))
-    if np.allclose(dt, dt.mean(), rtol=1e-6, atol=0):
-        closing = np.mod(np.sign(travel) * (phase[0] - phase[-1]), 2 * np.pi)
-        steps = np.abs(np.diff(phase))
-        if closing <= 1.5 * max(steps[0], steps[-1]):
-            turns += closing / (2 * np.pi)
-    return float(turns)
-
-
-def waveform_basis(path, *, n_links=N_LINKS, frame_rate=None, cell=None,
-                   smoothing_degree=SMOOTHING_DEGREE, plane_angle=None, denoise="spline",
-                   frame="auto"):
-    """PCA basis of a user's waveform file, scaled to the data's mean orbit, after the
-    checks that a beat needs.
-
-    Parameters
-    ----------
-    path : str or pathlib.Path
-        Waveform file (see :func:`oddehd.data.loaders.load_waveform`).
-    n_links : int
-    frame_rate, cell :
-        For MATLAB files.
-    smoothing_degree, plane_angle :
-        See :func:`oddehd.data.centreline.data_waveform`.
-    denoise, frame :
-        See :func:`oddehd.data.record.prepare_record`.
-
-    Returns
-    -------
-    xarray.Dataset
-        As :func:`oddehd.data.shape_basis.basis_dataset`, with ``cycles_in_record``.
-
-    Raises
-    ------
-    oddehd.data.loaders.WaveformError
-        For unusable data: no motion, or a record shorter than one beat cycle.
-
-    Warns
-    -----
-    oddehd.data.loaders.WaveformWarning
-        When the two leading modes hold less than half of the shape variance.
-    """
-    data = load_waveform(path, frame_rate=frame_rate, cell=cell)
-    record = prepare_record(data, denoise=denoise, frame=frame, path=path).record
-    return checked_basis(record, path, n_links, smoothing_degree, plane_angle)[1]
-
-
-def checked_basis(data, path, n_links, smoothing_degree, plane_angle):
-    """(relative angles, basis) of a record already read and prepared
-    (:func:`oddehd.data.record.prepare_record`), with :func:`waveform_basis`'s checks and
-    warning."""
-    sigma = data_waveform(data, n_links, smoothing_degree, plane_angle)
-    if float(np.nanmax(np.ptp(sigma.sigma.values[np.all(np.isfinite(sigma.sigma.values), axis=1)],
-                               axis=0))) <= MIN_MOTION:
-        raise WaveformError(f"{path}: no beat: the shape does not change in time")
-    basis = basis_dataset(sigma, scale_to_data_orbit=True)
-    turns = cycles_in_record(basis.q, sigma.time.values)
-    if turns < 1 - 1e-6:
-        raise WaveformError(f"{path}: not periodic: the record covers {turns:.2f} of a beat "
-                            "cycle in the (q1, q2) plane (need at least one)")
-    basis.attrs["cycles_in_record"] = turns
-    beat = beat_diagnostics(sigma.sigma, basis)
-    basis.attrs |= beat
-    if not beat["beat_consistent"]:
-        units = basis.attrs["phase_frequency_units"].replace("cycles per s", "Hz")
-        warnings.warn(
-            f"{path}: the beat frequency is uncertain: the phase of (q1, q2) advances at "
-            f"{beat['beat_frequency']:.4g} {units}, the spectrum of q1 peaks at "
-            f"{beat['beat_frequency_spectrum']:.4g} {units} (limit "
-            f"{MAX_FREQUENCY_DISAGREEMENT:.0%}); the wave travels {beat['wave_direction']} in "
-            f"the kymograph, {beat['mode_wave_direction']} by the modes (recorded as "
-            "beat_consistent = 0)", WaveformWarning, stacklevel=3)
-    fraction = basis.attrs["variance_two_modes"]
-    if fraction < MIN_TWO_MODE_VARIANCE:
-        warnings.warn(f"{path}: the two leading PCA modes hold only {fraction:.0%} of the "
-                      "shape variance: the beat is not a two-mode limit cycle "
-                      "(recorded as variance_two_modes)", WaveformWarning, stacklevel=3)
-    return sigma, basis
 
 
 def modulus_from_file(path, *, n_links=N_LINKS, sperm_number=3.0, drag_ratio=0.5, clamped=False,
@@ -193,8 +80,8 @@ def modulus_from_file(path, *, n_links=N_LINKS, sperm_number=3.0, drag_ratio=0.5
 
     Raises
     ------
-    oddehd.data.loaders.WaveformError
-        For unusable data (:func:`waveform_basis`).
+    oddehd.errors.WaveformError
+        For unusable data (:func:`oddehd.data.record.waveform_basis`).
     """
     basis = waveform_basis(path, n_links=n_links, frame_rate=frame_rate, cell=cell,
                            smoothing_degree=smoothing_degree, plane_angle=plane_angle,
@@ -209,19 +96,6 @@ def modulus_from_file(path, *, n_links=N_LINKS, sperm_number=3.0, drag_ratio=0.5
     return ds
 
 
-def tracked_record(path, prepared, n_links, smoothing_degree, plane_angle, seed):
-    """(basis, relative angles, :func:`oddehd.data.tracking.record_noise`) of a
-    :class:`oddehd.data.record.PreparedRecord`."""
-    from .data.tracking import record_noise
-
-    waveform, basis = checked_basis(prepared.record, path, n_links, smoothing_degree,
-                                    plane_angle)
-    return basis, waveform, record_noise(
-        prepared.data, prepared.denoised, waveform.sigma, basis, smoothing_degree, seed, path,
-        prepared.record.attrs.get("frame", "body"),
-        waveform.attrs.get("projection_angle_deg", plane_angle))
-
-
 def modulus_from_data_file(path, *, viscosity_pa_s, flagellum_radius_um=0.25,
                            flagellum_length_um=None, noise="multiplicative",
                            estimator="parametric", n_bootstrap=40, block_beats=2.0, kd=KD,
@@ -234,7 +108,7 @@ def modulus_from_data_file(path, *, viscosity_pa_s, flagellum_radius_um=0.25,
     The normal form is fitted to the record's (q1, q2) (with the tracking noise,
     estimated from the points, corrected for), and the modulus on its limit cycle is
     computed in physical units with 95 % bands
-    (:func:`oddehd.figures.modulus_from_data.modulus_from_data`), one of them the
+    (:func:`oddehd.analysis.modulus_from_data.modulus_from_data`), one of them the
     change with a smoothing of two more degrees.
 
     Parameters
@@ -247,9 +121,9 @@ def modulus_from_data_file(path, *, viscosity_pa_s, flagellum_radius_um=0.25,
     flagellum_length_um : float, optional
         Default: measured from the centrelines (required for a tangent-angle record).
     noise, estimator, n_bootstrap, block_beats, kd, n_draws, seed :
-        See :func:`oddehd.figures.modulus_from_data.modulus_from_data`.
+        See :func:`oddehd.analysis.modulus_from_data.modulus_from_data`.
     n_links, frame_rate, cell, smoothing_degree, plane_angle, denoise, frame :
-        As :func:`waveform_basis`.
+        As :func:`oddehd.data.record.waveform_basis`.
     n_phase, nu_hat_max_over_2pi, n_nu_hat :
         Phase samples and the nu_hat grid.
     progress : callable, optional
@@ -259,8 +133,8 @@ def modulus_from_data_file(path, *, viscosity_pa_s, flagellum_radius_um=0.25,
     -------
     xarray.Dataset
     """
-    from .data.tracking import length_scale_um
-    from .figures.modulus_from_data import modulus_from_data
+    from ..data.tracking import length_scale_um
+    from .modulus_from_data import modulus_from_data
 
     data = load_waveform(path, frame_rate=frame_rate, cell=cell)
     units = data.time.attrs.get("units")
@@ -302,12 +176,6 @@ def modulus_from_data_file(path, *, viscosity_pa_s, flagellum_radius_um=0.25,
     return ds
 
 
-def record_attributes(record):
-    """The choices made on the way from the file (denoising, frame) as attributes."""
-    return {k: v for k, v in record.attrs.items()
-            if k.startswith(("denoise_", "frame", "tracking_noise_"))}
-
-
 def noise_from_file(path, *, noise=("additive", "multiplicative"),
                     estimator=("linear", "parametric"), select_model=True, n_links=N_LINKS,
                     frame_rate=None, cell=None, smoothing_degree=SMOOTHING_DEGREE,
@@ -323,20 +191,22 @@ def noise_from_file(path, *, noise=("additive", "multiplicative"),
     path : str or pathlib.Path
         A NetCDF file with ``q`` on (``time``, ``mode``) and a ``time`` coordinate
         (such as the workflow's ``shape_basis.nc``), or any waveform file that
-        :func:`modulus_from_file` reads (its PCA as there: :func:`waveform_basis`).
+        :func:`modulus_from_file` reads (its PCA as there:
+        :func:`oddehd.data.record.waveform_basis`).
     noise, estimator, select_model :
         See :func:`oddehd.stochastic.inference.fit_normal_form`.
     n_links, frame_rate, cell, smoothing_degree, plane_angle, denoise, frame :
-        For waveform files, as :func:`waveform_basis`.
+        For waveform files, as :func:`oddehd.data.record.waveform_basis`.
 
     Returns
     -------
     xarray.Dataset
-        :func:`oddehd.figures.noise_fit.noise_fit_dataset`.
+        :func:`oddehd.analysis.noise_fit.noise_fit_dataset`.
     """
-    from .data.loaders import MissingVariableError, is_trajectory_file, load_trajectory
-    from .stochastic.inference import InferenceError
-    from .figures.noise_fit import noise_fit_dataset
+    from ..data.loaders import is_trajectory_file, load_trajectory
+    from ..errors import MissingVariableError
+    from ..errors import InferenceError
+    from .noise_fit import noise_fit_dataset
 
     tracking = {"tracking_noise_um": None, "measurement_noise": None}
     attrs = {}

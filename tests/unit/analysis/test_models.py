@@ -9,8 +9,8 @@ import xarray as xr
 import yaml
 from helpers.workflow import ROOT
 
-from oddehd.filament.elasticity import GeometryWarning, SparseCircleWarning
-from oddehd.figures.models import (at_sperm_numbers, sweep_block_dataset, sweep_grid,
+from oddehd.errors import GeometryWarning, SparseCircleWarning
+from oddehd.analysis.models import (at_sperm_numbers, sweep_block_dataset, sweep_grid,
                                    sweep_point_dataset)
 
 CONFIG = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
