@@ -37,7 +37,8 @@ from .errors import GeometryWarning, SparseCircleWarning
 from .provenance import code_digests, git_commit, with_provenance
 from .analysis.records import modulus_from_data_file, modulus_from_file, noise_from_file
 from .data.record import waveform_basis
-from .stochastic.inference import ESTIMATORS, FITTED_NOISE_MODELS, prefer_cpu
+from .stochastic.inference import ESTIMATORS, FITTED_NOISE_MODELS
+from .stochastic.sfi import prefer_cpu
 from .errors import InferenceWarning
 
 
@@ -238,7 +239,7 @@ def _compute(args):
                    smoothing_degree=args.smoothing_degree or None,
                    plane_angle=args.plane_angle, denoise=args.denoise, frame=args.frame)
     if args.command == "noise":
-        from .figures.plotting import plot_fig13
+        from .figures.noise import plot_fig13
 
         prefer_cpu()
 
@@ -263,7 +264,7 @@ def _compute(args):
                 args.bending_rigidity)
 
         def figure():
-            from .figures.plotting import plot_fig15
+            from .figures.from_data import plot_fig15
 
             return plot_fig15(ds, note=args.input.name)
 
@@ -276,7 +277,8 @@ def _compute(args):
         min_phase_fraction=args.min_phase_fraction, **reading)
 
     def figure():
-        from .figures.plotting import plot_modulus, subplots
+        from .figures.model import plot_modulus
+        from .figures.axes import subplots
 
         fig, ax = subplots(figsize=(4.2, 3.2))
         plot_modulus(ax, ds, float(ds.r[0]))

@@ -13,7 +13,8 @@ from pathlib import Path
 
 import xarray as xr
 
-#: Global attributes that say which code ran, not what it computed.
+#: Global attributes that say which code ran, not what it computed (also with a prefix:
+#: an input's, such as ``waveform_code_sha256``).
 CODE_ATTRIBUTES = ("git_commit", "code_sha256")
 
 
@@ -24,7 +25,7 @@ def _outputs(root):
 
 
 def _without_code(ds):
-    ds.attrs = {k: v for k, v in ds.attrs.items() if k not in CODE_ATTRIBUTES}
+    ds.attrs = {k: v for k, v in ds.attrs.items() if not k.endswith(CODE_ATTRIBUTES)}
     return ds
 
 

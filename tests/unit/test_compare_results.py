@@ -10,7 +10,8 @@ def _build(root, value, commit, image=b"png"):
     (root / "results" / "a").mkdir(parents=True)
     (root / "figures").mkdir()
     ds = xr.Dataset({"v": ("x", np.array([1.0, value]), {"units": "1"})},
-                    attrs={"git_commit": commit, "code_sha256": commit * 2, "title": "t"})
+                    attrs={"git_commit": commit, "code_sha256": commit * 2,
+                           "waveform_code_sha256": commit, "title": "t"})
     ds.to_netcdf(root / "results" / "a" / "d.nc")
     (root / "figures" / "f.png").write_bytes(image)
     return root

@@ -95,7 +95,8 @@ def test_importing_the_package_switches_nothing_for_the_process():
     # The raw rcParams value: reading rcParams["backend"] would itself resolve it.
     code = ("import sys, matplotlib; raw = lambda: dict.__getitem__(matplotlib.rcParams, "
             "'backend'); before = raw(); "
-            "import oddehd, oddehd.figures.plotting, oddehd.stochastic.inference; "
+            "import oddehd, oddehd.figures.model, oddehd.figures.noise, oddehd.figures.from_data, "
+            "oddehd.figures.verification, oddehd.stochastic.inference; "
             "from oddehd import Filament; "
             "print(raw() is before, 'jax' in sys.modules, 'matplotlib.pyplot' in sys.modules)")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,

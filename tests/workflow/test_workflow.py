@@ -201,9 +201,13 @@ def test_a_library_change_reruns_exactly_the_jobs_that_run_it(built_workflow, tm
                                      "sample_modulus_of_fig15": 1, "one_cell": 1,
                                      "plot_fig16": 1, "reproduce_all": 1}
     restore_module(workdir, "stochastic/noise")
-    edit_module(workdir, "figures/plotting", "\n_CHANGED = 1\n")
+    edit_module(workdir, "figures/axes", "\n_CHANGED = 1\n")
     assert planned_jobs(workdir) == PLOTS
-    restore_module(workdir, "figures/plotting")
+    restore_module(workdir, "figures/axes")
+    edit_module(workdir, "figures/noise", "\n_CHANGED = 1\n")  # a topic: its plots only
+    assert planned_jobs(workdir) == {"plot_fig5": 1, "plot_noise": 1, "plot_fig13": 1,
+                                     "reproduce_all": 1}
+    restore_module(workdir, "figures/noise")
     # The RFT code (and the Filament): the jobs that solve the filament's hydrodynamics,
     # not the waveforms and bases (they need its geometry only), nor the normal-form
     # trajectory, the noise or its fit.

@@ -4,7 +4,7 @@ human sperm data of Fig. 15, and each row of the samples sheet)."""
 from oddehd.analysis.records import modulus_from_data_file
 from oddehd.io import write_netcdf
 from oddehd.script import run
-from oddehd.stochastic.inference import prefer_cpu
+from oddehd.stochastic.sfi import prefer_cpu
 
 
 def main(input, output, params, stamp):

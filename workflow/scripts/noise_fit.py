@@ -7,7 +7,7 @@ from oddehd.analysis.noise_fit import noise_fit_dataset
 from oddehd.io import read_netcdf, write_netcdf
 from oddehd.data.record import prepare_record
 from oddehd.script import run
-from oddehd.stochastic.inference import prefer_cpu
+from oddehd.stochastic.sfi import prefer_cpu
 
 
 def main(input, output, params, stamp):

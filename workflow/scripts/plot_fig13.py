@@ -1,7 +1,7 @@
 """Fig. 13: the noisy limit cycle inferred from the human sperm data."""
 
 from oddehd.io import read_netcdf, save_figure
-from oddehd.figures.plotting import plot_fig13
+from oddehd.figures.noise import plot_fig13
 from oddehd.script import run
 
 

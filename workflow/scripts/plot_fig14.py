@@ -1,7 +1,7 @@
 """Fig. 14: the odd-bending modulus under four hydrodynamic models."""
 
 from oddehd.io import read_netcdf, save_figure
-from oddehd.figures.plotting import plot_fig14
+from oddehd.figures.model import plot_fig14
 from oddehd.script import run
 
 

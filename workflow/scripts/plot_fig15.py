@@ -1,7 +1,7 @@
 """Fig. 15: the odd-bending modulus of the human sperm data from the record alone."""
 
 from oddehd.io import read_netcdf, save_figure
-from oddehd.figures.plotting import plot_fig15
+from oddehd.figures.from_data import plot_fig15
 from oddehd.script import run
 
 

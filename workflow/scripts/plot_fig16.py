@@ -1,6 +1,6 @@
 """Fig. 16: one cell, several records, side by side."""
 
-from oddehd.figures.plotting import plot_fig16
+from oddehd.figures.from_data import plot_fig16
 from oddehd.io import read_netcdf, save_figure
 from oddehd.script import run
 

@@ -1,7 +1,7 @@
 """Fig. 2 (a, b): leading PCA modes of the human sperm data and its (q1, q2) orbit."""
 
 from oddehd.io import read_netcdf, save_figure
-from oddehd.figures.plotting import plot_fig2
+from oddehd.figures.model import plot_fig2
 from oddehd.script import run
 
 

@@ -1,7 +1,7 @@
 """Fig. 5 inset: a q1-q2 trajectory spiralling onto the limit cycle."""
 
 from oddehd.io import read_netcdf, save_figure
-from oddehd.figures.plotting import plot_fig5
+from oddehd.figures.noise import plot_fig5
 from oddehd.script import run
 
 

@@ -1,7 +1,7 @@
 """Waveforms of the simulated flagellum and its odd-bending modulus (Figs 6, 7, 8)."""
 
 from oddehd.io import read_netcdf, save_figure
-from oddehd.figures.plotting import plot_model_figure
+from oddehd.figures.model import plot_model_figure
 from oddehd.script import run
 
 

@@ -1,7 +1,7 @@
 """Fig. 9 (steady distribution and current) and Fig. 10 (J and entropy production)."""
 
 from oddehd.io import read_netcdf, save_figure
-from oddehd.figures.plotting import plot_fig9, plot_fig10
+from oddehd.figures.noise import plot_fig9, plot_fig10
 from oddehd.script import run
 
 

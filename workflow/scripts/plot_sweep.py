@@ -1,7 +1,7 @@
 """Summary figure of a parameter sweep: modulus peaks against Sp and the wavenumber."""
 
 from oddehd.io import read_netcdf, save_figure
-from oddehd.figures.plotting import plot_sweep
+from oddehd.figures.model import plot_sweep
 from oddehd.script import run
 
 

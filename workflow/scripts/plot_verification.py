@@ -1,7 +1,7 @@
 """Figs 3, 11 and 12: elastic matrix, swimming formula, convergence."""
 
 from oddehd.io import read_netcdf, save_figure
-from oddehd.figures.plotting import plot_fig3, plot_fig11, plot_fig12
+from oddehd.figures.verification import plot_fig3, plot_fig11, plot_fig12
 from oddehd.script import run
 
 

@@ -3,7 +3,7 @@ smoothed by its authors and raw from the tracker), each through the modulus from
 record alone (:func:`oddehd.analysis.records.modulus_from_data_file`), side by side.
 
 The dataset (:func:`one_cell_dataset`; the plot is
-:func:`oddehd.figures.plotting.plot_fig16`) lays the records' moduli with their 95 % bands
+:func:`oddehd.figures.from_data.plot_fig16`) lays the records' moduli with their 95 % bands
 on one ``sample`` axis,
 with a table (length, beat frequency, tracking noise, odd peak and its interval, whether
 the peak lies in the reference record's band) and one frame of one record drawn raw,

@@ -14,6 +14,9 @@ _MODULES = {
     "sde": "simulate trajectories normal_draws",
     "trajectory": "check_trajectory check_time",
     ".errors": "WaveformError InferenceError InferenceWarning",
-    "inference": "fit_normal_form fit_constants areal_velocity recommended_estimator",
+    "inference": "fit_normal_form fit_constants",
+    "fit_statistics": "areal_velocity",
+    "measurement_noise": "recommended_estimator measurement_bias",
+    "sfi": "prefer_cpu",
 }
 __all__, __getattr__, __dir__ = lazy_exports(__name__, _MODULES)

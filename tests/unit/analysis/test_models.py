@@ -113,7 +113,7 @@ def test_the_summary_figure_has_a_column_per_setting_and_marks_the_points_left_o
     """plot_sweep: two rows per (n_links, hydrodynamics) column; the line nu_hat = nu;
     the heights divided by Sp^4 (the same curve whatever the sperm numbers); a cross at
     the foot of both panels for each circle that is NaN."""
-    from oddehd.figures.plotting import plot_sweep
+    from oddehd.figures.model import plot_sweep
 
     grid = sweep_grid(one_point_per_block)
     grid["odd_position"][dict(wavenumber_over_2pi=0, n_links=1, drag_ratio=0,

@@ -159,7 +159,7 @@ def test_the_command_draws_fig15(record_file, from_data):
 def test_fig15c_calls_the_high_rigidity_the_stiff_end(from_data, rigidity):
     """Panel (c) labels the larger rigidity "stiff end" whichever order it is given in
     (a library call is not checked as the command and the config are)."""
-    from oddehd.figures.plotting import plot_fig15
+    from oddehd.figures.from_data import plot_fig15
 
     fig = plot_fig15(from_data["um"], bending_rigidity_pn_um2=rigidity)
     labels = [t.get_text() for t in fig.axes[2].get_xticklabels()]

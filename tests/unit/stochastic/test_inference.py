@@ -14,7 +14,9 @@ import pytest
 import xarray as xr
 from helpers.workflow import ROOT
 
-from oddehd.stochastic.inference import ELASTIC, NORMAL_FORM_TERMS, areal_velocity, fit_normal_form
+from oddehd.stochastic.fit_statistics import areal_velocity
+from oddehd.stochastic.inference import ELASTIC, fit_normal_form
+from oddehd.stochastic.sfi import NORMAL_FORM_TERMS
 from oddehd.stochastic.noise import NoisyLimitCycle
 from oddehd.stochastic.sde import trajectories
 from oddehd.stochastic.normal_form import NormalForm
@@ -230,7 +232,7 @@ def test_bad_trajectories_are_refused(change, message):
 
 
 def test_the_recommended_estimator_follows_the_sampling_and_the_measurement_noise():
-    from oddehd.stochastic.inference import MAX_LINEAR_RATIO, recommended_estimator
+    from oddehd.stochastic.measurement_noise import MAX_LINEAR_RATIO, recommended_estimator
 
     assert recommended_estimator(64, 0.0) == "linear"
     assert recommended_estimator(8.8, 0.0) == "parametric"
@@ -256,9 +258,9 @@ def test_frames_dropped_from_a_trajectory_are_gaps():
 
 
 def _sfi_class():
-    from oddehd.stochastic.inference import _sfi
+    from oddehd.stochastic.sfi import import_sfi
 
-    return _sfi().OverdampedLangevinInference
+    return import_sfi().OverdampedLangevinInference
 
 
 def test_an_entropy_production_sfi_cannot_form_is_nan_with_a_warning(monkeypatch):
@@ -379,7 +381,7 @@ def test_the_measurement_bias_of_each_diffusion_basis_in_closed_form():
     """A constant bias B of the local diffusion estimates, fitted on a circle of radius
     r sampled uniformly in phase: additive D gains tr(B) / 2; multiplicative D_r and
     D_theta each gain tr(B) / (2 r^2) (q q^T and Jq Jq^T average to r^2 I / 2)."""
-    from oddehd.stochastic.inference import measurement_bias
+    from oddehd.stochastic.measurement_noise import measurement_bias
 
     phi = 2 * np.pi * np.arange(400) / 400
     r = 0.7

@@ -8,7 +8,8 @@ import jax.monitoring
 import numpy as np
 
 from oddehd.stochastic import _sfi_programs
-from oddehd.stochastic.inference import _bases, fit_constants, fit_normal_form
+from oddehd.stochastic.inference import fit_constants, fit_normal_form
+from oddehd.stochastic.sfi import sfi_bases
 from oddehd.stochastic.noise import NoisyLimitCycle
 from oddehd.stochastic.normal_form import NormalForm
 from oddehd.stochastic.sde import trajectories
@@ -61,13 +62,13 @@ def test_a_full_parametric_fit_is_the_same_with_shared_programs():
 
 
 def test_only_runners_of_understood_configurations_share():
-    psf = _bases()[0].to_psf()
-    assert _bases()[0].to_psf() is psf  # one PSF per shared basis
+    psf = sfi_bases()[0].to_psf()
+    assert sfi_bases()[0].to_psf() is psf  # one PSF per shared basis
     runner = types.SimpleNamespace(_F=psf, _aux_models=(), _n_sub=2, _w=0.0,
                                    _integrator="rk4", _coll=object(), _chunk_fn={})
     key = _sfi_programs._config_key(runner)
     assert key is not None and ("_coll", runner._coll) not in key
     assert _sfi_programs._config_key(types.SimpleNamespace(**vars(runner) | {"_n_sub": 4})) != key
-    for other in ({"_F": _bases()[0].root}, {"_aux_models": (object(),)},
+    for other in ({"_F": sfi_bases()[0].root}, {"_aux_models": (object(),)},
                   {"_jitter": np.array(1e-7)}):
         assert _sfi_programs._config_key(types.SimpleNamespace(**vars(runner) | other)) is None

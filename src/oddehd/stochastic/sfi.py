@@ -1,0 +1,201 @@
+"""The adapter to StochasticForceInference (SFI; Frishman & Ronceray 2020, Amiri et al.
+2024; JAX, the ``inference`` extra): its import at the first fit, the bases of the
+normal form, of a general cubic drift and of each noise model's diffusion, SFI's
+inference object on a trajectory (NaN rows, the joins between a resample's blocks,
+masked), its drift and diffusion fits, and whatever SFI or JAX raises as one
+:class:`oddehd.errors.InferenceError` naming the step.  The physics of the fit is in
+:mod:`oddehd.stochastic.inference`.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import functools
+import os
+import warnings
+from pathlib import Path
+
+import numpy as np
+
+from ..errors import InferenceError, InferenceWarning
+from ..stopping import check_stop
+from . import _sfi_programs
+from .measurement_noise import increments
+
+__all__ = ["NORMAL_FORM_TERMS", "COMPLEMENT_TERMS", "prefer_cpu", "import_sfi", "sfi_bases",
+           "sfi_step", "collection", "entropy_production_sfi", "diffusion_fit",
+           "sandwich_covariance", "drift_fit", "reusing_programs"]
+
+
+#: Labels of the terms of the general cubic drift (normal form first).
+NORMAL_FORM_TERMS = ("q", "Jq", "r2 q", "r2 Jq")
+
+
+COMPLEMENT_TERMS = ("1 ey", "1 ex", "x ey", "y ey", "x2 ex", "xy ex", "y2 ex", "x2 ey",
+                    "xy ey", "y2 ey", "xy2 ex", "y3 ex", "x3 ey", "x2y ey", "xy2 ey", "y3 ey")
+
+
+def prefer_cpu():
+    """Ask JAX for the CPU unless ``$JAX_PLATFORMS`` says otherwise: a fit of two
+    coordinates gains nothing from an accelerator, and probing for one costs seconds.
+    Call it before the first fit (JAX reads the variable when it starts); the command
+    and the workflow's fitting scripts do."""
+    os.environ.setdefault("JAX_PLATFORMS", "cpu")
+
+
+def import_sfi():
+    """Import SFI (the ``inference`` extra) with double precision and JAX's persistent
+    compilation cache (most of a small fit's time is XLA compilation; $ODDEHD_JAX_CACHE,
+    default ~/.cache/oddehd/jax, empty to turn it off), at the first fit, not on import.
+    The platform is JAX's choice ($JAX_PLATFORMS: :func:`prefer_cpu`)."""
+    try:
+        import jax
+        import SFI
+    except ImportError as err:
+        raise InferenceError(f"the noise fit needs StochasticForceInference and JAX ({err}): "
+                             "pip install 'oddehd[inference]'") from None
+    jax.config.update("jax_enable_x64", True)
+    cache = os.environ.get("ODDEHD_JAX_CACHE",
+                           str(Path(os.environ.get("XDG_CACHE_HOME", Path.home() / ".cache"))
+                               / "oddehd" / "jax"))
+    if cache:
+        jax.config.update("jax_compilation_cache_dir", cache)
+        jax.config.update("jax_persistent_cache_min_compile_time_secs", 0.0)
+    return SFI
+
+
+@functools.cache
+def sfi_bases():
+    """SFI bases: the normal form's four fields, the general cubic drift (normal form
+    first, then a complement spanning the other cubic fields), and the diffusion
+    tensors of each noise model.  Built once per process: SFI's traced programs hang
+    on the basis objects, so later fits reuse them (a second linear fit takes 0.4 s
+    instead of 1.0 s; the results are identical), and each hands out one PSF, whose
+    parametric programs later fits share (:mod:`._sfi_programs`)."""
+    import jax.numpy as jnp
+
+    from SFI.bases import identity_matrix_basis, ones_basis, unit_axes, x_components
+    from SFI.statefunc import make_basis
+
+    x, y = x_components(2)
+    ex, ey = unit_axes(2)
+    r2 = x * x + y * y
+    q, jq = x * ex + y * ey, x * ey - y * ex
+    normal_form = q & jq & (r2 * q) & (r2 * jq)
+    one = ones_basis(2)
+    complement = [one * ey, one * ex, x * ey, y * ey,
+                  x * x * ex, x * y * ex, y * y * ex, x * x * ey, x * y * ey, y * y * ey,
+                  x * y * y * ex, y * y * y * ex, x * x * x * ey, x * x * y * ey,
+                  x * y * y * ey, y * y * y * ey]
+    cubic = normal_form
+    for term in complement:
+        cubic = cubic & term
+
+    def multiplicative(X):
+        jx = jnp.stack([-X[1], X[0]])
+        return jnp.stack([jnp.outer(X, X), jnp.outer(jx, jx)], axis=-1)
+
+    diffusion = {"additive": identity_matrix_basis(2),
+                 "multiplicative": make_basis(multiplicative, dim=2, rank=2, n_features=2)}
+    shared = _sfi_programs.shared_basis
+    return (shared(normal_form), shared(cubic),
+            {name: shared(basis) for name, basis in diffusion.items()})
+
+
+@contextlib.contextmanager
+def sfi_step(name):
+    """Whatever SFI or JAX raises inside becomes an :class:`InferenceError` naming the
+    step: the cause is the trajectory (or a limit of SFI's), not our code.  A safe point
+    of a stop request before and after (:func:`oddehd.stopping.check_stop`: JAX can
+    swallow the signal's exception)."""
+    check_stop()
+    try:
+        yield
+        check_stop()
+    except Exception as err:
+        raise InferenceError(f"{name} failed ({type(err).__name__}: "
+                             f"{' '.join(str(err).split())})") from err
+
+
+def collection(x, dt):
+    """SFI's inference object on ``x``; NaN rows (joins between blocks) are masked."""
+    SFI = import_sfi()
+    valid = np.all(np.isfinite(x), axis=1)
+    if valid.all():
+        data = SFI.TrajectoryCollection.from_arrays(X=x, dt=dt)
+    else:
+        data = SFI.TrajectoryCollection.from_arrays(X=np.where(valid[:, None], x, 0.0), dt=dt,
+                                                    mask=valid)
+    return SFI.OverdampedLangevinInference(data)
+
+
+def entropy_production_sfi(inf):
+    """SFI's entropy production of a linear fit, or NaN with an :class:`InferenceWarning`
+    where SFI cannot form it (its error bar is the square root of ``2 DeltaS + (2
+    N_b)^2``, complex when an ill-conditioned Gram matrix makes ``DeltaS`` very negative:
+    seen with strong tracking noise)."""
+    try:
+        return inf.compute_entropy_production()
+    except (TypeError, ValueError, ArithmeticError) as err:
+        warnings.warn("SFI's entropy production cannot be formed from this trajectory "
+                      f"({type(err).__name__}: {' '.join(str(err).split())}); "
+                      "entropy_production_sfi is NaN", InferenceWarning, stacklevel=2)
+        return {"Sdot_debiased": np.nan, "Sdot_error": np.nan}
+
+
+def diffusion_fit(inf, basis, linear, robust=False):
+    """Noise strengths and their variances of one diffusion fit on ``inf`` (with the
+    WeakNoise stencil, whose measurement-noise bias is known, when ``robust``)."""
+    if linear:
+        inf.infer_diffusion_linear(basis, **({"M_mode": "WeakNoise"} if robust else {}))
+    else:
+        inf.infer_diffusion(basis, n_substeps=2)
+    inf.compute_diffusion_error()
+    d = np.asarray(inf.diffusion_coefficients, dtype=float)
+    cov = inf.diffusion_inferred.param_cov
+    var = np.full(d.shape, np.nan) if cov is None else np.diag(np.asarray(cov, dtype=float))
+    return d, var
+
+
+def sandwich_covariance(force, diffusion, fields, x, dt):
+    """Covariance of linear drift coefficients under state-dependent noise.
+
+    SFI's ``G^-1`` assumes the constant mean diffusion; the moments
+    ``M = sum dx . A^-1 b`` (``A = 2 D_mean``) have the variance
+    ``H = sum dt b^T A^-1 (2 D(q)) A^-1 b``, so ``Cov = G^-1 H G^-T``
+    (equal to ``G^-1`` for constant noise; the shifted Gram of the noise-robust
+    estimator is not symmetric).
+    """
+    start, _ = increments(x)  # Ito: start points of the increments used
+    b = np.asarray(fields(start), dtype=float)  # (time, d, term)
+    d = np.asarray(diffusion.diffusion_inferred(start), dtype=float)
+    a_inv = np.asarray(force.A_inv, dtype=float)
+    h = 2 * dt * np.einsum("tma,mn,tnp,pq,tqb->ab", b, a_inv, d, a_inv, b, optimize=True)
+    g_inv = np.linalg.inv(np.asarray(force.force_G, dtype=float))
+    return g_inv @ h @ g_inv.T
+
+
+def drift_fit(x, dt, estimator, basis, corrected=False, robust=False):
+    """SFI's inference object after its drift fit on ``basis`` with ``estimator``:
+    the noise-robust variants when ``robust``; with a known measurement noise
+    (``corrected``) the linear family normalises by the WeakNoise diffusion."""
+    inf = collection(x, dt)
+    if estimator == "linear":
+        inf.compute_diffusion_constant(**({"method": "WeakNoise"} if corrected else {}))
+        inf.infer_force_linear(basis, preset="robust" if robust else
+                               ("clean" if corrected else "auto"))
+    else:
+        # Clean (model-generated or smoothed) data at coarse sampling: no
+        # measurement-noise instrument (SFI's advice), two RK4 substeps.
+        inf.infer_force(basis, eiv=bool(robust), n_substeps=2)
+    return inf
+
+
+def reusing_programs(fit):
+    """``fit`` with SFI's compiled parametric programs shared between its fits and
+    those of earlier calls (:mod:`oddehd.stochastic._sfi_programs`)."""
+    @functools.wraps(fit)
+    def wrapper(*args, **kwargs):
+        with _sfi_programs.shared():
+            return fit(*args, **kwargs)
+    return wrapper
