@@ -18,7 +18,7 @@ import numpy as np
 
 from oddehd.stochastic.noise import NoisyLimitCycle
 from oddehd.stochastic.normal_form import NormalForm
-from oddehd.stochastic import sde
+from oddehd.stochastic import sde, sde_kernels
 from oddehd.stochastic.sde import simulate
 
 NORMAL_FORM = NormalForm(ke=-1.0, ko=1.0, kn=1.0, kno=1.0)
@@ -34,16 +34,16 @@ def rate(noise, t_burn, t_run, n_traj=4096, dt=2e-3):
 @numba.njit(nogil=True, fastmath=True)
 def _draws(chunk, n_chunks, n_traj, n_steps, out, stop):
     """The simulations' random-number work alone: each chunk's trajectories in lanes of
-    sde.LANES, two normals a step, summed (so that nothing is optimised away)."""
-    for first in range(chunk, n_traj, n_chunks * sde.LANES):
-        n_l = min(sde.LANES, (n_traj - 1 - first) // n_chunks + 1)
+    sde_kernels.LANES, two normals a step, summed (so that nothing is optimised away)."""
+    for first in range(chunk, n_traj, n_chunks * sde_kernels.LANES):
+        n_l = min(sde_kernels.LANES, (n_traj - 1 - first) // n_chunks + 1)
         st = np.empty(n_l, dtype=np.uint64)
         acc = np.zeros(n_l)
         for lane in range(n_l):
-            st[lane] = sde._seed_state(7, first + lane * n_chunks)
+            st[lane] = sde_kernels._seed_state(7, first + lane * n_chunks)
         for _ in range(n_steps):
             for lane in range(n_l):
-                state, z1, z2 = sde._normal_pair(st[lane])
+                state, z1, z2 = sde_kernels._normal_pair(st[lane])
                 st[lane] = state
                 acc[lane] += z1 + z2
         for lane in range(n_l):

@@ -39,7 +39,6 @@ _RFT_MATRICES = 16
 _STOKESLET_COPIES = 5
 _FLOPS = 1e10
 _SDE_STEPS_PER_SECOND = 3e7
-_SDE_CHUNKS = 64  # oddehd.stochastic.sde.N_CHUNKS (not imported: that would load numba)
 #: Seconds of one block-bootstrap replicate of the public record (272 frames, 80 links).
 _SECONDS_PER_REPLICATE = 1.0
 
@@ -89,10 +88,11 @@ def filament_cost(what, n_links, samples=1, hydrodynamics=None, n_nu_hat=0):
     return Cost(what, memory, seconds * max(1, int(samples)))
 
 
-def simulation_cost(what, trajectory_steps, threads=1, n_r=0, n_q=0):
+def simulation_cost(what, trajectory_steps, chunks, threads=1, n_r=0, n_q=0):
     """Cost of an SDE run of ``trajectory_steps`` steps in all (trajectories times
-    steps each), with histograms of ``n_r`` and ``n_q x n_q`` bins per chunk."""
-    memory = 8.0 * _SDE_CHUNKS * (float(n_r) + 3.0 * float(n_q) ** 2) + 1e6
+    steps each), with histograms of ``n_r`` and ``n_q x n_q`` bins in each of its
+    ``chunks`` (:data:`oddehd.stochastic.chunks.N_CHUNKS`)."""
+    memory = 8.0 * chunks * (float(n_r) + 3.0 * float(n_q) ** 2) + 1e6
     seconds = float(trajectory_steps) / (_SDE_STEPS_PER_SECOND * max(1, int(threads)))
     return Cost(what, memory, seconds)
 

@@ -17,6 +17,7 @@ from .atomic import free_bytes
 from .budget import (Cost, bootstrap_cost, check, filament_cost, format_bytes, format_seconds,
                      simulation_cost)
 from .errors import BudgetError, WorkWarning
+from .stochastic.chunks import N_CHUNKS
 
 __all__ = ["non_finite_keys", "config_costs", "check_config", "sweep_points", "sweep_totals",
            "read_samples"]
@@ -115,14 +116,14 @@ def config_costs(config):
     # the multiplicative model and the literal tensor).
     steps *= 1 + 2 * len(noise["sweep"]) / 8
     costs.append(simulation_cost(
-        f"noise.simulation (n_traj = {sim['n_traj']}, histogram n_q = {hist['n_q']})", steps, 2,
-        hist["n_r"], hist["n_q"]))
+        f"noise.simulation (n_traj = {sim['n_traj']}, histogram n_q = {hist['n_q']})", steps,
+        N_CHUNKS, 2, hist["n_r"], hist["n_q"]))
     fit = config["human_sperm"]["noise_fit"]
     fsim, fhist = fit["simulation"], fit["histogram"]
     steps = 1.1 * fsim["n_traj"] * fsim["n_periods"] * fsim["steps_per_period"] * len(fit["noise"])
     costs.append(simulation_cost(
         f"human_sperm.noise_fit.simulation (n_traj = {fsim['n_traj']}, histogram n_q = "
-        f"{fhist['n_q']})", steps, 1, fhist["n_r"], fhist["n_q"]))
+        f"{fhist['n_q']})", steps, N_CHUNKS, 1, fhist["n_r"], fhist["n_q"]))
     lc = config["limit_cycle_trajectory"]
     costs.append(_array("limit_cycle_trajectory.n_times", 2 * lc["n_times"]))
     mfd = config["human_sperm"]["modulus_from_data"]

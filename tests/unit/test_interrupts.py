@@ -86,8 +86,11 @@ def _stop(proc, sig, group=False):
 def test_sigint_stops_a_library_simulation():
     """simulate() in a plain script: a KeyboardInterrupt within a second (the threads'
     kernels check a stop flag), not when the simulation is done."""
-    code = ("from oddehd import NoisyLimitCycle, NormalForm, simulate; print('go', flush=True); "
+    # A short run first: with a cold numba cache the kernels compile (seconds in LLVM,
+    # where no signal is handled) before they can stop.
+    code = ("from oddehd import NoisyLimitCycle, NormalForm, simulate; "
             "lc = NoisyLimitCycle(NormalForm(-1, 1, 1, 1), 'multiplicative', 0.3, 0.3); "
+            "simulate(lc, n_traj=64, t_burn=0.0, t_run=0.01); print('go', flush=True); "
             f"simulate(lc, **{ENDLESS!r})")
     proc = _start([sys.executable, "-c", code])
     assert _first_line(proc.stdout) == "go\n"

@@ -11,7 +11,8 @@ _MODULES = {
     "normal_form": "NormalForm integrate_normal_form",
     "noise": ("NoisyLimitCycle NOISE_MODELS check_noise small_noise_areal_velocity "
               "literal_tensor_radial_drift"),
-    "sde": "simulate trajectories normal_draws",
+    "sde": "simulate trajectories",
+    "sde_kernels": "normal_draws",
     "trajectory": "check_trajectory check_time",
     ".errors": "WaveformError InferenceError InferenceWarning",
     "inference": "fit_normal_form fit_constants",

@@ -66,7 +66,7 @@ def test_no_limit_cycle_is_an_error():
 def test_the_sde_kernels_drift_is_the_normal_forms():
     """The numba kernel's copy of the drift (kept for speed) equals the one written form,
     NormalForm.planar_drift, on a grid and for odd and even constants of both signs."""
-    from oddehd.stochastic.sde import _drift
+    from oddehd.stochastic.sde_kernels import _drift
 
     g = np.linspace(-2.0, 2.0, 9)
     for ke, ko, kn, kno in [(-1.0, 1.0, 1.0, 0.0), (0.3, -2.0, 0.5, 1.5), (-30, 80, 30, -15)]:

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from oddehd.stochastic.noise import NoisyLimitCycle
-from oddehd.stochastic import sde
+from oddehd.stochastic import sde_kernels
 from oddehd.stochastic.sde import simulate, trajectories
 from oddehd.stochastic.normal_form import NormalForm
 
@@ -37,13 +37,14 @@ def test_ziggurat_layers_have_equal_area():
     from scipy.special import erfc
 
     f = lambda x: np.exp(-0.5 * x * x)  # noqa: E731
-    r = sde._ZIG_R
+    r = sde_kernels._ZIG_R
     v = r * f(r) + np.sqrt(np.pi / 2) * erfc(r / np.sqrt(2))
-    x = sde._ZIG_W * 2.0**52
+    x = sde_kernels._ZIG_W * 2.0**52
     np.testing.assert_allclose(x[0] * f(r), v, rtol=1e-12)
-    np.testing.assert_allclose(x[1:] * (sde._ZIG_FHI[1:] - sde._ZIG_FLO[1:]), v, rtol=1e-9)
-    np.testing.assert_allclose(sde._ZIG_FLO[1:], f(x[1:]), rtol=1e-15)
-    assert sde._ZIG_FHI[-1] == 1.0 and x[1] == r and np.all(np.diff(x[1:]) < 0)
+    np.testing.assert_allclose(x[1:] * (sde_kernels._ZIG_FHI[1:] - sde_kernels._ZIG_FLO[1:]), v,
+                               rtol=1e-9)
+    np.testing.assert_allclose(sde_kernels._ZIG_FLO[1:], f(x[1:]), rtol=1e-15)
+    assert sde_kernels._ZIG_FHI[-1] == 1.0 and x[1] == r and np.all(np.diff(x[1:]) < 0)
 
 
 def test_normal_generator_is_standard_normal():
@@ -53,19 +54,19 @@ def test_normal_generator_is_standard_normal():
     from scipy import stats
 
     n = 2_000_000
-    z = sde.normal_draws(7, 3, n)
+    z = sde_kernels.normal_draws(7, 3, n)
     assert stats.kstest(z, "norm").pvalue > 1e-3
     assert abs(z.mean()) < 5 / np.sqrt(n) and abs(z.var() - 1) < 5 * np.sqrt(2 / n)
     assert abs(stats.kurtosis(z)) < 5 * np.sqrt(24 / n) and abs(stats.skew(z)) < 5 * np.sqrt(6 / n)
-    for x in (sde._ZIG_R, 4.5):  # two-sided tail counts: Poisson within 5 sigma
+    for x in (sde_kernels._ZIG_R, 4.5):  # two-sided tail counts: Poisson within 5 sigma
         expected = 2 * n * stats.norm.sf(x)
         assert abs(np.sum(np.abs(z) > x) - expected) < 5 * np.sqrt(expected), x
-    r = sde._ZIG_R
+    r = sde_kernels._ZIG_R
     assert abs(np.sum(z > r) - np.sum(z < -r)) < 5 * np.sqrt(2 * n * stats.norm.sf(r))
     tail = np.abs(z[np.abs(z) > r])  # the shape of the tail, given |z| > r
     assert stats.kstest(tail, lambda x: 1 - stats.norm.sf(x) / stats.norm.sf(r)).pvalue > 1e-3
-    other = sde.normal_draws(7, 4, n)
-    for a, b in ((z[1:], z[:-1]), (z, other), (z, sde.normal_draws(8, 3, n))):
+    other = sde_kernels.normal_draws(7, 4, n)
+    for a, b in ((z[1:], z[:-1]), (z, other), (z, sde_kernels.normal_draws(8, 3, n))):
         assert abs(np.corrcoef(a, b)[0, 1]) < 5 / np.sqrt(n)
 
 
@@ -76,9 +77,9 @@ def test_streams_of_neighbouring_seeds_and_trajectories_do_not_overlap():
     200 000 of (7, 3).  With a start linear in the seed, seed 8's stream was seed 7's
     shifted by one draw and every value appeared; the simulated trajectories of
     seeds 0 and 2 had a correlation of 0.9999."""
-    reference = set(sde.normal_draws(7, 3, 200_000).tolist())
+    reference = set(sde_kernels.normal_draws(7, 3, 200_000).tolist())
     for seed, index in ((8, 3), (9, 3), (11, 3), (7, 4), (7, 5), (6, 3), (5, 3)):
-        head = sde.normal_draws(seed, index, 1000)
+        head = sde_kernels.normal_draws(seed, index, 1000)
         assert not reference.intersection(head.tolist()), (seed, index)
 
 
@@ -185,8 +186,8 @@ def test_bad_arguments():
 def test_the_lanes_exponential_is_within_a_few_ulp_of_numpys():
     """The polynomial exponential of the multiplicative steps (it vectorises, np.exp
     does not) on its whole range, to 4 ulp."""
-    x = np.linspace(-sde.EXP_SMALL, sde.EXP_SMALL, 20001)
-    fast = np.array([sde._exp_small(v) for v in x])
+    x = np.linspace(-sde_kernels.EXP_SMALL, sde_kernels.EXP_SMALL, 20001)
+    fast = np.array([sde_kernels._exp_small(v) for v in x])
     assert np.max(np.abs(fast / np.exp(x) - 1)) <= 4 * np.finfo(float).eps
 
 
@@ -195,8 +196,8 @@ def test_a_lane_step_is_the_exact_step_or_says_it_is_not(w1, exact):
     """Within the polynomial's range the lanes' step agrees with np.exp's to rounding;
     beyond it, it says so (and the simulation repeats that step with np.exp)."""
     args = (np.log(1.2), 0.3, 1.2, -1.0, 1.0, 1.0, 1.0, 0.5, 0.5, w1, -0.02, 2e-3)
-    u, th, r, ok = sde._step_polar(*args, False)
-    ue, the, re, _ = sde._step_polar(*args)
+    u, th, r, ok = sde_kernels._step_polar(*args, False)
+    ue, the, re, _ = sde_kernels._step_polar(*args)
     assert ok == exact
     assert (u, th) == (ue, the)
     if exact:
