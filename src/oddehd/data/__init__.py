@@ -12,8 +12,9 @@ from .._lazy import lazy_exports
 _MODULES = {
     "loaders": "load_waveform load_trajectory validate_waveform HEAD_VECTORS",
     ".errors": "WaveformError MissingVariableError FrameError WaveformWarning DenoiseWarning",
-    "denoise": ("denoise_centrelines DENOISE_METHODS WhittakerSmoother noise_spectrum "
-                "tracking_noise_model error_spectrum"),
+    "denoise": "denoise_centrelines DENOISE_METHODS",
+    "smoother": "WhittakerSmoother",
+    "noise_model": "noise_spectrum tracking_noise_model error_spectrum",
     "frames": "body_frame frame_evidence roll_from_beat FRAMES",
     "record": "prepare_record PreparedRecord",
     "beat": "beat_diagnostics spectral_frequency wave_direction mode_direction",

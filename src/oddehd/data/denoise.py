@@ -10,15 +10,15 @@ but the record can: errors are independent between frames, the beat is not, so a
 mode's error is the temporally white part of its coefficients (the median of their
 periodogram over frequencies, which the beat's narrow lines do not move).  That
 estimate is clean on the modes shorter than any flagellar shape
-(:data:`NOISE_SCALE_UM`, half-wavelength), where ``a`` and ``b`` are fitted; the
+(:data:`oddehd.data.noise_model.NOISE_SCALE_UM`, half-wavelength), where ``a`` and ``b`` are fitted; the
 model carries it to the longer modes, where the beat's own aliased harmonics at a low
 frame rate would pass for noise.
 
 Each coordinate is smoothed against the point index by the discrete smoothing spline
-of order 3 (the Whittaker smoother, :class:`WhittakerSmoother`: one smoother for every
+of order 3 (the Whittaker smoother, :class:`oddehd.data.smoother.WhittakerSmoother`: one smoother for every
 frame and coordinate, so that it commutes with rotations), with the least smoothing
 that brings the *tangent angle's* error (the quantity the pipeline uses, under that
-error covariance) down to :data:`MAX_ANGLE_ERROR`: where the angle is linear in the
+error covariance) down to :data:`oddehd.data.smoother.MAX_ANGLE_ERROR`: where the angle is linear in the
 error, and never more than the smoothing of least per-frame risk (Stein's unbiased
 estimate for the tangent).  More smoothing would lower the per-frame error further,
 but that error averages out over frames and the fit corrects for it, while the
@@ -37,55 +37,55 @@ from __future__ import annotations
 import warnings
 
 import numpy as np
-from scipy.fft import dct
 from scipy.interpolate import CubicSpline
-from scipy.optimize import nnls
 from scipy.stats import chi2
 
-from ..errors import WaveformError
-from ..errors import DenoiseWarning
+from ..errors import DenoiseWarning, WaveformError
+from .noise_model import dct_matrix, tracking_noise_model
+from .smoother import MAX_ANGLE_ERROR, SMOOTHER_ORDER, choose_lambda, smoother_for
 
-__all__ = ["DENOISE_METHODS", "NOISE_SCALE_UM", "FAILED_LENGTH", "OUTLIER_PROBABILITY",
-           "WhittakerSmoother", "noise_spectrum", "tracking_noise_model", "error_spectrum",
-           "angle_error", "tangent_risk", "MAX_ANGLE_ERROR", "denoise_centrelines", "coordinates"]
+__all__ = ["DENOISE_METHODS", "OUTLIER_PROBABILITY", "OUTLIER_FLOOR", "SMOOTH_RECORD",
+           "OUTLIER_ROUNDS", "FAILED_LENGTH", "JUMP_SIGMAS", "MAX_FAILED_FRACTION",
+           "ARCLENGTH_SUBDIVISIONS", "coordinates", "denoise_centrelines"]
+
 
 #: Ways of denoising a centreline record.
 DENOISE_METHODS = ("spline", "none")
-#: Half-wavelength (um) below which a mode along the flagellum holds no shape of the
-#: beat (a bending mode that short relaxes in well under a millisecond), only error:
-#: the modes on which the error model is fitted.
-NOISE_SCALE_UM = 2.5
-#: Fewest such modes for the two-part error model; with fewer, white error from the
-#: fourth differences of the points.
-MIN_NOISE_MODES = 6
+
+
 #: A point whose residual has a chi-square probability below this under the error
 #: model is an outlier (one in a million: about 0.03 false ones in the public record).
 OUTLIER_PROBABILITY = 1e-6
+
+
 #: ... and whose residual exceeds this fraction of the point spacing (below it, a point
 #: hardly turns the tangent: smooth records have no outliers).
 OUTLIER_FLOOR = 0.1
+
+
 #: A record whose tracking error is below this fraction of its point spacing is already
 #: smooth (a spline's output, say): its points are kept as they are.
 SMOOTH_RECORD = 0.01
+
+
 #: Rounds of outlier detection and refitting.
 OUTLIER_ROUNDS = 3
+
+
 #: A frame whose denoised length differs from the record's median by more than this
 #: fraction is a failed frame (the tracker lost or added a part of the flagellum).
 FAILED_LENGTH = 0.25
+
+
 #: A frame further from the mean of its neighbours than the median frame by more than
 #: this many robust standard deviations (and three times the median distance) jumped.
 JUMP_SIGMAS = 8.0
+
+
 #: At most this fraction of the frames may fail; more is not a record of one beat.
 MAX_FAILED_FRACTION = 0.2
-#: Order of the smoother's difference penalty (:class:`WhittakerSmoother`).
-SMOOTHER_ORDER = 3
-#: The tangent angle's error (rms, rad) the smoothing brings the record to: small enough
-#: for the angle to be linear in the error (a second-order bias of the length of
-#: ``error^2 / 2``, 0.1 %), no more, so that the beat is least biased.
-MAX_ANGLE_ERROR = 0.05
-#: Smoothing parameters searched (log-uniform, in units of the point spacing to the power
-#: ``2 SMOOTHER_ORDER - 1``).
-LAMBDA_RANGE = (1e-4, 1e6)
+
+
 #: Evaluation points per point interval for the arclength of the smoothed curve.
 ARCLENGTH_SUBDIVISIONS = 8
 
@@ -93,194 +93,6 @@ ARCLENGTH_SUBDIVISIONS = 8
 def coordinates(data):
     """Names of the centreline coordinates of ``data`` (``x``, ``y`` and ``z`` if present)."""
     return [k for k in ("x", "y", "z") if k in data]
-
-
-class WhittakerSmoother:
-    """The Whittaker smoother of order ``order`` on ``n`` equally spaced points (the point
-    index): ``S(lam) = (I + lam D^T D)^-1`` with ``D`` the ``order``-th difference, the
-    discrete smoothing spline (Whittaker 1923; Eilers 2003, *Anal. Chem.* 75: 3631).
-    Order 3 penalises the change of curvature: arcs of constant curvature pass
-    unchanged, and nothing forces the curvature to zero at the ends, as a cubic
-    smoothing spline's natural conditions do (they shrink a beat whose curvature is
-    largest at the base by 10 % at the smoothing the public record needs).  Diagonalised
-    once (``D^T D = U diag(mu) U^T``) so that every ``lam`` costs a product.
-
-    Parameters
-    ----------
-    n : int
-        Points along the flagellum, more than ``order``.
-    order : int
-    """
-
-    def __init__(self, n, order=3):
-        n, order = int(n), int(order)
-        if n <= order + 1:
-            raise ValueError(f"a smoother of order {order} needs more than {order + 1} points, "
-                             f"got {n}")
-        d = np.diff(np.eye(n), n=order, axis=0)
-        self.n, self.order = n, order
-        self.penalty = d.T @ d
-        mu, self.basis = np.linalg.eigh(self.penalty)
-        self.eigenvalues = np.maximum(mu, 0.0)  # ``order`` zeros: polynomials pass
-
-    def gains(self, lam):
-        """Eigen-gains ``1 / (1 + lam mu)`` of ``S(lam)``."""
-        return 1.0 / (1.0 + lam * self.eigenvalues)
-
-    def matrix(self, lam):
-        """``S(lam)`` (n x n, symmetric)."""
-        return (self.basis * self.gains(lam)) @ self.basis.T
-
-    def dof(self, lam):
-        """Degrees of freedom ``tr S(lam)``."""
-        return float(self.gains(lam).sum())
-
-    def weighted(self, y, weights, lam):
-        """The smoothed values with point weights (0 drops a point):
-        ``(W + lam D^T D)^-1 W y``; ``y`` is (n, ...)."""
-        w = np.asarray(weights, dtype=float)
-        return np.linalg.solve(np.diag(w) + lam * self.penalty,
-                               (w.reshape((-1,) + (1,) * (y.ndim - 1)) * y))
-
-
-def _dct_matrix(n):
-    """Orthonormal DCT-II as a matrix (``C @ x = scipy.fft.dct(x, norm="ortho")``)."""
-    return dct(np.eye(n), type=2, norm="ortho", axis=0)
-
-
-def noise_spectrum(values):
-    """The temporally white part of each spatial mode, per coordinate.
-
-    Parameters
-    ----------
-    values : array_like, shape (n_time, n_points, n_coordinates)
-        The record's points.
-
-    Returns
-    -------
-    numpy.ndarray, shape (n_points,)
-        For each mode ``k`` of the orthonormal DCT along the points, the median over
-        temporal frequencies (0 and Nyquist left out) of the periodogram of its
-        coefficients summed over the coordinates (unchanged by a rotation of the
-        axes), over the median of that sum for white noise of unit variance per
-        coordinate (a chi-square of ``2 n_coordinates`` degrees of freedom, halved):
-        the variance per coordinate of the part of the mode that is independent
-        between frames.
-    """
-    values = np.asarray(values, dtype=float)
-    a = dct(values, type=2, norm="ortho", axis=1)
-    a = a - a.mean(axis=0)
-    n_time, dim = a.shape[0], a.shape[2]
-    power = np.sum(np.abs(np.fft.rfft(a, axis=0)) ** 2, axis=2) / n_time
-    inner = power[1:(n_time - 1) // 2 + 1]
-    return np.median(inner, axis=0) / (0.5 * chi2.median(2 * dim))
-
-
-def _step_gain(n, k_min=1):
-    """Spectrum of a random walk of unit steps on the DCT modes, ``1 / (4 sin^2(pi k / 2n))``,
-    held at its value at ``k_min`` on the longer modes (the steps' correlation is known
-    down to the shortest modes only; a finite variance beyond)."""
-    k = np.maximum(np.arange(n, dtype=float), max(k_min, 1))
-    return 1.0 / (4.0 * np.sin(np.pi * k / (2 * n)) ** 2)
-
-
-def tracking_noise_model(values, spacing_um):
-    """The tracking error's two-part spectrum, per coordinate (the same on each: a model
-    that a rotation of the axes leaves as it is).
-
-    Parameters
-    ----------
-    values : array_like, shape (n_time, n_points, n_coordinates)
-        The record's points, in um.
-    spacing_um : float
-        Mean point spacing (um), to find the modes shorter than :data:`NOISE_SCALE_UM`.
-
-    Returns
-    -------
-    dict
-        ``white`` (``a``, um^2: independent points) and ``step`` (``b``, um^2: independent
-        steps between neighbours), ``spectrum`` (the model on every mode,
-        :func:`error_spectrum`), ``n_modes`` (modes the fit used; 0 for the
-        fourth-difference fallback) and ``first_mode`` (the longest of them).
-    """
-    values = np.asarray(values, dtype=float)
-    n = values.shape[1]
-    k = np.arange(n)
-    # Mode k has half-wavelength (n - 1) spacing / k.
-    modes = k[(k > 0) & ((n - 1) * spacing_um / np.maximum(k, 1) <= NOISE_SCALE_UM)]
-    first = int(modes.min()) if modes.size else 1
-    gain = _step_gain(n, first)
-    if modes.size >= MIN_NOISE_MODES:
-        measured = noise_spectrum(values)[modes]
-        scale = np.where(measured > 0, measured, np.inf)  # relative errors
-        design = np.stack([np.ones(modes.size), gain[modes]], axis=1) / scale[:, None]
-        (white, step), _ = nnls(design, measured / scale)
-        used = int(modes.size)
-    else:
-        d4 = np.diff(values, n=4, axis=1)
-        white, step, used = float(np.mean(d4**2)) / 70.0, 0.0, 0  # per coordinate
-    return {"white": float(white), "step": float(step), "spectrum": white + step * gain,
-            "n_modes": used, "first_mode": first}
-
-
-def error_spectrum(white, step, n, first_mode):
-    """The two-part error model's variance on each of the ``n`` DCT modes: ``white`` plus
-    ``step`` times the random walk's spectrum, held at mode ``first_mode`` (the longest
-    mode the fit saw) on the longer ones."""
-    return white + step * _step_gain(n, first_mode)
-
-
-def angle_error(smoother, noise_cov, lam, spacing):
-    """The tangent angle's error after smoothing (rms, radians): one component of the
-    smoothed error on a segment, ``tr(D S Sigma S D^T) / (n - 1)`` for the error's
-    covariance ``Sigma`` along the points (each coordinate), over the segment's length
-    ``spacing`` (both in the record's units)."""
-    spread = np.diff(smoother.matrix(lam), axis=0)
-    variance = np.trace(spread @ noise_cov @ spread.T)
-    return float(np.sqrt(variance / (smoother.n - 1)) / spacing)
-
-
-def tangent_risk(smoother, y, noise_cov, lam):
-    """Stein's unbiased estimate of the tangent's per-frame error ``E |D (S y - f)|^2``
-    (``D`` the first difference) for one coordinate's points ``y`` (point, frame) under
-    the error covariance ``noise_cov``: ``|D (S - I) y|^2 - tr(D (I - S) Sigma (I - S)^T
-    D^T) + tr(D S Sigma S^T D^T)``, per frame."""
-    s_mat = smoother.matrix(lam)
-    d = np.diff(np.eye(smoother.n), axis=0)
-    cut, keep = d @ (s_mat - np.eye(smoother.n)), d @ s_mat
-    return float(np.sum((cut @ y) ** 2) / y.shape[1] - np.trace(cut @ noise_cov @ cut.T)
-                 + np.trace(keep @ noise_cov @ keep.T))
-
-
-def _choose_lambda(smoother, points, noise_cov, spacing):
-    """The least smoothing at which the tangent angle's error is at most
-    :data:`MAX_ANGLE_ERROR` (bisection in log lambda): where the angle is linear in the
-    error the beat is least biased, and the error left averages out over frames (and
-    the fit corrects for it: :func:`oddehd.data.tracking.record_noise`).  Never more
-    than the smoothing of least per-frame risk (:func:`tangent_risk`, summed over the
-    coordinates), beyond which smoothing removes less error than it adds bias: an
-    error that stays above the target (correlated over more than the shape's scale)
-    does not drive the smoothing to its limit.  One for all coordinates, so that the
-    smoother commutes with rotations.  Returns lambda and the error reached."""
-    def error(v):
-        return angle_error(smoother, noise_cov, np.exp(v), spacing)
-
-    lo, hi = np.log(LAMBDA_RANGE)
-    grid = np.linspace(lo, hi, 41)
-    risks = [sum(tangent_risk(smoother, points[..., c].T, noise_cov, np.exp(v))
-                 for c in range(points.shape[2])) for v in grid]
-    hi = grid[int(np.argmin(risks))]
-    if error(lo) <= MAX_ANGLE_ERROR or error(hi) > MAX_ANGLE_ERROR:
-        end = lo if error(lo) <= MAX_ANGLE_ERROR else hi
-        return float(np.exp(end)), error(end)
-    while hi - lo > 1e-3:  # the error falls with lambda
-        mid = 0.5 * (lo + hi)
-        lo, hi = (mid, hi) if error(mid) > MAX_ANGLE_ERROR else (lo, mid)
-    return float(np.exp(hi)), error(hi)
-
-
-def _smoother(n):
-    return WhittakerSmoother(n, SMOOTHER_ORDER)
 
 
 def _resample(points, n_out):
@@ -431,7 +243,7 @@ def denoise_centrelines(data, method="spline", path="waveform", smoothing=None):
     attrs |= {"denoise_lambda": lam,
               f"denoise_lambda_um{2 * SMOOTHER_ORDER - 1}": lam * spacing_um ** (
                   2 * SMOOTHER_ORDER - 1),
-              "denoise_dof": _smoother(n).dof(lam),
+              "denoise_dof": smoother_for(n).dof(lam),
               "tracking_noise_white_um": float(np.sqrt(model["white"])),
               "tracking_noise_step_um": float(np.sqrt(model["step"])),
               "tracking_noise_modes": model["n_modes"],
@@ -457,7 +269,7 @@ def _replay(data, raw, lam):
     out = data.copy()
     if lam == 0:
         return out
-    smooth = np.einsum("ij,tjc->tic", _smoother(raw.shape[1]).matrix(lam), raw)
+    smooth = np.einsum("ij,tjc->tic", smoother_for(raw.shape[1]).matrix(lam), raw)
     points, _ = _resample(_pin_origin(smooth, raw), raw.shape[1])
     for c, name in enumerate(coordinates(data)):
         out[name] = (("time", "point"), points[..., c], dict(data[name].attrs))
@@ -470,14 +282,14 @@ def _smooth(raw, scale, spacing_um, path):
     Returns (smoothed points, lambda, point weights, the error model, the tangent
     angle's error reached)."""
     n_time, n, _ = raw.shape
-    smoother = _smoother(n)
-    c_mat = _dct_matrix(n)
+    smoother = smoother_for(n)
+    c_mat = dct_matrix(n)
     weights = np.ones((n_time, n))
     work = raw
     for _ in range(OUTLIER_ROUNDS + 1):
         model = tracking_noise_model(work * scale, spacing_um)
         cov = c_mat.T @ (model["spectrum"][:, None] / scale**2 * c_mat)
-        lam, error = _choose_lambda(smoother, work, cov, spacing_um / scale)
+        lam, error = choose_lambda(smoother, work, cov, spacing_um / scale)
         smooth = np.einsum("ij,tjc->tic", smoother.matrix(lam), work)
         for t in np.flatnonzero((weights < 1).any(axis=1)):  # refitted without outliers
             smooth[t] = smoother.weighted(raw[t], weights[t], lam)

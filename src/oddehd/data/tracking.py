@@ -99,7 +99,7 @@ def tracking_noise(data, path="waveform"):
 def simulated_error(shape, spectra, rng):
     """Tracking error on ``shape`` = (time, point, coordinate) points, stationary along the
     flagellum with variance ``spectra[c][k]`` on DCT mode ``k`` of coordinate ``c``
-    (:func:`oddehd.data.denoise.error_spectrum`), independent between frames."""
+    (:func:`oddehd.data.noise_model.error_spectrum`), independent between frames."""
     from scipy.fft import idct
 
     spectra = np.broadcast_to(np.atleast_2d(np.asarray(spectra, dtype=float)).T,
@@ -210,7 +210,8 @@ def record_noise(data, denoised, sigma, basis, smoothing_degree=None, seed=0, pa
     scale = length_scale_um(data, path)
     attrs = denoised.attrs
     if attrs.get("denoise_lambda", 0) > 0:  # denoised: replay its pipeline
-        from .denoise import denoise_centrelines, error_spectrum
+        from .denoise import denoise_centrelines
+        from .noise_model import error_spectrum
         from .frames import body_frame
 
         noise_um = attrs["tracking_noise_um"]

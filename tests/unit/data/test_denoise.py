@@ -6,8 +6,9 @@ import scipy.sparse
 import scipy.sparse.linalg
 from scipy.fft import dct
 
-from oddehd.data.denoise import (MAX_ANGLE_ERROR, WhittakerSmoother, denoise_centrelines,
-                                 noise_spectrum, tracking_noise_model)
+from oddehd.data.denoise import denoise_centrelines
+from oddehd.data.noise_model import noise_spectrum, tracking_noise_model
+from oddehd.data.smoother import MAX_ANGLE_ERROR, WhittakerSmoother
 from oddehd.errors import WaveformError
 from oddehd.data.synthetic import TrackerErrors, microscopy_record, public_record_twin
 from oddehd.data.tracking import centreline_length_um, simulated_error, tracking_noise
