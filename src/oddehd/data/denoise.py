@@ -10,16 +10,17 @@ but the record can: errors are independent between frames, the beat is not, so a
 mode's error is the temporally white part of its coefficients (the median of their
 periodogram over frequencies, which the beat's narrow lines do not move).  That
 estimate is clean on the modes shorter than any flagellar shape
-(:data:`oddehd.data.noise_model.NOISE_SCALE_UM`, half-wavelength), where ``a`` and ``b`` are fitted; the
-model carries it to the longer modes, where the beat's own aliased harmonics at a low
-frame rate would pass for noise.
+(:data:`oddehd.data.noise_model.NOISE_SCALE_UM`, half-wavelength), where ``a`` and
+``b`` are fitted; the model carries it to the longer modes, where the beat's own
+aliased harmonics at a low frame rate would pass for noise.
 
 Each coordinate is smoothed against the point index by the discrete smoothing spline
-of order 3 (the Whittaker smoother, :class:`oddehd.data.smoother.WhittakerSmoother`: one smoother for every
-frame and coordinate, so that it commutes with rotations), with the least smoothing
+of order 3 (the Whittaker smoother, :class:`oddehd.data.smoother.WhittakerSmoother`:
+one smoother for every frame and coordinate, so that it commutes with rotations), with
+the least smoothing
 that brings the *tangent angle's* error (the quantity the pipeline uses, under that
-error covariance) down to :data:`oddehd.data.smoother.MAX_ANGLE_ERROR`: where the angle is linear in the
-error, and never more than the smoothing of least per-frame risk (Stein's unbiased
+error covariance) down to :data:`oddehd.data.smoother.MAX_ANGLE_ERROR`: where the angle
+is linear in the error, and never more than the smoothing of least per-frame risk (Stein's unbiased
 estimate for the tangent).  More smoothing would lower the per-frame error further,
 but that error averages out over frames and the fit corrects for it, while the
 smoother's bias does neither (the risk's minimum alone shrank a synthetic beat by 3 %
