@@ -26,7 +26,8 @@ import numpy as np
 
 from oddehd.analysis.records import modulus_from_data_file
 from oddehd.data.synthetic import LabMotion, microscopy_record, public_record_twin
-from oddehd.analysis.modulus_from_data import odd_peak, true_modulus
+from oddehd.analysis.cycle_modulus import odd_peak
+from oddehd.analysis.modulus_from_data import true_modulus
 
 CONDITIONS = {
     "fine": dict(frame_rate=680.0, n_frames=6500, tracking_noise_um=0.1, noise="additive",

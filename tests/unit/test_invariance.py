@@ -55,7 +55,7 @@ def test_the_wave_the_other_way_turns_the_odd_elasticity_over(twin, reference, t
     scale = float(np.abs(forward_odd.modulus_imag).max())
     for part in ("modulus_real", "modulus_imag"):
         assert np.abs(backward_odd[part] + forward_odd[part]).max() < 1e-9 * scale, part
-    from oddehd.analysis.modulus_from_data import odd_peak
+    from oddehd.analysis.cycle_modulus import odd_peak
 
     h_forward, p_forward = odd_peak(reference.nu_hat.values, reference.modulus_imag.values[0])
     h_back, p_back = odd_peak(out.nu_hat.values, out.modulus_imag.values[0])

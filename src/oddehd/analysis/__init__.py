@@ -21,7 +21,9 @@ _MODULES = {
     "noise_statistics": "noise_dataset",
     "noise_fit": "noise_fit_dataset",
     "limit_cycle": "trajectory_dataset",
-    "modulus_from_data": "modulus_from_data true_modulus odd_peak BAND_LEVEL",
+    "modulus_from_data": "modulus_from_data true_modulus N_DRAWS",
+    "cycle_modulus": "odd_peak limit_cycle_of cycle_modulus",
+    "bands": "BAND_LEVEL covariance_band bootstrap_band band_variables",
     "records": "modulus_from_file modulus_from_data_file noise_from_file",
 }
 __all__, __getattr__, __dir__ = lazy_exports(__name__, _MODULES)

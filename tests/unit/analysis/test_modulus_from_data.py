@@ -11,7 +11,7 @@ from helpers.cli import beat, oddehd_cli
 
 from oddehd.data.synthetic import microscopy_record
 from oddehd.analysis.models import travelling_wave_basis
-from oddehd.analysis.modulus_from_data import odd_peak
+from oddehd.analysis.cycle_modulus import odd_peak
 from oddehd.filament.elasticity import (elastic_parts_on_circles, modulus_on_circles,
                                         odd_elastic_modulus)
 from oddehd.filament.hydrodynamics import Filament

@@ -1,0 +1,40 @@
+"""The steps of the modulus from data, each alone (oddehd.analysis.bands)."""
+
+import numpy as np
+
+from oddehd.analysis.bands import BAND_LEVEL, band_variables, block_resample
+from oddehd.analysis.cycle_modulus import odd_peak
+
+
+def test_a_block_resample_is_whole_blocks_of_the_record():
+    rng = np.random.default_rng(3)
+    frames, n_blocks = block_resample(103, 10, rng)
+    assert n_blocks == 10 and frames.size == 100
+    blocks = frames.reshape(n_blocks, 10)
+    assert np.all(np.diff(blocks, axis=1) == 1)  # consecutive frames within a block
+    assert blocks.min() >= 0 and blocks.max() <= 102
+
+
+def test_the_band_is_the_envelope_of_its_sources_and_the_smoothing_band_is_symmetric():
+    nu_hat = 2 * np.pi * np.linspace(-2, 2, 81)
+    central = (1 + 0.1j) * np.exp(-((nu_hat / (2 * np.pi) - 0.75) ** 2) * 8) * (1 + 1j)
+    rng = np.random.default_rng(0)
+    bands = {"covariance": central * (1 + 0.05 * rng.standard_normal((400, 1))),
+             "bootstrap": central * (1 + 0.2 * rng.standard_normal((100, 1)))}
+    height, position = odd_peak(nu_hat, central.imag)
+    shifted = 1.1 * central
+    alt = odd_peak(nu_hat, shifted.imag, 1)
+    data, widths = band_variables(nu_hat, central, bands, height, position, 1,
+                                  (shifted, *alt))
+    tail = 100 * (1 - BAND_LEVEL) / 2
+    for source, samples in bands.items():
+        low, high = np.nanpercentile(samples.imag, [tail, 100 - tail], axis=0)
+        np.testing.assert_array_equal(data[f"modulus_imag_{source}_low"][1], low)
+        np.testing.assert_array_equal(data[f"modulus_imag_{source}_high"][1], high)
+    change = np.abs(shifted.imag - central.imag)
+    np.testing.assert_allclose(data["modulus_imag_smoothing_high"][1], central.imag + change)
+    np.testing.assert_allclose(data["modulus_imag_smoothing_low"][1], central.imag - change)
+    lows = [data[f"modulus_imag_{s}_low"][1] for s in ("covariance", "bootstrap", "smoothing")]
+    np.testing.assert_array_equal(data["modulus_imag_low"][1], np.min(lows, axis=0))
+    assert max(widths, key=widths.get) == "bootstrap"  # the widest source
+    assert data["odd_peak_height_low"][1] <= height[0] <= data["odd_peak_height_high"][1]
