@@ -10,7 +10,8 @@ from .._lazy import lazy_exports
 
 #: Each module and the public names it defines (imported on first use).
 _MODULES = {
-    "loaders": "load_waveform load_trajectory validate_waveform HEAD_VECTORS",
+    "loaders": "load_waveform load_trajectory",
+    "waveform_checks": "validate_waveform HEAD_VECTORS",
     ".errors": "WaveformError MissingVariableError FrameError WaveformWarning DenoiseWarning",
     "denoise": "denoise_centrelines DENOISE_METHODS",
     "smoother": "WhittakerSmoother",

@@ -23,7 +23,8 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from oddehd.cli import main
-from oddehd.data.loaders import MIN_FRAMES, MIN_POINTS, load_waveform
+from oddehd.data.loaders import load_waveform
+from oddehd.data.waveform_checks import MIN_FRAMES, MIN_POINTS
 from oddehd.errors import WaveformError
 
 #: Examples per (format, defect) for the reader, and for the whole command (slower).
