@@ -24,7 +24,8 @@ _MODULES = {
     "waveforms": "travelling_wave shape_dataarray",
     "shape_basis": ("pca_basis project circle_shapes phase_frequency scale_to_mean_orbit "
                     "basis_dataset"),
-    "synthetic": "microscopy_record true_basis",
+    "synthetic": "microscopy_record public_record_twin true_basis",
+    "synthetic_errors": "TrackerErrors LabMotion",
     "tracking": ("LENGTH_UNITS length_scale_um centreline_length_um tracking_noise "
                  "simulated_error measurement_noise shapes_as_centrelines record_noise"),
 }
