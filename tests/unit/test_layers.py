@@ -23,7 +23,7 @@ ALLOWED = {
     "atomic": set(), "io": {"atomic"}, "provenance": {"atomic"}, "budget": set(),
     "_lazy": set(), "__init__": set(), "stopping": set(), "errors": set(),
     # The workflow's glue and the command: anything.
-    "script": None, "config_checks": None, "cli": None,
+    "script": None, "config_checks": None, "cli": None, "cli_arguments": None,
 }
 
 
