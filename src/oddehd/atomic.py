@@ -10,18 +10,19 @@ import contextlib
 import errno
 import os
 import tempfile
+from collections.abc import Iterator
 from pathlib import Path
 
 from .stopping import check_stop, temporary
 
 
-def _umask():
+def _umask() -> int:
     mask = os.umask(0)
     os.umask(mask)
     return mask
 
 
-def temporary_beside(path, suffix):
+def temporary_beside(path: Path, suffix: str) -> str:
     """A fresh temporary file beside ``path``, after removing those a killed run left.
 
     It has the mode a new file gets under the umask (0644 under umask 022), not
@@ -36,7 +37,7 @@ def temporary_beside(path, suffix):
 
 
 @contextlib.contextmanager
-def atomic_write(path, suffix=".tmp"):
+def atomic_write(path: str | os.PathLike[str], suffix: str = ".tmp") -> Iterator[str]:
     """Write ``path`` atomically: the block writes the temporary file it is given (a
     path beside ``path``), which is renamed to ``path`` when the block ends, and removed
     if the block raises (anything: an error, Ctrl-C) or a stop was requested meanwhile
@@ -66,13 +67,13 @@ def atomic_write(path, suffix=".tmp"):
 MIN_FREE_BYTES = 16 * 2**20
 
 
-def free_bytes(folder):
+def free_bytes(folder: str | os.PathLike[str]) -> int:
     """Bytes that an unprivileged process can still write in ``folder``'s file system."""
     stat = os.statvfs(folder)
     return stat.f_bavail * stat.f_frsize
 
 
-def check_writable(path, what="output"):
+def check_writable(path: str | os.PathLike[str], what: str = "output") -> None:
     """Raise :class:`OSError` naming ``what`` and ``path`` unless a file can be written
     there: not a directory, in an existing folder that accepts a new file (a probe file
     is created and removed), on a disk with :data:`MIN_FREE_BYTES` free.  For checking
@@ -94,7 +95,7 @@ def check_writable(path, what="output"):
                                     f"free in {path.parent})")
 
 
-def write_error(path, err):
+def write_error(path: str | os.PathLike[str], err: BaseException) -> OSError:
     """The one-line :class:`OSError` for a failed write of ``path``: a full disk named as
     such (errno ENOSPC, also when the writer reports it as something else)."""
     folder = Path(path).parent

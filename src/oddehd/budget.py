@@ -27,7 +27,10 @@ from __future__ import annotations
 
 import os
 import warnings
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
+from typing import Any
+
 from .errors import BudgetError, WorkWarning
 
 __all__ = ["Cost", "available_memory", "bootstrap_cost", "filament_cost", "simulation_cost",
@@ -54,12 +57,13 @@ class Cost:
     memory: float
     seconds: float
 
-    def __add__(self, other):
+    def __add__(self, other: Cost) -> Cost:
         """Two steps of one job: the larger memory, the summed time."""
         return Cost(self.what, max(self.memory, other.memory), self.seconds + other.seconds)
 
 
-def filament_cost(what, n_links, samples=1, hydrodynamics=None, n_nu_hat=0):
+def filament_cost(what: str, n_links: int, samples: int = 1,
+                  hydrodynamics: Mapping[str, Any] | None = None, n_nu_hat: int = 0) -> Cost:
     """Cost of ``samples`` shapes' elastic matrices (or mobilities) of one filament.
 
     Parameters
@@ -88,7 +92,8 @@ def filament_cost(what, n_links, samples=1, hydrodynamics=None, n_nu_hat=0):
     return Cost(what, memory, seconds * max(1, int(samples)))
 
 
-def simulation_cost(what, trajectory_steps, chunks, threads=1, n_r=0, n_q=0):
+def simulation_cost(what: str, trajectory_steps: float, chunks: int, threads: int = 1,
+                    n_r: int = 0, n_q: int = 0) -> Cost:
     """Cost of an SDE run of ``trajectory_steps`` steps in all (trajectories times
     steps each), with histograms of ``n_r`` and ``n_q x n_q`` bins in each of its
     ``chunks`` (:data:`oddehd.stochastic.chunks.N_CHUNKS`)."""
@@ -97,7 +102,7 @@ def simulation_cost(what, trajectory_steps, chunks, threads=1, n_r=0, n_q=0):
     return Cost(what, memory, seconds)
 
 
-def bootstrap_cost(what, n_bootstrap, n_nu_hat, n_draws=0):
+def bootstrap_cost(what: str, n_bootstrap: int, n_nu_hat: int, n_draws: int = 0) -> Cost:
     """Cost of the modulus from data's covariance draws and block-bootstrap replicates
     (:func:`oddehd.analysis.modulus_from_data.modulus_from_data`): each holds a complex
     modulus of ``n_nu_hat`` wavenumbers (and the draws their constants); a replicate
@@ -107,7 +112,7 @@ def bootstrap_cost(what, n_bootstrap, n_nu_hat, n_draws=0):
     return Cost(what, memory, _SECONDS_PER_REPLICATE * float(n_bootstrap))
 
 
-def available_memory():
+def available_memory() -> float:
     """Memory this process can still allocate (bytes): ``MemAvailable`` of
     ``/proc/meminfo``, else the physical memory."""
     try:
@@ -123,7 +128,7 @@ def available_memory():
         return float("inf")
 
 
-def format_bytes(n):
+def format_bytes(n: float) -> str:
     """``n`` bytes as text (``"74.5 GiB"``)."""
     for unit in ("B", "KiB", "MiB", "GiB", "TiB", "PiB"):
         if abs(n) < 1024.0 or unit == "PiB":
@@ -132,7 +137,7 @@ def format_bytes(n):
     raise AssertionError("unreachable")
 
 
-def format_seconds(t):
+def format_seconds(t: float) -> str:
     """A duration as text (``"3.2 h"``)."""
     for unit, size in (("years", 3.15e7), ("days", 86400.0), ("h", 3600.0), ("min", 60.0)):
         if t >= size:
@@ -140,7 +145,8 @@ def format_seconds(t):
     return f"{t:.3g} s"
 
 
-def check(costs, memory=None, warn_seconds=WARN_SECONDS):
+def check(costs: Iterable[Cost], memory: float | None = None,
+          warn_seconds: float = WARN_SECONDS) -> None:
     """Refuse the jobs that cannot fit in memory; warn about the very long ones.
 
     Parameters

@@ -1,9 +1,11 @@
 """The package's errors and warnings, in one place at the bottom of the layers: every
 layer raises them and the command (:mod:`oddehd.cli`) and the workflow's scripts
-(:mod:`oddehd.script`) turn each into one line.  No imports: every layer may use it.
+(:mod:`oddehd.script`) turn each into one line.  Only the standard library: every layer may use it.
 """
 
 from __future__ import annotations
+
+import os
 
 __all__ = ["WaveformError", "MissingVariableError", "FrameError", "WaveformWarning",
            "DenoiseWarning", "GeometryWarning", "SparseCircleWarning", "InferenceError",
@@ -59,6 +61,6 @@ class UnreadableFileError(OSError):
     """A file that is missing or not readable NetCDF; ``path`` names it (so that the
     workflow's scripts can say how to rebuild it)."""
 
-    def __init__(self, path: str, err: BaseException | str) -> None:
+    def __init__(self, path: str | os.PathLike[str], err: BaseException | str) -> None:
         self.path = str(path)
         super().__init__(f"{path}: not a readable NetCDF file ({' '.join(str(err).split())})")

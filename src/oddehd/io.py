@@ -2,15 +2,21 @@
 
 from __future__ import annotations
 
+import os
+from collections.abc import Iterable
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import xarray as xr
 
 from .atomic import atomic_write
 from .errors import UnreadableFileError
 
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
 
-def write_netcdf(ds, path):
+
+def write_netcdf(ds: xr.Dataset, path: str | os.PathLike[str]) -> None:
     """Write ``ds`` to ``path`` atomically (temporary file in the same folder, then rename).
 
     An interrupted run leaves no truncated file under the final name, and the
@@ -22,7 +28,7 @@ def write_netcdf(ds, path):
         ds.to_netcdf(tmp, engine="netcdf4", encoding=encoding)
 
 
-def read_netcdf(path):
+def read_netcdf(path: str | os.PathLike[str]) -> xr.Dataset:
     """Load a NetCDF file fully into memory and close it.
 
     Raises
@@ -37,7 +43,7 @@ def read_netcdf(path):
         raise UnreadableFileError(path, err) from err
 
 
-def save_figure(fig, paths, dpi=200):
+def save_figure(fig: Figure, paths: Iterable[str | os.PathLike[str]], dpi: int = 200) -> None:
     """Save a matplotlib figure to each path atomically, with reproducible metadata.
 
     The layout (constrained layout, in figure coordinates) is computed once, by the

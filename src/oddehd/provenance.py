@@ -7,10 +7,15 @@ import hashlib
 import json
 import os
 import subprocess
+from collections.abc import Iterable, Iterator
 from importlib import metadata
 from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
 from .atomic import atomic_write
+
+if TYPE_CHECKING:  # not imported: the Snakefile uses this module
+    import xarray as xr
 
 #: This package's name and folder (the copy that is imported, editable or installed).
 PACKAGE = __package__ or "oddehd"
@@ -20,17 +25,17 @@ PACKAGE_DIR = Path(__file__).resolve().parent
 RECORDED_PACKAGES = ("oddehd", "numpy", "scipy", "xarray", "netCDF4", "matplotlib")
 
 
-def canonical_json(params):
+def canonical_json(params: Any) -> str:
     """Deterministic JSON text of a parameter mapping (sorted keys)."""
     return json.dumps(params, sort_keys=True, separators=(",", ":"), default=float)
 
 
-def parameter_hash(params):
+def parameter_hash(params: Any) -> str:
     """SHA-256 of :func:`canonical_json`, identifying a parameter set."""
     return hashlib.sha256(canonical_json(params).encode()).hexdigest()
 
 
-def package_versions(packages=RECORDED_PACKAGES):
+def package_versions(packages: Iterable[str] = RECORDED_PACKAGES) -> dict[str, str]:
     """Installed versions, ``"not installed"`` where a package is missing."""
     versions = {}
     for name in packages:
@@ -41,7 +46,7 @@ def package_versions(packages=RECORDED_PACKAGES):
     return versions
 
 
-def git_commit(path="."):
+def git_commit(path: str | os.PathLike[str] = ".") -> str:
     """Commit of the git checkout containing ``path``, or ``"unknown"``."""
     try:
         out = subprocess.run(
@@ -53,7 +58,7 @@ def git_commit(path="."):
     return out.stdout.strip() or "unknown"
 
 
-def _module_file(module, package_dir):
+def _module_file(module: str, package_dir: str | os.PathLike[str]) -> Path | None:
     """File of ``package.sub.module`` inside ``package_dir``, or None if it is not one."""
     base = os.path.join(package_dir, *module.split(".")[1:])
     for path in (base + ".py", os.path.join(base, "__init__.py")):
@@ -62,11 +67,16 @@ def _module_file(module, package_dir):
     return None
 
 
-def _imported_modules(tree, module, package, is_package=False):
+def _imported_modules(tree: ast.AST, module: str | None, package: str,
+                      is_package: bool = False) -> Iterator[str]:
     """Modules of ``package`` named by every import statement of ``tree`` (any depth);
     ``is_package``: ``tree`` is the ``__init__`` of ``module`` (relative imports then
     start from ``module`` itself)."""
-    parent = module.split(".") if is_package else (module.split(".")[:-1] if module else [])
+    if is_package:
+        assert module is not None  # an __init__ is always a module of the package
+        parent = module.split(".")
+    else:
+        parent = module.split(".")[:-1] if module else []
     for node in ast.walk(tree):
         if isinstance(node, ast.Import):
             yield from (a.name for a in node.names)
@@ -82,20 +92,21 @@ def _imported_modules(tree, module, package, is_package=False):
             yield from (f"{name}.{a.name}" for a in node.names)  # submodules
 
 
-def _code_digest(tree):
+def _code_digest(tree: ast.AST) -> str:
     """SHA-256 of a module's syntax tree without docstrings: comments, formatting and
     documentation do not count, every statement that runs does."""
     for node in ast.walk(tree):
         if isinstance(node, (ast.Module, ast.ClassDef, ast.FunctionDef, ast.AsyncFunctionDef)):
             body = node.body
-            if body and isinstance(body[0], ast.Expr) and isinstance(
-                    getattr(body[0], "value", None), ast.Constant) and isinstance(
-                    body[0].value.value, str):
+            first = body[0] if body else None
+            if (isinstance(first, ast.Expr) and isinstance(first.value, ast.Constant)
+                    and isinstance(first.value.value, str)):
                 node.body = body[1:] or [ast.Pass()]
     return hashlib.sha256(ast.dump(tree).encode()).hexdigest()[:16]
 
 
-def _module_info(path, module, package, memo):
+def _module_info(path: Path, module: str | None, package: str,
+                 memo: dict[str, Any]) -> tuple[str, tuple[str, ...]]:
     """(digest, imported module names) of one file, memoised in ``memo`` with the
     SHA-256 of the bytes it was computed from (an edited file is parsed again)."""
     source = Path(path).read_bytes()
@@ -109,7 +120,8 @@ def _module_info(path, module, package, memo):
     return entry[1], tuple(entry[2])
 
 
-def code_digests(script, package_dir=PACKAGE_DIR, package=PACKAGE, memo=None):
+def code_digests(script: str | os.PathLike[str], package_dir: str | os.PathLike[str] = PACKAGE_DIR,
+                 package: str = PACKAGE, memo: dict[str, Any] | None = None) -> dict[str, str]:
     """Digest of a script and of every module of the package it runs.
 
     The import closure is static: every ``import`` of the script and, in turn, of
@@ -149,17 +161,17 @@ def code_digests(script, package_dir=PACKAGE_DIR, package=PACKAGE, memo=None):
         digests[key], names = _module_info(path, module, package, memo)
         # A module's packages run before it: oddehd.filament.elasticity brings in
         # oddehd.filament (its __init__).
-        names = [prefix for name in names
-                 for prefix in (".".join(name.split(".")[:k])
-                                for k in range(2, name.count(".") + 2))]
-        new = [name for name in dict.fromkeys(names) if name not in seen]
+        prefixes = [prefix for name in names
+                    for prefix in (".".join(name.split(".")[:k])
+                                   for k in range(2, name.count(".") + 2))]
+        new = [name for name in dict.fromkeys(prefixes) if name not in seen]
         seen.update(new)  # each name is looked up once (most are not modules)
         pending += [(name, found) for name in new
                     if (found := _module_file(name, package_dir)) is not None]
     return dict(sorted(digests.items()))
 
 
-def read_digest_memo(path):
+def read_digest_memo(path: str | os.PathLike[str]) -> dict[str, Any]:
     """The memo of :func:`code_digests` saved in ``path`` (empty if it is missing or
     unreadable: it is only a cache)."""
     try:
@@ -170,7 +182,7 @@ def read_digest_memo(path):
     return memo if isinstance(memo, dict) else {}
 
 
-def write_digest_memo(path, memo):
+def write_digest_memo(path: str | os.PathLike[str], memo: dict[str, Any]) -> None:
     """Save ``memo`` to ``path`` atomically, unless the file already holds it."""
     path = Path(path)
     if read_digest_memo(path) == memo:
@@ -179,7 +191,8 @@ def write_digest_memo(path, memo):
         json.dump(memo, f, indent=0, sort_keys=True)
 
 
-def with_provenance(ds, params, title, commit="unknown", code=None):
+def with_provenance(ds: xr.Dataset, params: Any, title: str, commit: str = "unknown",
+                    code: dict[str, str] | None = None) -> xr.Dataset:
     """Copy of ``ds`` with CF-1.8 global attributes and the parameters used.
 
     Parameters

@@ -393,6 +393,9 @@ def test_lint_and_format_clean():
     ruff = subprocess.run(["ruff", "check", "."], cwd=ROOT, capture_output=True, text=True,
                           timeout=600)
     assert ruff.returncode == 0, ruff.stdout
+    mypy = subprocess.run([sys.executable, "-m", "mypy"], cwd=ROOT, capture_output=True,
+                          text=True, timeout=600)
+    assert mypy.returncode == 0, mypy.stdout
 
 
 def test_fig7_chlamydomonas_matches_the_papers_description(built_workflow):
