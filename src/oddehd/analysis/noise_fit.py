@@ -91,10 +91,10 @@ def noise_fit_dataset(q, noise=("additive", "multiplicative"),
                           f"{_g(d_t)} {units}): no steady density nor simulation "
                           "(limit_cycle_found = 0)", InferenceWarning, stacklevel=2)
             continue
-        radius[i] = np.sqrt(-p["ke"] / p["kn"])
+        radius[i] = normal_form.limit_cycle_radius
         limit_cycle = NoisyLimitCycle(normal_form, each, d_r, d_t)
         theory[i] = limit_cycle.radial_density(r)
-        period = 2 * np.pi / abs(p["ko"] + p["kno"] * radius[i] ** 2)
+        period = normal_form.limit_cycle_period
         dt = period / int(simulation["steps_per_period"])
         run = simulate(limit_cycle, n_traj=int(simulation["n_traj"]),
                        t_burn=0.1 * period * int(simulation["n_periods"]),

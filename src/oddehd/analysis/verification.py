@@ -36,10 +36,11 @@ def swimming_formula_dataset(basis, filament, elasticity, radii, n_steps):
     fil = build_filament(filament, elasticity)
     f12 = curvature(fil, basis)
     ko, kno = float(elasticity["ko"]), float(elasticity.get("kno", 0.0))
+    phase_speed = NormalForm(ko=ko, kno=kno).angular_velocity  # kn differs from r to r
     radii = np.asarray(radii, dtype=float)
     sim, predicted = [], []
     for r in radii:
-        gait = CircleGait(basis.sigma0.values, basis.W.values[:, :2], r, ko + kno * r**2)
+        gait = CircleGait(basis.sigma0.values, basis.W.values[:, :2], r, float(phase_speed(r)))
         run = swim(fil, gait, gait.period, int(n_steps))
         sim.append(mean_body_velocity(run, gait.period))
         predicted.append(f12 * (ko / 2 * r**2 + kno / 2 * r**4))

@@ -94,7 +94,8 @@ def _arguments(limit_cycle):
 def _start_radius(limit_cycle, q0):
     if q0 is not None:
         return float(q0)
-    return float(np.sqrt(-limit_cycle.ke / limit_cycle.kn)) if limit_cycle.ke < 0 else 0.5
+    normal_form = limit_cycle.normal_form
+    return normal_form.limit_cycle_radius if normal_form.has_limit_cycle else 0.5
 
 
 def trajectories(limit_cycle, *, n_samples, sample_interval, n_traj=1, steps_per_sample=20,
