@@ -20,7 +20,8 @@ from ..errors import InferenceWarning
 from ..filament.elasticity import elastic_parts_on_circles
 from ..filament.hydrodynamics import Filament
 from ..filament.units import drag_coefficients, modulus_unit_pn_um2
-from ..stochastic.inference import ELASTIC, NOISE_PARAMETERS, fit_constants, fit_normal_form
+from ..stochastic.inference import ELASTIC, fit_constants, fit_normal_form
+from ..stochastic.noise_models import NOISE_MODEL_REGISTRY
 from .bands import BAND_LEVEL, MIN_BLOCKS, band_variables, bootstrap_band, covariance_band
 from .cycle_modulus import cycle_modulus, limit_cycle_of, odd_peak
 
@@ -98,7 +99,8 @@ def modulus_from_data(sigma, *, viscosity_pa_s, flagellum_length_um, flagellum_r
                           measurement_noise=measurement_noise)
     values = np.array([float(fit[k].isel(noise=0, estimator=0)) for k in ELASTIC])
     cov = fit.elastic_cov.isel(noise=0, estimator=0).values
-    strengths = [float(fit[name].isel(estimator=0)) for name in NOISE_PARAMETERS[noise]]
+    strengths = [float(fit[name].isel(estimator=0))
+                 for name in NOISE_MODEL_REGISTRY[noise].strengths]
     radius, omega = limit_cycle_of(values)
     if not np.isfinite(radius):
         raise ValueError(f"the fitted constants (ke {values[0] + 0.0:.4g}, kn "

@@ -11,6 +11,7 @@ import numpy as np
 from ..stochastic.inference import fit_normal_form
 from ..errors import InferenceWarning
 from ..stochastic.noise import NoisyLimitCycle
+from ..stochastic.noise_models import NOISE_MODEL_REGISTRY
 from ..stochastic.normal_form import NormalForm
 from ..stochastic.sde import simulate
 
@@ -75,8 +76,8 @@ def noise_fit_dataset(q, noise=("additive", "multiplicative"),
     radius = np.full(n_noise, np.nan)
     for i, each in enumerate(ds.noise.values):
         p = {k: float(ds[k].sel(noise=each, estimator=best)) for k in ("ke", "ko", "kn", "kno")}
-        d_r, d_t = ((float(ds.D.sel(estimator=best)),) * 2 if each == "additive" else
-                    (float(ds.D_r.sel(estimator=best)), float(ds.D_theta.sel(estimator=best))))
+        model = NOISE_MODEL_REGISTRY[each]
+        d_r, d_t = model.pair([float(ds[name].sel(estimator=best)) for name in model.strengths])
         normal_form = NormalForm.from_mapping(p)
         drift[:, i] = normal_form.planar_drift(g1, g2)
         fit = f"the {each}-noise fit ({best} estimator)"

@@ -19,5 +19,6 @@ _MODULES = {
     "fit_statistics": "areal_velocity",
     "measurement_noise": "recommended_estimator measurement_bias",
     "sfi": "prefer_cpu",
+    "noise_models": "NoiseModel Estimator NOISE_MODEL_REGISTRY ESTIMATOR_REGISTRY",
 }
 __all__, __getattr__, __dir__ = lazy_exports(__name__, _MODULES)

@@ -9,6 +9,7 @@ from __future__ import annotations
 import numpy as np
 
 from .measurement_noise import increments
+from .noise_models import NOISE_MODEL_REGISTRY
 
 __all__ = ["ELASTIC", "areal_velocity", "closed_forms", "fit_variables"]
 
@@ -51,7 +52,7 @@ def closed_forms(values, cov, noise, strengths, strength_var):
     p_cov[4:, 4:] = np.diag(strength_var)
 
     def forms(p):
-        d = tuple(p[4:]) * (2 if noise == "additive" else 1)
+        d = NOISE_MODEL_REGISTRY[noise].pair(p[4:])
         try:
             nlc = NoisyLimitCycle(NormalForm(*p[:4]), noise, d[0], d[1])
             return np.array([nlc.entropy_production, nlc.areal_velocity])

@@ -46,30 +46,22 @@ import numpy as np
 import xarray as xr
 
 from ..errors import InferenceWarning
-from .measurement_noise import (DIFFUSION_BIAS, MAX_LINEAR_RATIO, MEASUREMENT_NOISE_RTOL,
-                                diffusion_fields, increments, measurement_bias, noise_robust,
-                                recommended_estimator)
+from .measurement_noise import (MAX_LINEAR_RATIO, MEASUREMENT_NOISE_RTOL, increments,
+                                measurement_bias, noise_robust, recommended_estimator)
+from .noise_models import ESTIMATOR_REGISTRY, NOISE_MODEL_REGISTRY
 from .sfi import (COMPLEMENT_TERMS, NORMAL_FORM_TERMS, collection, diffusion_fit,
                   drift_fit, entropy_production_sfi, import_sfi, reusing_programs,
                   sandwich_covariance, sfi_bases, sfi_step)
 from .fit_statistics import ELASTIC, areal_velocity, closed_forms, fit_variables
 from .trajectory import check_trajectory
 
-__all__ = ["FITTED_NOISE_MODELS", "ESTIMATORS", "ELASTIC", "NOISE_PARAMETERS", "fit_normal_form",
-           "fit_constants"]
+__all__ = ["FITTED_NOISE_MODELS", "ESTIMATORS", "ELASTIC", "fit_normal_form", "fit_constants"]
 
 
 #: The noise models a fit can infer (the literal A02 tensor is simulated only).
-FITTED_NOISE_MODELS = ("additive", "multiplicative")
-
-
-ESTIMATORS = ("linear", "parametric")
-
-
-
-
-#: Noise strengths of each model.
-NOISE_PARAMETERS = {"additive": ("D",), "multiplicative": ("D_r", "D_theta")}
+FITTED_NOISE_MODELS = tuple(sorted(name for name, model in NOISE_MODEL_REGISTRY.items()
+                                   if model.fitted))
+ESTIMATORS = tuple(ESTIMATOR_REGISTRY)
 
 
 def _elastic_from_drift(c, cov_c, noise, diff, diff_var):
@@ -77,9 +69,11 @@ def _elastic_from_drift(c, cov_c, noise, diff, diff_var):
     signs = np.array([-1.0, 1.0, -1.0, 1.0])
     values = signs * c
     cov = cov_c * np.outer(signs, signs)
-    if noise == "multiplicative":  # Ito correction (D_r - D_theta) q
-        values[0] += diff[0] - diff[1]
-        cov[0, 0] += diff_var[0] + diff_var[1]
+    ito_shift = NOISE_MODEL_REGISTRY[noise].ito_shift
+    if ito_shift is not None:  # to the Stratonovich ke
+        shift, variance = ito_shift(diff, diff_var)
+        values[0] += shift
+        cov[0, 0] += variance
     return values, cov
 
 
@@ -93,7 +87,7 @@ def _fit(x, dt, estimator, noise, bases, measurement_noise=None):
     normal_form, _, diffusion = bases
     corrected = measurement_noise is not None
     robust, ratio = noise_robust(x, dt, measurement_noise)
-    linear = estimator == "linear"
+    linear = ESTIMATOR_REGISTRY[estimator].linear
     if linear and ratio > MAX_LINEAR_RATIO:
         warnings.warn(f"the measurement noise is {ratio:.3g} times the process noise per step: "
                       "the linear estimator's drift is not reliable there (use the "
@@ -125,7 +119,7 @@ def _fit(x, dt, estimator, noise, bases, measurement_noise=None):
                 d, var = diffusion_fit(residuals, diffusion[each], linear=False)
                 drift_cov = cov
         if corrected:
-            scale = DIFFUSION_BIAS[estimator] / dt
+            scale = ESTIMATOR_REGISTRY[estimator].diffusion_bias / dt
             shift = measurement_bias(each, x, scale * np.asarray(measurement_noise, float))
             d = d - shift
             var = var + (MEASUREMENT_NOISE_RTOL * shift) ** 2  # Lambda is an estimate
@@ -186,7 +180,7 @@ def _estimates(x, dt, noise, estimator, bases, measurement_noise=None):
             for k, (value, err) in enumerate(zip(*closed_forms(values, cov, each, d, d_var))):
                 name = list(forms)[k]
                 forms[name][i, j], forms_err[name][i, j] = value, err
-            for k, name in enumerate(NOISE_PARAMETERS[each]):
+            for k, name in enumerate(NOISE_MODEL_REGISTRY[each].strengths):
                 strengths.setdefault(name, (np.full(len(estimator), np.nan),
                                             np.full(len(estimator), np.nan)))
                 strengths[name][0][j], strengths[name][1][j] = d[k], np.sqrt(d_var[k])
@@ -297,7 +291,7 @@ def fit_constants(x, dt, noise, estimator, strengths, measurement_noise=None):
 
     The lean form of :func:`fit_normal_form` for a bootstrap: only the drift is
     refitted, with the noise strengths of the full fit (``strengths``, in the order
-    of :data:`NOISE_PARAMETERS`), which also set the Ito correction of ``ke``
+    of the model's ``strengths``), which also set the Ito correction of ``ke``
     (multiplicative noise) and, for the parametric estimator, the fixed diffusion
     and measurement noise of SFI's fast path (no noise profile; 0.1-0.25 s a refit of a
     shape seen before, its programs shared, against 3.4 s with the profile).  ``x`` may
@@ -324,11 +318,12 @@ def fit_constants(x, dt, noise, estimator, strengths, measurement_noise=None):
     normal_form = sfi_bases()[0]
     strengths = np.asarray(strengths, dtype=float)
     with sfi_step(f"SFI's {estimator} drift fit"):
-        if estimator == "linear":
+        if ESTIMATOR_REGISTRY[estimator].linear:
             inf = drift_fit(x, dt, estimator, normal_form, lam is not None, robust)
         else:
             points = x[np.all(np.isfinite(x), axis=1)]
-            mean_d = np.einsum("tija,a->ij", diffusion_fields(noise, points), strengths)
+            fields = NOISE_MODEL_REGISTRY[noise].fields(points)
+            mean_d = np.einsum("tija,a->ij", fields, strengths)
             inf = collection(x, dt)
             inf.infer_force(normal_form, eiv=bool(robust), n_substeps=2,
                             D=mean_d / points.shape[0],

@@ -20,9 +20,11 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["COARSE_SAMPLES_PER_PERIOD", "ROBUST_RATIO", "MAX_LINEAR_RATIO", "DIFFUSION_BIAS",
-           "MEASUREMENT_NOISE_RTOL", "increments", "diffusion_fields", "measurement_bias",
-           "noise_robust", "recommended_estimator"]
+from .noise_models import NOISE_MODEL_REGISTRY
+
+__all__ = ["COARSE_SAMPLES_PER_PERIOD", "ROBUST_RATIO", "MAX_LINEAR_RATIO",
+           "MEASUREMENT_NOISE_RTOL", "increments", "measurement_bias", "noise_robust",
+           "recommended_estimator"]
 
 
 #: Below this many samples per beat period, the recommended estimator is the
@@ -40,10 +42,6 @@ ROBUST_RATIO = 0.3
 MAX_LINEAR_RATIO = 3.0
 
 
-#: Bias of the local diffusion estimates per unit ``Lambda / dt``: SFI's WeakNoise
-#: stencil ``(dx_t - dx_{t-1})^2 / (4 dt)`` (linear family) and the one-step residual
-#: ``(dx_t - Phi dt)^2 / (2 dt)`` (parametric family).
-DIFFUSION_BIAS = {"linear": 1.5, "parametric": 1.0}
 
 
 #: Relative uncertainty of an estimated measurement noise Lambda (the image of the
@@ -57,14 +55,6 @@ def increments(x):
     """Start and end points of the increments that do not cross a join (NaN row)."""
     ok = np.all(np.isfinite(x[:-1]), axis=1) & np.all(np.isfinite(x[1:]), axis=1)
     return x[:-1][ok], x[1:][ok]
-
-
-def diffusion_fields(noise, x):
-    """The diffusion basis of ``noise`` evaluated on ``x``: (time, d, d, term)."""
-    if noise == "additive":
-        return np.broadcast_to(np.eye(2)[None, :, :, None], (x.shape[0], 2, 2, 1))
-    jx = np.stack([-x[:, 1], x[:, 0]], axis=1)
-    return np.stack([np.einsum("ti,tj->tij", x, x), np.einsum("ti,tj->tij", jx, jx)], -1)
 
 
 def measurement_bias(noise, x, bias):
@@ -81,10 +71,10 @@ def measurement_bias(noise, x, bias):
     Returns
     -------
     numpy.ndarray
-        One value per noise strength (:data:`NOISE_PARAMETERS`).
+        One value per noise strength (the model's ``strengths``).
     """
     x = x[np.all(np.isfinite(x), axis=1)]
-    b = diffusion_fields(noise, x)
+    b = NOISE_MODEL_REGISTRY[noise].fields(x)
     gram = np.einsum("tija,tijb->ab", b, b)
     return np.linalg.solve(gram, np.einsum("tija,ij->a", b, bias))
 

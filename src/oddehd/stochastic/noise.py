@@ -40,12 +40,13 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.special import erfcx, gammaln
 
+from .noise_models import NOISE_MODEL_REGISTRY
 from .normal_form import NormalForm
 
 
 #: The noise models of the (q1, q2) plane: the two of the paper, and Eq. A02's tensor
 #: read literally (simulated only: no closed forms).
-NOISE_MODELS = ("multiplicative", "additive", "literal")
+NOISE_MODELS = tuple(NOISE_MODEL_REGISTRY)
 
 
 def check_noise(noise, D_r, D_theta, models=NOISE_MODELS):

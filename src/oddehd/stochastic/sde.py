@@ -38,7 +38,8 @@ import xarray as xr
 
 from ..stopping import check_stop, signalled
 from .chunks import N_CHUNKS
-from .sde_kernels import NOISE_CODES, _run_chunk, _trajectory
+from .noise_models import NOISE_MODEL_REGISTRY
+from .sde_kernels import _run_chunk, _trajectory
 
 __all__ = ["simulate", "trajectories"]
 
@@ -87,8 +88,8 @@ def _check_run(dt, n_traj, min_traj):
 def _arguments(limit_cycle):
     """The kernel's noise code and constants of a noisy limit cycle."""
     lc = limit_cycle
-    return (NOISE_CODES[lc.noise], float(lc.ke), float(lc.ko), float(lc.kn), float(lc.kno),
-            float(lc.D_r), float(lc.D_theta))
+    return (NOISE_MODEL_REGISTRY[lc.noise].kernel_code, float(lc.ke), float(lc.ko),
+            float(lc.kn), float(lc.kno), float(lc.D_r), float(lc.D_theta))
 
 
 def _start_radius(limit_cycle, q0):

@@ -12,9 +12,10 @@ import numba as nb
 import numpy as np
 
 
-__all__ = ["NOISE_CODES", "LANES", "STOP_CHECK", "EXP_SMALL", "normal_draws"]
+__all__ = ["LANES", "STOP_CHECK", "EXP_SMALL", "normal_draws"]
 
-NOISE_CODES = {"multiplicative": 0, "literal": 1, "additive": 2}
+# The kernels' ``noise`` is a model's kernel_code (oddehd.stochastic.noise_models):
+# 0 multiplicative, 1 literal, 2 additive.
 LANES = 8
 #: Steps between two checks of the stop flag (a few microseconds of work).
 STOP_CHECK = 1024

@@ -21,6 +21,7 @@ from ..errors import InferenceError, InferenceWarning
 from ..stopping import check_stop
 from . import _sfi_programs
 from .measurement_noise import increments
+from .noise_models import ESTIMATOR_REGISTRY
 
 __all__ = ["NORMAL_FORM_TERMS", "COMPLEMENT_TERMS", "prefer_cpu", "import_sfi", "sfi_bases",
            "sfi_step", "collection", "entropy_production_sfi", "diffusion_fit",
@@ -180,7 +181,7 @@ def drift_fit(x, dt, estimator, basis, corrected=False, robust=False):
     the noise-robust variants when ``robust``; with a known measurement noise
     (``corrected``) the linear family normalises by the WeakNoise diffusion."""
     inf = collection(x, dt)
-    if estimator == "linear":
+    if ESTIMATOR_REGISTRY[estimator].linear:
         inf.compute_diffusion_constant(**({"method": "WeakNoise"} if corrected else {}))
         inf.infer_force_linear(basis, preset="robust" if robust else
                                ("clean" if corrected else "auto"))

@@ -459,3 +459,19 @@ def test_the_resample_fit_matches_the_full_fit_and_skips_the_joins(noisy_positio
                             "additive", "linear", strengths, lam)
     assert np.all(np.abs(swapped - whole) < 0.05 * err)
     assert np.abs(glued - whole).max() > np.abs(swapped - whole).max()
+
+
+def test_every_fitted_noise_models_numpy_basis_is_sfis():
+    """The registry's diffusion fields (the fit's corrections use them) and SFI's basis
+    (the fit itself) are one tensor at any point: two writings, held equal."""
+    from oddehd.stochastic.noise_models import NOISE_MODEL_REGISTRY
+    from oddehd.stochastic.sfi import import_sfi, sfi_bases
+
+    import_sfi()
+    x = np.random.default_rng(0).normal(size=(50, 2))
+    sfi = sfi_bases()[2]
+    fitted = [name for name, model in NOISE_MODEL_REGISTRY.items() if model.fitted]
+    assert sorted(fitted) == sorted(sfi) == ["additive", "multiplicative"]
+    for name in fitted:
+        np.testing.assert_array_equal(np.asarray(sfi[name](x)),
+                                      NOISE_MODEL_REGISTRY[name].fields(x))
