@@ -13,9 +13,12 @@ the phase turns counter-clockwise in the (q1, q2) plane.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
+import numpy.typing as npt
 import xarray as xr
 
 #: Two-dimensional Levi-Civita symbol, epsilon_12 = +1.
@@ -41,43 +44,43 @@ class NormalForm:
     kd: float = 0.0
 
     @classmethod
-    def from_mapping(cls, elasticity):
+    def from_mapping(cls, elasticity: Mapping[str, Any]) -> NormalForm:
         """From a mapping (a config section) with ``ke, ko, kn`` and optional ``kno, kd``."""
         return cls(ke=float(elasticity["ke"]), ko=float(elasticity["ko"]),
                    kn=float(elasticity["kn"]), kno=float(elasticity.get("kno", 0.0)),
                    kd=float(elasticity.get("kd", 0.0)))
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         if self.kd < 0:
             raise ValueError(f"kd must be non-negative, got {self.kd!r}")
 
     @property
-    def has_limit_cycle(self):
+    def has_limit_cycle(self) -> bool:
         """True when ``ke < 0 < kn``: the origin is unstable and a circle is stable."""
         return self.ke < 0 < self.kn
 
-    def _require_limit_cycle(self):
+    def _require_limit_cycle(self) -> None:
         if not self.has_limit_cycle:
             raise ValueError(
                 f"a stable limit cycle needs ke < 0 < kn, got ke={self.ke!r}, kn={self.kn!r}"
             )
 
     @property
-    def limit_cycle_radius(self):
+    def limit_cycle_radius(self) -> float:
         """``r_lc = sqrt(|ke| / kn)``."""
         self._require_limit_cycle()
         return float(np.sqrt(-self.ke / self.kn))
 
-    def angular_velocity(self, r):
+    def angular_velocity(self, r: npt.ArrayLike) -> np.ndarray:
         """Phase speed ``theta_dot = ko + kno r**2``."""
         return self.ko + self.kno * np.asarray(r) ** 2
 
     @property
-    def limit_cycle_period(self):
+    def limit_cycle_period(self) -> float:
         """``T = 2 pi / |ko + kno r_lc**2|``."""
         return float(2.0 * np.pi / abs(self.angular_velocity(self.limit_cycle_radius)))
 
-    def apparent_elasticity(self, q):
+    def apparent_elasticity(self, q: npt.ArrayLike) -> np.ndarray:
         """Apparent elastic matrix ``K_hat(q)``.
 
         Parameters
@@ -97,7 +100,8 @@ class NormalForm:
         k[:2, :2] = (self.ke + self.kn * r2) * np.eye(2) + (self.ko + self.kno * r2) * EPSILON
         return k
 
-    def planar_drift(self, q1, q2):
+    def planar_drift(self, q1: npt.ArrayLike,
+                     q2: npt.ArrayLike) -> tuple[np.ndarray, np.ndarray]:
         """The (q1, q2) block of ``-K_hat(q) q``, elementwise on arrays of points:
         ``-(ke + kn r^2) q + (ko + kno r^2) J q`` with ``J q = (-q2, q1)``.  The one
         written form of the normal-form drift (the SDE's numba kernel keeps a copy for
@@ -112,11 +116,11 @@ class NormalForm:
         a, w = self.ke + self.kn * r2, self.ko + self.kno * r2
         return -a * q1 - w * q2, -a * q2 + w * q1
 
-    def rate(self, q):
+    def rate(self, q: npt.ArrayLike) -> np.ndarray:
         """``q_dot = -K_hat(q) q``."""
         return -self.apparent_elasticity(q) @ np.asarray(q, dtype=float)
 
-    def radius(self, t, r0):
+    def radius(self, t: npt.ArrayLike, r0: float) -> np.ndarray:
         """Closed-form radius ``r(t)`` from ``r(0) = r0`` (logistic equation for r**2)."""
         t = np.asarray(t, dtype=float)
         u0 = r0**2
@@ -125,7 +129,7 @@ class NormalForm:
         g = np.exp(-2.0 * self.ke * t)
         return np.sqrt(u0 * g / (1.0 + self.kn * u0 * (g - 1.0) / -self.ke))
 
-    def phase(self, t, r0, theta0=0.0):
+    def phase(self, t: npt.ArrayLike, r0: float, theta0: float = 0.0) -> np.ndarray:
         """Closed-form phase ``theta(t) = theta0 + ko t + kno int_0^t r**2``."""
         t = np.asarray(t, dtype=float)
         u0 = r0**2
@@ -138,7 +142,8 @@ class NormalForm:
         return theta0 + self.ko * t + self.kno * integral
 
 
-def integrate_normal_form(normal_form, q0, t, rtol=1e-10, atol=1e-12):
+def integrate_normal_form(normal_form: NormalForm, q0: npt.ArrayLike, t: npt.ArrayLike,
+                          rtol: float = 1e-10, atol: float = 1e-12) -> xr.DataArray:
     """Integrate ``q_dot = -K_hat(q) q``.
 
     Parameters
