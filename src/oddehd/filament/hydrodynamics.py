@@ -87,7 +87,7 @@ class Filament:
         ``Sp = ell (xi_perp |ko| / |ke|)**(1/4)`` in units where the force unit is
         ``|ke|`` and the time unit ``1/|ko|`` (the paper's), so that ``xi_perp = Sp**4``;
         for a normal form in other units the config adapter rescales it
-        (:func:`oddehd.analysis.models.build_filament`).
+        (:func:`oddehd.analysis.config.build_filament`).
     drag_ratio : float
         ``xi_par / xi_perp``; 1/2 is the slender-body value.
     hydrodynamics : {"rft", "stokeslets"}
