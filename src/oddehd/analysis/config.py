@@ -11,8 +11,8 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["FILAMENT_KEYS", "filament_of", "build_filament", "nu_hat_grid",
-           "modulus_arguments", "swimming_arguments"]
+__all__ = ["FILAMENT_KEYS", "NU_HAT_MAX_OVER_2PI", "N_NU_HAT", "filament_of", "build_filament",
+           "nu_hat_grid", "modulus_arguments", "swimming_arguments"]
 
 
 #: Keys of a model section that define its filament (:func:`build_filament`).
@@ -49,6 +49,11 @@ def build_filament(filament, elasticity):
         drag_ratio=float(filament["drag_ratio"]),
         **options,
     )
+
+
+#: The default nu_hat grid: 321 points on [-8 pi, 8 pi] (every default grid reads it).
+NU_HAT_MAX_OVER_2PI = 4.0
+N_NU_HAT = 321
 
 
 def nu_hat_grid(nu_hat_max_over_2pi, n_nu_hat):

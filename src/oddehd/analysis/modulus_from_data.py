@@ -22,6 +22,7 @@ from ..filament.hydrodynamics import Filament
 from ..filament.units import drag_coefficients, modulus_unit_pn_um2
 from ..stochastic.inference import ELASTIC, fit_constants, fit_normal_form
 from ..stochastic.noise_models import NOISE_MODEL_REGISTRY
+from .config import N_NU_HAT, NU_HAT_MAX_OVER_2PI, nu_hat_grid
 from .bands import BAND_LEVEL, MIN_BLOCKS, band_variables, bootstrap_band, covariance_band
 from .cycle_modulus import cycle_modulus, limit_cycle_of, odd_peak
 
@@ -87,7 +88,7 @@ def modulus_from_data(sigma, *, viscosity_pa_s, flagellum_length_um, flagellum_r
         assumed constants in the same units (``modulus_*_paper``) and every input
         as attributes.
     """
-    nu_hat = (2 * np.pi * np.linspace(-4, 4, 321) if nu_hat is None
+    nu_hat = (nu_hat_grid(NU_HAT_MAX_OVER_2PI, N_NU_HAT) if nu_hat is None
               else np.asarray(nu_hat, dtype=float))
     xi_perp, xi_par = drag_coefficients(viscosity_pa_s, flagellum_length_um,
                                         flagellum_radius_um)
@@ -227,7 +228,7 @@ def true_modulus(record, *, n_links, viscosity_pa_s, flagellum_radius_um, kd=0.1
     from ..data.synthetic import true_basis
 
     a = record.attrs
-    nu_hat = (2 * np.pi * np.linspace(-4, 4, 321) if nu_hat is None
+    nu_hat = (nu_hat_grid(NU_HAT_MAX_OVER_2PI, N_NU_HAT) if nu_hat is None
               else np.asarray(nu_hat, dtype=float))
     xi_perp, xi_par = drag_coefficients(viscosity_pa_s, a["length_um"], flagellum_radius_um)
     filament = Filament(int(n_links), 1.0, xi_par / xi_perp)

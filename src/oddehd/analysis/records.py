@@ -25,20 +25,18 @@ from ..filament.elasticity import MIN_PHASE_FRACTION
 from ..filament.hydrodynamics import Filament
 from ..stochastic.normal_form import NormalForm
 from ..stochastic.trajectory import check_time
-from .config import nu_hat_grid
+from .config import N_NU_HAT, NU_HAT_MAX_OVER_2PI, nu_hat_grid
 from .models import modulus_dataset
 from .modulus_from_data import N_DRAWS
 
-__all__ = ["KD", "N_PHASE", "NU_HAT_MAX_OVER_2PI", "N_NU_HAT", "modulus_from_file",
+__all__ = ["KD", "N_PHASE", "modulus_from_file",
            "modulus_from_data_file", "noise_from_file"]
 
 # The defaults of the functions below, each written once (the command reads them from
 # the signatures; the record's own, N_LINKS and SMOOTHING_DEGREE, are in
-# oddehd.data.record).
+# oddehd.data.record, the nu_hat grid's in oddehd.analysis.config).
 KD = 0.1
 N_PHASE = 64
-NU_HAT_MAX_OVER_2PI = 4.0
-N_NU_HAT = 321
 
 
 def modulus_from_file(path, *, n_links=N_LINKS, sperm_number=3.0, drag_ratio=0.5, clamped=False,
