@@ -233,15 +233,20 @@ def _signal_a_fit(source, out, sig, after):
     finally:
         if proc.poll() is None:
             proc.kill()
-    return (proc.returncode, err.strip().splitlines(), out.exists(),
-            time.time() - t0 < 2 * PROMPT)
+    return proc.returncode, err.strip().splitlines(), out.exists(), round(time.time() - t0, 1)
+
+
+#: Seconds within which each of the stress test's runs must end: four run at a time on a
+#: shared machine, so a run can wait for a core (one of 50 took over 6 s in CI's run of
+#: 2026-12-21; how promptly one run stops is tested alone, within PROMPT).
+STRESS_BOUND = 30.0
 
 
 @pytest.mark.parametrize("n_signals", [
     3, pytest.param(50, marks=pytest.mark.validation)])
 def test_every_signal_stops_a_jax_fit_under_allocation_pressure(tmp_path, n_signals):
     """``oddehd noise`` (SFI on JAX) gets SIGTERM or SIGINT at a random time of its fit,
-    four runs at a time: every one stops it within seconds with one line, status 128 +
+    four runs at a time: every one stops it (within STRESS_BOUND) with one line, status 128 +
     the signal, and no output (before the stop requests were checked at safe points,
     1 in 12 such runs wrote its output and exited 0; raised into JAX's native callbacks,
     2 in 100 aborted the process)."""
@@ -254,7 +259,8 @@ def test_every_signal_stops_a_jax_fit_under_allocation_pressure(tmp_path, n_sign
     with ThreadPoolExecutor(4) as pool:
         results = list(pool.map(lambda run: _signal_a_fit(source, *run), runs))
     failed = [(after, sig.name, result) for (_, sig, after), result in zip(runs, results)
-              if result != (128 + sig, [f"oddehd: stopped by {sig.name}"], False, True)]
+              if result[:3] != (128 + sig, [f"oddehd: stopped by {sig.name}"], False)
+              or result[3] >= STRESS_BOUND]
     assert not failed, f"{len(failed)} of {n_signals}: {failed}"
 
 
