@@ -52,41 +52,25 @@ __all__ = ["DENOISE_METHODS", "OUTLIER_PROBABILITY", "OUTLIER_FLOOR", "SMOOTH_RE
 
 #: Ways of denoising a centreline record.
 DENOISE_METHODS = ("spline", "none")
-
-
 #: A point whose residual has a chi-square probability below this under the error
 #: model is an outlier (one in a million: about 0.03 false ones in the public record).
 OUTLIER_PROBABILITY = 1e-6
-
-
 #: ... and whose residual exceeds this fraction of the point spacing (below it, a point
 #: hardly turns the tangent: smooth records have no outliers).
 OUTLIER_FLOOR = 0.1
-
-
 #: A record whose tracking error is below this fraction of its point spacing is already
 #: smooth (a spline's output, say): its points are kept as they are.
 SMOOTH_RECORD = 0.01
-
-
 #: Rounds of outlier detection and refitting.
 OUTLIER_ROUNDS = 3
-
-
 #: A frame whose denoised length differs from the record's median by more than this
 #: fraction is a failed frame (the tracker lost or added a part of the flagellum).
 FAILED_LENGTH = 0.25
-
-
 #: A frame further from the mean of its neighbours than the median frame by more than
 #: this many robust standard deviations (and three times the median distance) jumped.
 JUMP_SIGMAS = 8.0
-
-
 #: At most this fraction of the frames may fail; more is not a record of one beat.
 MAX_FAILED_FRACTION = 0.2
-
-
 #: Evaluation points per point interval for the arclength of the smoothed curve.
 ARCLENGTH_SUBDIVISIONS = 8
 

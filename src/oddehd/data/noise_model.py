@@ -22,8 +22,6 @@ __all__ = ["NOISE_SCALE_UM", "MIN_NOISE_MODES", "dct_matrix", "noise_spectrum",
 #: beat (a bending mode that short relaxes in well under a millisecond), only error:
 #: the modes on which the error model is fitted.
 NOISE_SCALE_UM = 2.5
-
-
 #: Fewest such modes for the two-part error model; with fewer, white error from the
 #: fourth differences of the points.
 MIN_NOISE_MODES = 6

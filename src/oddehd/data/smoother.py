@@ -16,14 +16,10 @@ __all__ = ["SMOOTHER_ORDER", "MAX_ANGLE_ERROR", "LAMBDA_RANGE", "WhittakerSmooth
 
 #: Order of the smoother's difference penalty (:class:`WhittakerSmoother`).
 SMOOTHER_ORDER = 3
-
-
 #: The tangent angle's error (rms, rad) the smoothing brings the record to: small enough
 #: for the angle to be linear in the error (a second-order bias of the length of
 #: ``error^2 / 2``, 0.1 %), no more, so that the beat is least biased.
 MAX_ANGLE_ERROR = 0.05
-
-
 #: Smoothing parameters searched (log-uniform, in units of the point spacing to the power
 #: ``2 SMOOTHER_ORDER - 1``).
 LAMBDA_RANGE = (1e-4, 1e6)

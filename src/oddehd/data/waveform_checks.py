@@ -18,20 +18,12 @@ __all__ = ["MIN_FRAMES", "MIN_POINTS", "S_TOLERANCE", "HEAD_VECTORS", "HEAD_VECT
 
 #: Fewest frames accepted: the PCA and the phase-speed estimate need several beats' samples.
 MIN_FRAMES = 8
-
-
 #: Fewest samples along the flagellum.
 MIN_POINTS = 4
-
-
 #: Rounding allowed on the normalised arclength's range [0, 1].
 S_TOLERANCE = 1e-9
-
-
 #: The head's orientation vectors a centreline record may carry (on time, component).
 HEAD_VECTORS = ("head_tangent", "head_normal", "head_binormal")
-
-
 #: Departure from unit length or orthogonality allowed of the head vectors.
 HEAD_VECTOR_TOLERANCE = 1e-3
 

@@ -30,20 +30,12 @@ __all__ = ["COARSE_SAMPLES_PER_PERIOD", "ROBUST_RATIO", "MAX_LINEAR_RATIO",
 #: Below this many samples per beat period, the recommended estimator is the
 #: parametric one (SFI's guidance: linear for fine sampling, parametric for large dt).
 COARSE_SAMPLES_PER_PERIOD = 20
-
-
 #: Measurement-noise ratio ``tr Lambda / (tr(D) dt)`` above which the drift estimators
 #: switch to SFI's noise-robust variants.
 ROBUST_RATIO = 0.3
-
-
 #: Above this measurement-noise ratio even the noise-robust linear drift fails (ke about
 #: -2200 for -30 at a ratio of 16 on synthetic microscopy; fine at 0.45): a warning.
 MAX_LINEAR_RATIO = 3.0
-
-
-
-
 #: Relative uncertainty of an estimated measurement noise Lambda (the image of the
 #: tracking noise in q agrees with the change that the noise made to within 4-12 % on
 #: synthetic records: docs/odd_modulus_from_data.md), carried into the corrected noise

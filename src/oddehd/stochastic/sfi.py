@@ -30,8 +30,6 @@ __all__ = ["NORMAL_FORM_TERMS", "COMPLEMENT_TERMS", "prefer_cpu", "import_sfi", 
 
 #: Labels of the terms of the general cubic drift (normal form first).
 NORMAL_FORM_TERMS = ("q", "Jq", "r2 q", "r2 Jq")
-
-
 COMPLEMENT_TERMS = ("1 ey", "1 ex", "x ey", "y ey", "x2 ex", "xy ex", "y2 ex", "x2 ey",
                     "xy ey", "y2 ey", "xy2 ex", "y3 ex", "x3 ey", "x2y ey", "xy2 ey", "y3 ey")
 
