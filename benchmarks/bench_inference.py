@@ -30,7 +30,7 @@ FIT = """
 import xarray as xr
 from oddehd.stochastic.inference import fit_normal_form
 q = xr.load_dataarray({path!r})
-fit_normal_form(q, noise={noise!r}, estimator={estimator!r})
+fit_normal_form(q, noise={noise!r}, estimator={estimator!r}).to_dataset()
 """
 
 

@@ -48,7 +48,7 @@ def study(fit, model, seeds):
     names = list(p) + list(d)
     rows = {est: {n: [] for n in names} for est in ("linear", "parametric")}
     for i in range(seeds):
-        f = fit_normal_form(q.isel(trajectory=i), noise=model, select_model=False)
+        f = fit_normal_form(q.isel(trajectory=i), noise=model, select_model=False).to_dataset()
         for est in rows:
             for n in names:
                 sel = dict(noise=model, estimator=est) if n in p else dict(estimator=est)

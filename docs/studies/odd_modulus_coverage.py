@@ -26,7 +26,7 @@ import numpy as np
 
 from oddehd.analysis.records import modulus_from_data_file
 from oddehd.data.synthetic import LabMotion, microscopy_record, public_record_twin
-from oddehd.analysis.cycle_modulus import odd_peak
+from oddehd.analysis.peaks import modulus_extremum
 from oddehd.analysis.modulus_from_data import true_modulus
 
 CONDITIONS = {
@@ -74,7 +74,7 @@ def main(condition, n_seeds):
     rows = []
     for seed in range(n_seeds):
         ds, truth, noise_um = trial(condition, seed)
-        h_true, p_true = (float(v[0]) for v in odd_peak(ds.nu_hat.values, truth.imag))
+        h_true, p_true = (float(v[0]) for v in modulus_extremum(ds.nu_hat.values, truth.imag))
         i = int(np.argmin(np.abs(ds.nu_hat.values - 2 * np.pi * p_true)))
         row = dict(seed=seed, height=float(ds.odd_peak_height), h_true=h_true,
                    h_low=float(ds.odd_peak_height_low), h_high=float(ds.odd_peak_height_high),

@@ -55,10 +55,11 @@ def test_the_wave_the_other_way_turns_the_odd_elasticity_over(twin, reference, t
     scale = float(np.abs(forward_odd.modulus_imag).max())
     for part in ("modulus_real", "modulus_imag"):
         assert np.abs(backward_odd[part] + forward_odd[part]).max() < 1e-9 * scale, part
-    from oddehd.analysis.cycle_modulus import odd_peak
+    from oddehd.analysis.peaks import modulus_extremum
 
-    h_forward, p_forward = odd_peak(reference.nu_hat.values, reference.modulus_imag.values[0])
-    h_back, p_back = odd_peak(out.nu_hat.values, out.modulus_imag.values[0])
+    h_forward, p_forward = modulus_extremum(reference.nu_hat.values,
+                                            reference.modulus_imag.values[0])
+    h_back, p_back = modulus_extremum(out.nu_hat.values, out.modulus_imag.values[0])
     assert h_forward[0] > 0 > h_back[0]
     assert -h_back[0] == pytest.approx(h_forward[0], rel=5e-3)
     assert p_back[0] == pytest.approx(p_forward[0], abs=0.01)

@@ -4,7 +4,8 @@ import xarray as xr
 
 from oddehd.io import read_netcdf, write_netcdf
 from oddehd.analysis.config import modulus_arguments
-from oddehd.analysis.models import modulus_dataset, modulus_peaks
+from oddehd.analysis.models import modulus_dataset
+from oddehd.analysis.peaks import modulus_peaks
 from oddehd.script import run
 
 

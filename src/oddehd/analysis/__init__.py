@@ -12,7 +12,7 @@ from .._lazy import lazy_exports
 #: Each module and the public names it defines (imported on first use).
 _MODULES = {
     "models": ("modulus_dataset swimming_dataset sweep_point_dataset sweep_block_dataset "
-               "sweep_grid at_sperm_numbers modulus_peaks travelling_wave_basis "
+               "sweep_grid at_sperm_numbers travelling_wave_basis "
                "REFERENCE_SPERM_NUMBER SWEEP_AXES"),
     "config": ("modulus_arguments swimming_arguments build_filament nu_hat_grid filament_of "
                "FILAMENT_KEYS"),
@@ -22,7 +22,8 @@ _MODULES = {
     "noise_fit": "noise_fit_dataset",
     "limit_cycle": "trajectory_dataset",
     "modulus_from_data": "modulus_from_data true_modulus N_DRAWS",
-    "cycle_modulus": "odd_peak limit_cycle_of cycle_modulus",
+    "cycle_modulus": "limit_cycle_of cycle_modulus",
+    "peaks": "modulus_extremum modulus_peaks EVEN_FLOOR",
     "bands": "BAND_LEVEL covariance_band bootstrap_band band_variables",
     "records": "modulus_from_file modulus_from_data_file noise_from_file",
 }

@@ -7,10 +7,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..data.shape_basis import basis_dataset, project
+from ..data.shape_basis import basis_dataset
+from ..filament.shape_basis import ShapeBasis
 from ..filament.elasticity import odd_elastic_modulus
 from ..stopping import check_stop
-from .cycle_modulus import cycle_modulus, limit_cycle_of, odd_peak
+from .cycle_modulus import cycle_modulus, limit_cycle_of
+from .peaks import modulus_extremum
 
 __all__ = ["BAND_LEVEL", "MIN_BLOCKS", "N_RADIUS_GRID", "interval", "covariance_band",
            "block_resample", "bootstrap_band", "band_variables"]
@@ -127,7 +129,7 @@ def bootstrap_band(waveform, basis, *, block, fit_step, parts_at, unit, kd, s, n
         resampled = resampled.assign_coords(time=("time", np.arange(frames.size) * dt,
                                                   dict(sigma.time.attrs)))
         basis_b = basis_dataset(resampled, scale_to_data_orbit=True)
-        x = project(sigma, basis_b).isel(mode=[0, 1]).values[frames]
+        x = ShapeBasis.from_dataset(basis_b).project(sigma).isel(mode=[0, 1]).values[frames]
         x = np.insert(x, np.arange(1, n_blocks) * block, np.nan, axis=0)  # the joins
         lam = None
         if measurement_noise is not None:  # the same noise in the replicate's plane
@@ -158,7 +160,7 @@ def band_variables(nu_hat, central, bands, height, position, peak_sign, smoothin
     bands : dict
         ``{source: moduli (sample, nu_hat)}`` (the covariance and bootstrap bands).
     height, position : numpy.ndarray
-        The central odd peak (:func:`oddehd.analysis.cycle_modulus.odd_peak`).
+        The central odd peak (:func:`oddehd.analysis.peaks.modulus_extremum`).
     peak_sign : {1, -1}
     smoothing : (numpy.ndarray, numpy.ndarray, numpy.ndarray), optional
         The modulus with the other smoothing and its peak's height and position: the
@@ -175,7 +177,7 @@ def band_variables(nu_hat, central, bands, height, position, peak_sign, smoothin
     limits, peaks = {}, {}
     for source, samples in bands.items():
         limits[source] = {"real": interval(samples.real), "imag": interval(samples.imag)}
-        h, p = odd_peak(nu_hat, samples.imag, peak_sign)
+        h, p = modulus_extremum(nu_hat, samples.imag, peak_sign)
         ok = np.all(np.isfinite(samples.imag), axis=1)
         peaks[source] = (interval(h[ok]), interval(p[ok]))
     if smoothing is not None:  # the central value +- the change

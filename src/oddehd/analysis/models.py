@@ -16,9 +16,11 @@ import xarray as xr
 from ..filament.elasticity import MIN_PHASE_FRACTION, modulus_on_circles
 from ..errors import GeometryWarning
 from ..data.shape_basis import basis_dataset
+from ..filament.shape_basis import ShapeBasis
 from ..filament.swimming import CircleGait, rotate, swim
 from ..data.waveforms import travelling_wave
 from .config import filament_of, modulus_arguments
+from .peaks import modulus_peaks
 
 
 def modulus_dataset(basis, filament, normal_form, radii, n_phase, nu_hat, clamped=False,
@@ -27,8 +29,8 @@ def modulus_dataset(basis, filament, normal_form, radii, n_phase, nu_hat, clampe
 
     Parameters
     ----------
-    basis : xarray.Dataset
-        Shape basis (:func:`oddehd.data.shape_basis.pca_basis`).
+    basis : ShapeBasis or xarray.Dataset
+        Shape basis (:func:`oddehd.data.shape_basis.pca_basis`, or a basis file).
     filament : oddehd.filament.hydrodynamics.Filament
     normal_form : oddehd.stochastic.normal_form.NormalForm
         With a limit cycle (``ke < 0 < kn``).
@@ -54,7 +56,7 @@ def modulus_dataset(basis, filament, normal_form, radii, n_phase, nu_hat, clampe
     r_lc = normal_form.limit_cycle_radius
     ds = modulus_on_circles(
         filament,
-        basis,
+        ShapeBasis.from_dataset(basis),
         normal_form,
         radii=[r_lc * float(r) for r in radii],
         n_phase=int(n_phase),
@@ -73,7 +75,7 @@ def swimming_dataset(basis, filament, normal_form, n_beats, n_steps, n_snapshots
 
     Parameters
     ----------
-    basis : xarray.Dataset
+    basis : ShapeBasis or xarray.Dataset
     filament : oddehd.filament.hydrodynamics.Filament
     normal_form : oddehd.stochastic.normal_form.NormalForm
     n_beats, n_steps, n_snapshots : int
@@ -85,7 +87,7 @@ def swimming_dataset(basis, filament, normal_form, n_beats, n_steps, n_snapshots
         choice only rotates the whole trajectory.
     clamped : bool
     """
-    gait = CircleGait.limit_cycle(basis, normal_form)
+    gait = CircleGait.limit_cycle(ShapeBasis.from_dataset(basis), normal_form)
     n_beats = int(n_beats)
 
     ds = swim(
@@ -114,40 +116,6 @@ def travelling_wave_basis(model, n_links=None):
                             float(wave["amplitude"]), mean=float(wave["mean"]),
                             n_frames=int(wave["n_frames"]))
     return basis_dataset(sigma.to_dataset(), bool(model.get("scale_to_data_orbit", False)))
-
-
-def modulus_peaks(modulus):
-    """Position and height of the odd and even peaks of a modulus, for nu_hat > 0.
-
-    The odd peak is the maximum of the imaginary part; the even peak the extremum of
-    the real part of largest magnitude (its sign kept).  Where the real part vanishes
-    to rounding (below 1e-9 of the odd peak) its position is NaN; a circle whose
-    modulus is NaN (too few phase samples) has NaN peaks.
-
-    Returns
-    -------
-    xarray.Dataset
-        ``odd_position``, ``odd_height``, ``even_position``, ``even_height`` on ``r``
-        (positions as nu_hat / 2 pi).
-    """
-    pos = modulus.sel(nu_hat=modulus.nu_hat > 0)
-    k = pos.nu_hat.values / (2 * np.pi)
-    im, re = pos.modulus_imag.values, pos.modulus_real.values
-    missing = np.all(np.isnan(im), axis=1)  # a circle left out (min_phase_fraction)
-    i_odd = np.argmax(np.nan_to_num(im, nan=-np.inf), axis=1)
-    i_even = np.argmax(np.nan_to_num(np.abs(re), nan=-np.inf), axis=1)
-    rows = np.arange(im.shape[0])
-    odd_h, even_h = im[rows, i_odd], re[rows, i_even]
-    even_pos = np.where(np.abs(even_h) > 1e-9 * np.abs(odd_h), k[i_even], np.nan)
-    odd_pos = np.where(missing, np.nan, k[i_odd])
-    attrs = {"units": "1"}
-    return xr.Dataset(
-        {"odd_position": ("r", odd_pos, attrs | {"long_name": "odd peak, nu_hat / 2 pi"}),
-         "odd_height": ("r", odd_h, attrs | {"long_name": "odd peak height"}),
-         "even_position": ("r", even_pos, attrs | {"long_name": "even peak, nu_hat / 2 pi"}),
-         "even_height": ("r", even_h, attrs | {"long_name": "even peak height (signed)"})},
-        coords={"r": modulus.r},
-    )
 
 
 #: The sperm number at which a sweep's point is computed; the others follow from it.

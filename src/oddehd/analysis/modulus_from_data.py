@@ -21,10 +21,10 @@ from ..filament.elasticity import elastic_parts_on_circles
 from ..filament.hydrodynamics import Filament
 from ..filament.units import drag_coefficients, modulus_unit_pn_um2
 from ..stochastic.inference import ELASTIC, fit_constants, fit_normal_form
-from ..stochastic.noise_models import NOISE_MODEL_REGISTRY
 from .config import N_NU_HAT, NU_HAT_MAX_OVER_2PI, nu_hat_grid
 from .bands import BAND_LEVEL, MIN_BLOCKS, band_variables, bootstrap_band, covariance_band
-from .cycle_modulus import cycle_modulus, limit_cycle_of, odd_peak
+from .cycle_modulus import cycle_modulus, limit_cycle_of
+from .peaks import modulus_extremum
 
 __all__ = ["modulus_from_data", "true_modulus", "N_DRAWS"]
 
@@ -98,10 +98,7 @@ def modulus_from_data(sigma, *, viscosity_pa_s, flagellum_length_um, flagellum_r
     q = basis.q.isel(mode=[0, 1])
     fit = fit_normal_form(q, noise, estimator, select_model=False,
                           measurement_noise=measurement_noise)
-    values = np.array([float(fit[k].isel(noise=0, estimator=0)) for k in ELASTIC])
-    cov = fit.elastic_cov.isel(noise=0, estimator=0).values
-    strengths = [float(fit[name].isel(estimator=0))
-                 for name in NOISE_MODEL_REGISTRY[noise].strengths]
+    values, cov, strengths = fit.values(), fit.covariance(), fit.noise_strengths()
     radius, omega = limit_cycle_of(values)
     if not np.isfinite(radius):
         raise ValueError(f"the fitted constants (ke {values[0] + 0.0:.4g}, kn "
@@ -124,7 +121,7 @@ def modulus_from_data(sigma, *, viscosity_pa_s, flagellum_length_um, flagellum_r
     draws = unit * draws
     bands = {"covariance": draws}
 
-    block = max(2, int(round(block_beats * fit.attrs["samples_per_period"])))
+    block = max(2, int(round(block_beats * fit.samples_per_period)))
     if n_bootstrap and sigma.sizes["time"] // block < MIN_BLOCKS:
         warnings.warn(f"the record ({sigma.sizes['time']} frames) holds fewer than {MIN_BLOCKS} "
                       f"blocks of {block_beats:g} beats ({block} frames): no block bootstrap, "
@@ -140,13 +137,13 @@ def modulus_from_data(sigma, *, viscosity_pa_s, flagellum_length_um, flagellum_r
             kd=kd, s=s, nu_hat=nu_hat, dl=dl, rng=rng, measurement_noise=measurement_noise,
             n_bootstrap=n_bootstrap, progress=progress)
 
-    height, position = odd_peak(nu_hat, central.imag)
+    height, position = modulus_extremum(nu_hat, central.imag)
     peak_sign = int(np.sign(height[0])) or 1
     if alternative is not None:
         basis_alt = basis_dataset(alternative.to_dataset(name="sigma"), scale_to_data_orbit=True)
         shifted = unit * cycle_modulus(parts_at([radius], basis_alt)[0], omega, kd_per_s, s,
                                        nu_hat, dl)
-        alt_height, alt_position = odd_peak(nu_hat, shifted.imag, peak_sign)
+        alt_height, alt_position = modulus_extremum(nu_hat, shifted.imag, peak_sign)
 
     # The paper's assumption (Fig. 8) in the same units: the limit cycle is the data's
     # mean orbit (r = 1) and ke = -ko = -kn, kno = 0, with ko the data's beat frequency.
@@ -198,9 +195,9 @@ def modulus_from_data(sigma, *, viscosity_pa_s, flagellum_length_um, flagellum_r
              "band_sources": " ".join(widths),
              "median_band_width_imag": ", ".join(f"{k} {v:.4g}" for k, v in widths.items()),
              "dominant_uncertainty": max(widths, key=widths.get),
-             "measurement_noise_variance": fit.attrs["measurement_noise_variance"],
-             "measurement_noise_ratio": fit.attrs["measurement_noise_ratio"],
-             "samples_per_period": fit.attrs["samples_per_period"]}
+             "measurement_noise_variance": fit.measurement_noise_variance,
+             "measurement_noise_ratio": fit.measurement_noise_ratio,
+             "samples_per_period": fit.samples_per_period}
     for k, name in enumerate(ELASTIC):
         attrs[f"{name}_per_s"] = float(values[k])
         attrs[f"{name}_stderr_per_s"] = float(np.sqrt(cov[k, k]))
@@ -209,8 +206,8 @@ def modulus_from_data(sigma, *, viscosity_pa_s, flagellum_length_um, flagellum_r
                           "units": "s-2"})
     ds = ds.assign_coords(parameter_prime=("parameter_prime", list(ELASTIC)))
     for name in ("D", "D_r", "D_theta"):
-        if name in fit:
-            attrs[f"{name}_per_s"] = float(fit[name].isel(estimator=0))
+        if name in fit.strengths:
+            attrs[f"{name}_per_s"] = float(fit.strengths[name][0][0])
     ds.attrs = attrs
     return ds
 

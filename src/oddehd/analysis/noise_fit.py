@@ -12,7 +12,6 @@ from ..stochastic.inference import fit_normal_form
 from ..errors import InferenceWarning
 from ..stochastic.noise import NoisyLimitCycle
 from ..stochastic.noise_models import NOISE_MODEL_REGISTRY
-from ..stochastic.normal_form import NormalForm
 from ..stochastic.sde import simulate
 
 __all__ = ["noise_fit_dataset"]
@@ -58,37 +57,37 @@ def noise_fit_dataset(q, noise=("additive", "multiplicative"),
     simulation = {"n_traj": 256, "n_periods": 200, "steps_per_period": 200, "seed": 0} | (
         dict(simulation or {}))
     histogram = {"r_max": 2.0, "n_r": 25, "q_max": 1.8, "n_q": 25} | dict(histogram or {})
-    ds = fit_normal_form(q, noise, estimator, select_model, measurement_noise)
-    best = ds.attrs["recommended_estimator"]
-    if best not in ds.estimator.values:
-        best = str(ds.estimator.values[0])
+    fit = fit_normal_form(q, noise, estimator, select_model, measurement_noise)
+    ds = fit.to_dataset()
+    best = fit.recommended_estimator
+    if best not in fit.estimator:
+        best = fit.estimator[0]
     x = q.transpose("time", "mode").isel(mode=[0, 1]).values.astype(float)
     edges = np.linspace(0.0, float(histogram["r_max"]), int(histogram["n_r"]) + 1)
     r = 0.5 * (edges[1:] + edges[:-1])
     grid = np.linspace(-float(histogram["q_max"]), float(histogram["q_max"]),
                        int(histogram["n_q"]))
     g1, g2 = np.meshgrid(grid, grid, indexing="ij")
-    n_noise = ds.sizes["noise"]
-    units = ds.ke.attrs["units"]
+    n_noise = len(fit.noise)
+    units = fit.rate_units
     theory = np.full((n_noise, r.size), np.nan)
     sim = np.full((n_noise, r.size), np.nan)
     drift = np.full((2, n_noise) + g1.shape, np.nan)
     radius = np.full(n_noise, np.nan)
-    for i, each in enumerate(ds.noise.values):
-        p = {k: float(ds[k].sel(noise=each, estimator=best)) for k in ("ke", "ko", "kn", "kno")}
-        model = NOISE_MODEL_REGISTRY[each]
-        d_r, d_t = model.pair([float(ds[name].sel(estimator=best)) for name in model.strengths])
-        normal_form = NormalForm.from_mapping(p)
+    for i, each in enumerate(fit.noise):
+        normal_form = fit.normal_form(each, best)
+        d_r, d_t = NOISE_MODEL_REGISTRY[each].pair(fit.noise_strengths(each, best))
         drift[:, i] = normal_form.planar_drift(g1, g2)
-        fit = f"the {each}-noise fit ({best} estimator)"
+        which = f"the {each}-noise fit ({best} estimator)"
         if not normal_form.has_limit_cycle:
-            warnings.warn(f"{fit} has no limit cycle (ke {_g(p['ke'])}, kn {_g(p['kn'])} "
+            warnings.warn(f"{which} has no limit cycle (ke {_g(normal_form.ke)}, "
+                          f"kn {_g(normal_form.kn)} "
                           f"{units}; a limit cycle needs ke < 0 < kn): its limit_cycle_radius, "
                           "J_normal_form, entropy_production_normal_form and densities are "
                           "NaN (limit_cycle_found = 0)", InferenceWarning, stacklevel=2)
             continue
         if not (d_r > 0 and d_t > 0):
-            warnings.warn(f"{fit} has noise strengths that are not positive ({_g(d_r)}, "
+            warnings.warn(f"{which} has noise strengths that are not positive ({_g(d_r)}, "
                           f"{_g(d_t)} {units}): no steady density nor simulation "
                           "(limit_cycle_found = 0)", InferenceWarning, stacklevel=2)
             continue

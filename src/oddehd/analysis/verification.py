@@ -11,6 +11,7 @@ import xarray as xr
 
 from ..filament.gauge import curvature, mean_body_velocity
 from ..data.shape_basis import basis_dataset
+from ..filament.shape_basis import ShapeBasis
 from .config import build_filament, filament_of, modulus_arguments, nu_hat_grid
 from .models import modulus_dataset
 from ..stochastic.normal_form import NormalForm
@@ -34,6 +35,7 @@ def swimming_formula_dataset(basis, filament, elasticity, radii, n_steps):
     connection at the mean shape (:func:`oddehd.filament.gauge.curvature`).
     """
     fil = build_filament(filament, elasticity)
+    basis = ShapeBasis.from_dataset(basis)
     f12 = curvature(fil, basis)
     ko, kno = float(elasticity["ko"]), float(elasticity.get("kno", 0.0))
     phase_speed = NormalForm(ko=ko, kno=kno).angular_velocity  # kn differs from r to r

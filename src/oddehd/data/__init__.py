@@ -22,8 +22,7 @@ _MODULES = {
     "centreline": ("relative_angles sigma_from_tangent project_to_plane best_projection_angle "
                    "dresdner_katz data_waveform dresdner_katz_waveform"),
     "waveforms": "travelling_wave shape_dataarray",
-    "shape_basis": ("pca_basis project circle_shapes phase_frequency scale_to_mean_orbit "
-                    "basis_dataset"),
+    "shape_basis": "pca_basis phase_frequency basis_dataset",
     "synthetic": "microscopy_record public_record_twin true_basis",
     "synthetic_errors": "TrackerErrors LabMotion",
     "tracking": ("LENGTH_UNITS length_scale_um centreline_length_um tracking_noise "

@@ -17,12 +17,16 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
+from ..filament.shape_basis import ShapeBasis
 
-def _signed_area(q1, q2):
+__all__ = ["pca_basis", "phase_frequency", "basis_dataset"]
+
+
+def _signed_area(q1: np.ndarray, q2: np.ndarray) -> float:
     return float(np.nansum(q1[:-1] * q2[1:] - q2[:-1] * q1[1:]))
 
 
-def pca_basis(sigma):
+def pca_basis(sigma: xr.DataArray) -> ShapeBasis:
     """PCA shape basis of a waveform.
 
     Parameters
@@ -34,9 +38,7 @@ def pca_basis(sigma):
 
     Returns
     -------
-    xarray.Dataset
-        ``sigma0`` (``s``), ``W`` (``s``, ``mode``), ``explained_variance``
-        (``mode``, fraction of the total variance).
+    ShapeBasis
     """
     if set(sigma.dims) != {"time", "s"}:
         raise ValueError(f"sigma must have dims ('time', 's'), got {sigma.dims}")
@@ -61,69 +63,22 @@ def pca_basis(sigma):
     variance = np.zeros(w.shape[1])
     variance[: sv.size] = sv**2
     total = variance.sum()
-    mode = np.arange(1, w.shape[1] + 1)
-    return xr.Dataset(
-        {
-            "sigma0": ("s", sigma0, {"long_name": "time-averaged relative angle", "units": "rad"}),
-            "W": (
-                ("s", "mode"),
-                w,
-                {"long_name": "shape basis (columns are PCA modes)", "units": "1"},
-            ),
-            "explained_variance": (
-                "mode",
-                variance / total if total > 0 else variance,
-                {"long_name": "fraction of the waveform variance in each mode", "units": "1"},
-            ),
-        },
-        coords={"s": sigma.s, "mode": ("mode", mode, {"long_name": "PCA mode index"})},
+    s = sigma.s
+    mode = xr.DataArray(np.arange(1, w.shape[1] + 1), dims="mode",
+                        attrs={"long_name": "PCA mode index"})
+    return ShapeBasis(
+        xr.DataArray(sigma0, dims="s", coords={"s": s},
+                     attrs={"long_name": "time-averaged relative angle", "units": "rad"}),
+        xr.DataArray(w, dims=("s", "mode"), coords={"s": s, "mode": mode},
+                     attrs={"long_name": "shape basis (columns are PCA modes)", "units": "1"}),
+        xr.DataArray(variance / total if total > 0 else variance, dims="mode",
+                     coords={"mode": mode},
+                     attrs={"long_name": "fraction of the waveform variance in each mode",
+                            "units": "1"}),
     )
 
 
-def project(sigma, basis):
-    """Apparent coordinates ``q = W^{-1} (sigma - sigma0)`` of each frame.
-
-    ``W^{-1}`` (Eq. I01), not ``W^T``, so that a non-orthonormal basis works too.
-
-    Returns
-    -------
-    xarray.DataArray
-        ``q`` on dims (``time``, ``mode``).
-    """
-    dev = (sigma - basis.sigma0).transpose("time", "s").values
-    q = np.linalg.solve(basis.W.values, dev.T).T
-    return xr.DataArray(
-        q,
-        dims=("time", "mode"),
-        coords={"time": sigma.time, "mode": basis.mode},
-        name="q",
-        attrs={"long_name": "apparent shape coordinates", "units": "1"},
-    )
-
-
-def circle_shapes(basis, r, phi):
-    """Shapes ``sigma0 + W (r cos phi, r sin phi, 0, ...)`` on a circle in (q1, q2).
-
-    Parameters
-    ----------
-    basis : xarray.Dataset
-        From :func:`pca_basis`.
-    r : float
-        Radius in the (q1, q2) plane.
-    phi : array_like
-        Phases.
-
-    Returns
-    -------
-    numpy.ndarray, shape (len(phi), n_joints)
-    """
-    phi = np.atleast_1d(np.asarray(phi, dtype=float))
-    w2 = basis.W.values[:, :2]
-    q = r * np.stack([np.cos(phi), np.sin(phi)], axis=-1)
-    return basis.sigma0.values + q @ w2.T
-
-
-def phase_frequency(q):
+def phase_frequency(q: xr.DataArray) -> float:
     """Mean rate of the phase ``atan2(q2, q1)``, in cycles per unit of ``time``.
 
     Least-squares slope of the unwrapped phase against time, divided by 2 pi;
@@ -135,25 +90,9 @@ def phase_frequency(q):
     return float(np.polyfit(q.time.values[ok], phase, 1)[0] / (2 * np.pi))
 
 
-def scale_to_mean_orbit(basis, q):
-    """Scale the first two modes so that the data's mean orbit radius becomes 1.
-
-    The basis is then not orthonormal (``W^{-1}`` is used throughout); the
-    unit circle of the scaled coordinates is the data's mean orbit.
-
-    Returns
-    -------
-    (xarray.Dataset, float)
-        Scaled basis and the mean radius of the data in the unscaled basis.
-    """
-    radius = float(np.nanmean(np.hypot(q.sel(mode=1), q.sel(mode=2))))
-    scaled = basis.copy(deep=True)
-    scaled["W"][:, :2] = basis.W[:, :2] * radius
-    return scaled, radius
-
-
-def basis_dataset(waveform, scale_to_data_orbit=False):
-    """PCA basis of ``waveform.sigma``, the data's coordinates ``q`` and diagnostics.
+def basis_dataset(waveform: xr.Dataset, scale_to_data_orbit: bool = False) -> xr.Dataset:
+    """PCA basis of ``waveform.sigma``, the data's coordinates ``q`` and diagnostics
+    (the basis file: :meth:`ShapeBasis.from_dataset` reads its basis back).
 
     With ``scale_to_data_orbit`` the first two modes are scaled so that the
     data's mean orbit is the unit circle (then ``W`` is not orthonormal).
@@ -161,17 +100,18 @@ def basis_dataset(waveform, scale_to_data_orbit=False):
     of the waveform's time), ``mean_orbit_radius`` (unscaled basis).
     """
     basis = pca_basis(waveform.sigma)
-    q = project(waveform.sigma, basis)
+    q = basis.project(waveform.sigma)
     radius = float(np.nanmean(np.hypot(q.sel(mode=1), q.sel(mode=2))))
     if scale_to_data_orbit:
-        basis, radius = scale_to_mean_orbit(basis, q)
-        q = project(waveform.sigma, basis)
-    basis["q"] = q
-    basis.attrs = {
+        basis, radius = basis.scaled_to_mean_orbit(q)
+        q = basis.project(waveform.sigma)
+    ds = basis.to_dataset()
+    ds["q"] = q
+    ds.attrs = {
         "variance_two_modes": float(basis.explained_variance[:2].sum()),
         "phase_frequency": phase_frequency(q),
         "phase_frequency_units": "cycles per " + waveform.time.attrs.get("units", "1"),
         "mean_orbit_radius": radius,
         "scaled_to_data_orbit": int(bool(scale_to_data_orbit)),
     } | {f"waveform_{k}": v for k, v in waveform.attrs.items() if k != "parameters"}
-    return basis
+    return ds

@@ -18,7 +18,7 @@ import numpy as np
 
 from ..filament.kinematics import centreline
 from .centreline import data_waveform, relative_angles
-from .shape_basis import project
+from ..filament.shape_basis import ShapeBasis
 
 __all__ = ["LENGTH_UNITS", "length_scale_um", "centreline_length_um", "tracking_noise",
            "simulated_error", "measurement_noise", "shapes_as_centrelines", "record_noise"]
@@ -184,8 +184,9 @@ def record_noise(data, denoised, sigma, basis, smoothing_degree=None, seed=0, pa
         model and the smoothing, replayed on simulated error.
     sigma : xarray.DataArray
         Its relative angles (:func:`oddehd.data.centreline.data_waveform`).
-    basis : xarray.Dataset
-        Their shape basis.
+    basis : ShapeBasis or xarray.Dataset
+        Their shape basis (a basis file's Dataset is read by
+        :meth:`ShapeBasis.from_dataset`).
     smoothing_degree : int, optional
     seed : int
     path : str
@@ -207,6 +208,7 @@ def record_noise(data, denoised, sigma, basis, smoothing_degree=None, seed=0, pa
         return {"tracking_noise_um": None, "flagellum_length_um": None,
                 "measurement_noise": None}
     n_links = sigma.sizes["s"] + 1
+    shape_basis = ShapeBasis.from_dataset(basis)
     scale = length_scale_um(data, path)
     attrs = denoised.attrs
     if attrs.get("denoise_lambda", 0) > 0:  # denoised: replay its pipeline
@@ -227,7 +229,7 @@ def record_noise(data, denoised, sigma, basis, smoothing_degree=None, seed=0, pa
             replayed = denoise_centrelines(points, "spline", path, smoothing=smoothing)
             moved = body_frame(replayed, frame, path)
             angles = data_waveform(moved, n_links, smoothing_degree, plane_angle).sigma
-            return project(angles, basis).isel(mode=[0, 1]).values
+            return shape_basis.project(angles).isel(mode=[0, 1]).values
     else:
         noise_um = tracking_noise(data, path)
         length = centreline_length_um(data, noise_um, path)
@@ -237,7 +239,7 @@ def record_noise(data, denoised, sigma, basis, smoothing_degree=None, seed=0, pa
         def pipeline(points):
             angles = relative_angles(points.x.values, points.y.values, n_links,
                                      points.time.values, smoothing_degree)
-            return project(angles, basis).isel(mode=[0, 1]).values
+            return shape_basis.project(angles).isel(mode=[0, 1]).values
     lam = measurement_noise(base, pipeline, spectra, seed=seed)
     return {"tracking_noise_um": noise_um, "flagellum_length_um": length,
             "measurement_noise": lam}

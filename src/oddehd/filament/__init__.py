@@ -1,6 +1,6 @@
 """Filament mechanics: the planar N-link filament, its hydrodynamics (resistive
 force theory, regularized Stokeslets, a head), the intrinsic elasticity and the
-odd-elastic modulus, free swimming, the gauge (swimming formula) and the solvable
+odd-elastic modulus in a shape basis, free swimming, the gauge (swimming formula) and the solvable
 models of Sec. IV.  Imports nothing else of oddehd.
 """
 
@@ -10,6 +10,7 @@ from .._lazy import lazy_exports
 _MODULES = {
     "kinematics": "link_angles centreline joint_positions segments_cross coordinate_twists",
     "hydrodynamics": "Filament viscosity spd_inverse",
+    "shape_basis": "ShapeBasis",
     "resistance": "RFT Stokeslets RESISTANCE_MODELS",
     "stokeslets": ("regularized_stokeslet sphere_surface rigid_resistance spheroid_drag "
                    "cylinder_drag"),

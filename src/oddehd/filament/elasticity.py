@@ -16,10 +16,23 @@ antisymmetric (non-reciprocal) part and is odd.
 from __future__ import annotations
 
 import warnings
+from collections.abc import Callable, Sequence
+from typing import Protocol
 
 import numpy as np
+import numpy.typing as npt
 import xarray as xr
+
 from ..errors import GeometryWarning, SparseCircleWarning
+from .hydrodynamics import Filament
+from .shape_basis import ShapeBasis
+
+
+class ApparentElasticity(Protocol):
+    """What the mechanics need of a normal form
+    (:class:`oddehd.stochastic.normal_form.NormalForm`): its ``K_hat(q)``."""
+
+    def apparent_elasticity(self, q: npt.ArrayLike) -> np.ndarray: ...
 
 
 #: Smallest fraction of a circle's phase samples that must describe shapes the model
@@ -27,7 +40,7 @@ from ..errors import GeometryWarning, SparseCircleWarning
 MIN_PHASE_FRACTION = 0.9
 
 
-def _too_sparse(r, kept, samples, min_phase_fraction):
+def _too_sparse(r: float, kept: int, samples: int, min_phase_fraction: float) -> bool:
     """Whether a circle keeps fewer than ``min_phase_fraction`` of its phase samples
     (then with a :class:`SparseCircleWarning`)."""
     if kept >= min_phase_fraction * samples and kept:
@@ -39,14 +52,15 @@ def _too_sparse(r, kept, samples, min_phase_fraction):
     return True
 
 
-def intrinsic_elasticity(filament, basis, normal_form, q, clamped=False):
+def intrinsic_elasticity(filament: Filament, basis: ShapeBasis,
+                         normal_form: ApparentElasticity, q: npt.ArrayLike,
+                         clamped: bool = False) -> np.ndarray:
     """Intrinsic elastic matrix ``K(q) = Q^{-1}(sigma) W K_hat(q) W^{-1}``.
 
     Parameters
     ----------
     filament : oddehd.filament.hydrodynamics.Filament
-    basis : xarray.Dataset
-        Shape basis with ``sigma0`` and ``W`` (see :mod:`oddehd.data.shape_basis`).
+    basis : ShapeBasis
     normal_form : oddehd.stochastic.normal_form.NormalForm
     q : array_like, shape (n_joints,)
         Apparent shape coordinates.
@@ -64,7 +78,8 @@ def intrinsic_elasticity(filament, basis, normal_form, q, clamped=False):
     return filament.shape_resistance(sigma, clamped) @ w @ k_hat_w_inv
 
 
-def odd_elastic_modulus(k, s, nu_hat, dl):
+def odd_elastic_modulus(k: npt.ArrayLike, s: npt.ArrayLike, nu_hat: npt.ArrayLike,
+                        dl: float) -> np.ndarray:
     """Odd-elastic modulus of an elastic matrix.
 
     Parameters
@@ -86,8 +101,11 @@ def odd_elastic_modulus(k, s, nu_hat, dl):
     return dl * np.einsum("na,ab,nb->n", phase, np.asarray(k, float), phase.conj())
 
 
-def modulus_on_circles(filament, basis, normal_form, radii, n_phase, nu_hat, clamped=False,
-                       progress=None, min_phase_fraction=MIN_PHASE_FRACTION):
+def modulus_on_circles(filament: Filament, basis: ShapeBasis,
+                       normal_form: ApparentElasticity, radii: Sequence[float], n_phase: int,
+                       nu_hat: npt.ArrayLike, clamped: bool = False,
+                       progress: Callable[[int, int], None] | None = None,
+                       min_phase_fraction: float = MIN_PHASE_FRACTION) -> xr.Dataset:
     """Intrinsic elasticity and modulus averaged uniformly over circles in (q1, q2).
 
     The modulus is linear in ``K``, so the phase average of the modulus is the
@@ -96,7 +114,7 @@ def modulus_on_circles(filament, basis, normal_form, radii, n_phase, nu_hat, cla
     Parameters
     ----------
     filament : oddehd.filament.hydrodynamics.Filament
-    basis : xarray.Dataset
+    basis : ShapeBasis
     normal_form : oddehd.stochastic.normal_form.NormalForm
     radii : sequence of float
         Radii ``r`` of the circles (``r = 0`` is the mean shape: computed once).
@@ -198,8 +216,10 @@ def modulus_on_circles(filament, basis, normal_form, radii, n_phase, nu_hat, cla
 ELASTIC_PARTS = ("even", "odd", "damped")
 
 
-def elastic_parts_on_circles(filament, basis, radii, n_phase, clamped=False,
-                             min_phase_fraction=MIN_PHASE_FRACTION):
+def elastic_parts_on_circles(filament: Filament, basis: ShapeBasis, radii: Sequence[float],
+                             n_phase: int, clamped: bool = False,
+                             min_phase_fraction: float = MIN_PHASE_FRACTION
+                             ) -> tuple[np.ndarray, np.ndarray]:
     """Phase averages of ``Q^{-1}(sigma) W P W^{-1}`` for the three parts ``P`` of ``K_hat``.
 
     ``K_hat`` depends on q only through ``r``, so on a circle the phase-averaged

@@ -16,31 +16,39 @@ mean body velocity over a loop traversed at areal velocity ``J`` is then
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 import numpy as np
+import numpy.typing as npt
+import xarray as xr
+
+from .hydrodynamics import Filament
+from .shape_basis import ShapeBasis
 
 
-def hat(xi):
+def hat(xi: Sequence[float] | np.ndarray) -> np.ndarray:
     """se(2) matrix of ``xi = (v_x, v_y, omega)``."""
     vx, vy, w = xi
     return np.array([[0.0, -w, vx], [w, 0.0, vy], [0.0, 0.0, 0.0]])
 
 
-def vee(m):
+def vee(m: np.ndarray) -> np.ndarray:
     """Inverse of :func:`hat`."""
     return np.array([m[0, 2], m[1, 2], m[1, 0]])
 
 
-def connection(filament, basis, q):
+def connection(filament: Filament, basis: ShapeBasis,
+               q: npt.ArrayLike) -> tuple[np.ndarray, np.ndarray]:
     """``(A_1, A_2)``: body velocity per unit ``q1_dot`` and ``q2_dot`` at ``sigma0 + W q``.
 
     ``q`` holds (q1, q2); the other apparent coordinates are zero.
     """
     w = basis.W.values
     sigma = basis.sigma0.values + w[:, :2] @ np.asarray(q, float)
-    return tuple(filament.rigid_velocity(sigma, w[:, k]) for k in (0, 1))
+    return filament.rigid_velocity(sigma, w[:, 0]), filament.rigid_velocity(sigma, w[:, 1])
 
 
-def curvature(filament, basis, step=1e-4):
+def curvature(filament: Filament, basis: ShapeBasis, step: float = 1e-4) -> np.ndarray:
     """Curvature ``F_12`` of the connection at the mean shape (central differences).
 
     Returns
@@ -57,7 +65,7 @@ def curvature(filament, basis, step=1e-4):
     return d1_a2 - d2_a1 + bracket
 
 
-def log_se2(x, y, theta):
+def log_se2(x: float, y: float, theta: float) -> np.ndarray:
     """Body velocity ``xi`` with ``exp(hat(xi)) = (x, y, theta)`` (``T = 1``)."""
     if abs(theta) < 1e-12:
         return np.array([x, y, theta])
@@ -66,7 +74,7 @@ def log_se2(x, y, theta):
     return np.array([v[0], v[1], theta])
 
 
-def mean_body_velocity(swimming, period):
+def mean_body_velocity(swimming: xr.Dataset, period: float) -> np.ndarray:
     """Mean body-frame velocity over one period from a :func:`oddehd.filament.swimming.swim` run.
 
     The displacement ``g(0)^-1 g(T)`` expressed through :func:`log_se2`, divided by T.

@@ -10,11 +10,33 @@ uniform grid, so that the error of the displacement per beat decreases as
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Protocol
 
 import numpy as np
 import xarray as xr
 
+from .hydrodynamics import Filament
 from .kinematics import centreline
+from .shape_basis import ShapeBasis
+
+
+class LimitCycle(Protocol):
+    """What a circle gait needs of a normal form
+    (:class:`oddehd.stochastic.normal_form.NormalForm`): its limit cycle."""
+
+    @property
+    def limit_cycle_radius(self) -> float: ...
+
+    @property
+    def limit_cycle_angular_velocity(self) -> float: ...
+
+
+class Gait(Protocol):
+    """A shape gait: ``sigma(t)`` and ``sigma_dot(t)``."""
+
+    def shape(self, t: float) -> np.ndarray: ...
+
+    def rate(self, t: float) -> np.ndarray: ...
 
 
 @dataclass(frozen=True)
@@ -32,23 +54,24 @@ class CircleGait:
     phi0: float = 0.0
 
     @classmethod
-    def limit_cycle(cls, basis, normal_form, phi0=0.0):
+    def limit_cycle(cls, basis: ShapeBasis, normal_form: LimitCycle,
+                    phi0: float = 0.0) -> CircleGait:
         """The normal form's limit cycle in the (q1, q2) plane of ``basis``."""
         r = normal_form.limit_cycle_radius
         return cls(
-            basis.sigma0.values, basis.W.values[:, :2], r, float(normal_form.angular_velocity(r)),
-            phi0,
+            basis.sigma0.values, basis.W.values[:, :2], r,
+            normal_form.limit_cycle_angular_velocity, phi0,
         )
 
     @property
-    def period(self):
+    def period(self) -> float:
         return 2.0 * np.pi / abs(self.omega)
 
-    def shape(self, t):
+    def shape(self, t: float) -> np.ndarray:
         phi = self.omega * t + self.phi0
         return self.sigma0 + self.radius * (self.w2 @ [np.cos(phi), np.sin(phi)])
 
-    def rate(self, t):
+    def rate(self, t: float) -> np.ndarray:
         phi = self.omega * t + self.phi0
         return self.radius * self.omega * (self.w2 @ [-np.sin(phi), np.cos(phi)])
 
@@ -63,18 +86,19 @@ class LineGait:
     omega: float
 
     @property
-    def period(self):
+    def period(self) -> float:
         return 2.0 * np.pi / abs(self.omega)
 
-    def shape(self, t):
+    def shape(self, t: float) -> np.ndarray:
         return self.sigma0 + self.amplitude * np.sin(self.omega * t) * self.w
 
-    def rate(self, t):
+    def rate(self, t: float) -> np.ndarray:
         return self.amplitude * self.omega * np.cos(self.omega * t) * self.w
 
 
-def swim(filament, gait, t_end, n_steps, n_snapshots=0, origin=(0.0, 0.0), angle=0.0,
-         clamped=False):
+def swim(filament: Filament, gait: Gait, t_end: float, n_steps: int, n_snapshots: int = 0,
+         origin: tuple[float, float] = (0.0, 0.0), angle: float = 0.0,
+         clamped: bool = False) -> xr.Dataset:
     """Integrate the base position and angle along a gait (fixed if ``clamped``).
 
     Parameters
@@ -104,7 +128,7 @@ def swim(filament, gait, t_end, n_steps, n_snapshots=0, origin=(0.0, 0.0), angle
     dt = t_end / n_steps
     times = dt * np.arange(n_steps + 1)
 
-    def rhs(t, state):
+    def rhs(t: float, state: np.ndarray) -> np.ndarray:
         if clamped:
             return np.zeros(3)
         vx, vy, om = filament.rigid_velocity(gait.shape(t), gait.rate(t))
@@ -123,7 +147,7 @@ def swim(filament, gait, t_end, n_steps, n_snapshots=0, origin=(0.0, 0.0), angle
 
     snap = np.unique(np.linspace(0, n_steps, n_snapshots, endpoint=False).astype(int))
     nodes = np.array(
-        [centreline(gait.shape(times[k]), states[k, :2], states[k, 2]) for k in snap]
+        [centreline(gait.shape(float(times[k])), states[k, :2], states[k, 2]) for k in snap]
     ).reshape(len(snap), filament.n_links + 1, 2)
     length = {"units": "1", "long_name": "position in units of the flagellum length"}
     return xr.Dataset(
@@ -146,7 +170,7 @@ def swim(filament, gait, t_end, n_steps, n_snapshots=0, origin=(0.0, 0.0), angle
     )
 
 
-def rotate(swimming, angle):
+def rotate(swimming: xr.Dataset, angle: float) -> xr.Dataset:
     """The same swim rotated by ``angle`` about the origin (the dynamics commute with it)."""
     c, s = np.cos(angle), np.sin(angle)
     out = swimming.copy()

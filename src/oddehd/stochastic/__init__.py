@@ -16,6 +16,7 @@ _MODULES = {
     "trajectory": "check_trajectory check_time",
     ".errors": "WaveformError InferenceError InferenceWarning",
     "inference": "fit_normal_form fit_constants",
+    "fit_result": "NormalFormFit",
     "fit_statistics": "areal_velocity",
     "measurement_noise": "recommended_estimator measurement_bias",
     "sfi": "prefer_cpu",

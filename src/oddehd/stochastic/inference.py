@@ -43,7 +43,6 @@ from __future__ import annotations
 import warnings
 
 import numpy as np
-import xarray as xr
 
 from ..errors import InferenceWarning
 from .measurement_noise import (MAX_LINEAR_RATIO, MEASUREMENT_NOISE_RTOL, increments,
@@ -52,7 +51,8 @@ from .noise_models import ESTIMATOR_REGISTRY, NOISE_MODEL_REGISTRY
 from .sfi import (COMPLEMENT_TERMS, NORMAL_FORM_TERMS, collection, diffusion_fit,
                   drift_fit, entropy_production_sfi, import_sfi, reusing_programs,
                   sandwich_covariance, sfi_bases, sfi_step)
-from .fit_statistics import ELASTIC, areal_velocity, closed_forms, fit_variables
+from .fit_result import NormalFormFit
+from .fit_statistics import ELASTIC, areal_velocity, closed_forms
 from .trajectory import check_trajectory
 
 __all__ = ["FITTED_NOISE_MODELS", "ESTIMATORS", "ELASTIC", "fit_normal_form", "fit_constants"]
@@ -148,10 +148,11 @@ def _select_cubic(x, dt, estimator, bases, measurement_noise=None, p=0.05, max_k
 
 
 def _estimates(x, dt, noise, estimator, bases, measurement_noise=None):
-    """Every fit of one trajectory: the elastic constants, the closed forms at them and
-    the noise strengths on (noise, estimator), with standard errors, SFI's entropy
-    production (from the linear fit), the elastic constants' covariance matrices
-    (noise, estimator, 4, 4) and whether each estimator used its noise-robust variant."""
+    """Every fit of one trajectory, as the fields of :class:`NormalFormFit` they fill:
+    the elastic constants, the closed forms at them and the noise strengths on (noise,
+    estimator), with standard errors, SFI's entropy production (from the linear fit),
+    the elastic constants' covariance matrices (noise, estimator, 4, 4) and whether each
+    estimator used its noise-robust variant."""
     shape = (len(noise), len(estimator))
     covariance = np.full(shape + (len(ELASTIC),) * 2, np.nan)
     robust = np.zeros(len(estimator), dtype=bool)
@@ -184,7 +185,9 @@ def _estimates(x, dt, noise, estimator, bases, measurement_noise=None):
                 strengths.setdefault(name, (np.full(len(estimator), np.nan),
                                             np.full(len(estimator), np.nan)))
                 strengths[name][0][j], strengths[name][1][j] = d[k], np.sqrt(d_var[k])
-    return elastic, elastic_err, forms, forms_err, strengths, entropy, covariance, robust
+    return {"elastic": elastic, "elastic_stderr": elastic_err, "closed_forms": forms,
+            "closed_forms_stderr": forms_err, "strengths": strengths, "entropy_sfi": entropy,
+            "elastic_cov": covariance, "noise_robust_drift": robust}
 
 
 @reusing_programs
@@ -210,19 +213,10 @@ def fit_normal_form(q, noise=FITTED_NOISE_MODELS, estimator=ESTIMATORS, select_m
 
     Returns
     -------
-    xarray.Dataset
-        ``ke, ko, kn, kno`` on (``noise``, ``estimator``); ``D`` (additive) and
-        ``D_r, D_theta`` (multiplicative) on ``estimator``; each with
-        ``<name>_stderr``.  ``J`` (the data's areal velocity) and
-        ``entropy_production_sfi`` (SFI's estimate from the linear normal-form fit,
-        debiased, with the constant average diffusion), with standard errors;
-        ``pastis_kept`` on ``term`` and ``n_terms_beyond_normal_form``;
-        ``elastic_cov``, the covariance of (ke, ko, kn, kno) on (``noise``,
-        ``estimator``, ``parameter``, ``parameter_prime``), and
-        ``noise_robust_drift`` on ``estimator``.  Attributes:
-        ``samples_per_period``, ``recommended_estimator``,
-        ``measurement_noise_variance`` (``tr Lambda / 2``) and
-        ``measurement_noise_ratio`` (``tr Lambda / (tr(D) dt)``).
+    NormalFormFit
+        The constants, their covariance, the noise strengths, the closed forms at the
+        constants, SFI's entropy production and PASTIS's selection; ``.to_dataset()``
+        for the labelled Dataset.
     """
     noise = (noise,) if isinstance(noise, str) else tuple(noise)
     estimator = (estimator,) if isinstance(estimator, str) else tuple(estimator)
@@ -250,39 +244,19 @@ def fit_normal_form(q, noise=FITTED_NOISE_MODELS, estimator=ESTIMATORS, select_m
     ratio = noise_robust(x, dt, measurement_noise)[1]
     recommended = recommended_estimator(samples_per_period, ratio)
 
-    elastic, elastic_err, forms, forms_err, strengths, entropy, covariance, robust = _estimates(
-        x, dt, noise, estimator, bases, measurement_noise)
-    data = fit_variables(elastic, elastic_err, forms, forms_err, strengths, entropy, rate_units,
-                      J, J_err)
-    data["elastic_cov"] = (("noise", "estimator", "parameter", "parameter_prime"), covariance,
-                           {"long_name": "covariance of the fitted (ke, ko, kn, kno)",
-                            "units": f"({rate_units})2"})
-    data["noise_robust_drift"] = ("estimator", robust.astype(np.int8), {
-        "long_name": "drift fitted with SFI's measurement-noise-robust variant", "units": "1"})
-    coords = {"noise": ("noise", list(noise), {"long_name": "noise model"}),
-              "estimator": ("estimator", list(estimator),
-                            {"long_name": "SFI estimator family"}),
-              "parameter": ("parameter", list(ELASTIC)),
-              "parameter_prime": ("parameter_prime", list(ELASTIC))}
+    estimates = _estimates(x, dt, noise, estimator, bases, measurement_noise)
+    kept = None
     if select_model:
         kept = _select_cubic(x, dt, recommended if recommended in estimator else estimator[0],
                              bases, measurement_noise)
-        data["pastis_kept"] = ("term", kept.astype(np.int8),
-                               {"long_name": "term of the general cubic drift kept by PASTIS",
-                                "units": "1"})
-        data["n_terms_beyond_normal_form"] = ((), int(kept[len(NORMAL_FORM_TERMS):].sum()), {
-            "long_name": "cubic drift terms outside the normal form kept by PASTIS",
-            "units": "1"})
-        coords["term"] = ("term", list(NORMAL_FORM_TERMS + COMPLEMENT_TERMS),
-                          {"long_name": "drift term (vector field)"})
-    ds = xr.Dataset(data, coords=coords)
-    ds.attrs = {"samples_per_period": float(samples_per_period),
-                "sampling_interval": dt, "time_units": units, "n_samples": int(x.shape[0]),
-                "recommended_estimator": recommended,
-                "measurement_noise_variance": (0.0 if measurement_noise is None else
-                                               float(np.trace(measurement_noise)) / 2),
-                "measurement_noise_ratio": ratio}
-    return ds
+    return NormalFormFit(
+        noise=noise, estimator=estimator, **estimates, J=J, J_stderr=J_err,
+        pastis_kept=kept, rate_units=rate_units, time_units=units, sampling_interval=dt,
+        samples_per_period=float(samples_per_period), n_samples=int(x.shape[0]),
+        recommended_estimator=recommended,
+        measurement_noise_variance=(0.0 if measurement_noise is None else
+                                    float(np.trace(measurement_noise)) / 2),
+        measurement_noise_ratio=ratio)
 
 
 @reusing_programs

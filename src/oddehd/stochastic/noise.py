@@ -34,12 +34,13 @@ for both (docs/errata.md: the paper's Eq. E06 has ``<f_theta^2>``).
 
 from __future__ import annotations
 
-import warnings
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.special import erfcx, gammaln
+import numpy.typing as npt
+from scipy.special import gammaln
 
+from .closed_forms import AdditiveForms, MultiplicativeForms
 from .noise_models import NOISE_MODEL_REGISTRY
 from .normal_form import NormalForm
 
@@ -106,83 +107,52 @@ class NoisyLimitCycle:
     kn = property(lambda self: self.normal_form.kn, doc="Even nonlinear elasticity.")
     kno = property(lambda self: self.normal_form.kno, doc="Odd nonlinear elasticity.")
 
-    def _closed_form(self):
-        if self.noise == "literal":
-            raise ValueError("the literal A02 tensor has no closed forms here: simulate it "
-                             "(oddehd.stochastic.sde)")
-
-    # -- multiplicative helpers ------------------------------------------------
     @property
-    def collapses_to_origin(self):
+    def _forms(self) -> AdditiveForms | MultiplicativeForms:
+        """The closed forms of this noise model (its registry entry's)."""
+        forms = NOISE_MODEL_REGISTRY[self.noise].closed_forms
+        if forms is None:
+            raise ValueError(f"the {self.noise} noise model has no closed forms here: "
+                             "simulate it (oddehd.stochastic.sde)")
+        return forms
+
+    @property
+    def collapses_to_origin(self) -> bool:
         """Multiplicative noise with ``ke >= 0``: the steady state is delta(r) (Eq. N24a)."""
-        return self.noise == "multiplicative" and self.ke >= 0
+        return self._forms.collapses_to_origin(self)
 
     @property
-    def singular_at_origin(self):
+    def singular_at_origin(self) -> bool:
         """Radial density diverges at r = 0 (multiplicative, ``D_r > |ke|``, i.e. a < 1)."""
-        return self.noise == "multiplicative" and self.ke < 0 and self.D_r > -self.ke
-
-    def _ab(self):
-        if self.collapses_to_origin:
-            raise ValueError(
-                f"multiplicative noise with ke = {self.ke} >= 0: the steady state is a delta "
-                "at the origin (Eq. N24a), with no density"
-            )
-        return -self.ke / self.D_r, self.kn / (2.0 * self.D_r)
+        return self._forms.singular_at_origin(self)
 
     # -- densities ---------------------------------------------------------------
-    def radial_density(self, r):
+    def radial_density(self, r: npt.ArrayLike) -> np.ndarray:
         """Steady density of r per dr, normalised on [0, inf).
 
         For multiplicative noise with ``D_r > |ke|`` it diverges at r = 0
         (integrably): ``inf`` is returned there, with a warning, never NaN.
         """
-        self._closed_form()
-        r = np.asarray(r, dtype=float)
-        if self.noise == "additive":
-            return 2.0 * np.pi * r * self.areal_density(r)
-        a, b = self._ab()
-        with np.errstate(divide="ignore"):
-            log_p = (np.log(2.0) + 0.5 * a * np.log(b) - gammaln(a / 2) + (a - 1) * np.log(r)
-                     - b * r**2)
-        p = np.exp(log_p)
-        if a < 1 and np.any(r == 0):
-            warnings.warn("radial density is singular at r = 0 (D_r > |ke|)", stacklevel=2)
-            p = np.where(r == 0, np.inf, p)
-        elif a == 1:
-            p = np.where(r == 0, 2.0 * np.sqrt(b) / np.exp(gammaln(0.5)), p)
-        return p
+        return self._forms.radial_density(self, np.asarray(r, dtype=float))
 
-    def areal_density(self, r):
+    def areal_density(self, r: npt.ArrayLike) -> np.ndarray:
         """Steady density per dq1 dq2 at radius r (rotationally symmetric)."""
-        self._closed_form()
-        r = np.asarray(r, dtype=float)
-        if self.noise == "multiplicative":
-            a, b = self._ab()
-            with np.errstate(divide="ignore", invalid="ignore"):
-                p = self.radial_density(np.where(r == 0, 1.0, r)) / (2.0 * np.pi * r)
-            # r^(a-2) at the origin: infinite for a < 2, b / pi for a = 2, zero above.
-            at_origin = np.inf if a < 2 else (b / np.pi if a == 2 else 0.0)
-            return np.where(r == 0, at_origin, p)
-        return self.normalisation * np.exp(-self.ke * r**2 / (2 * self.D_r)
-                                           - self.kn * r**4 / (4 * self.D_r))
+        return self._forms.areal_density(self, np.asarray(r, dtype=float))
 
     @property
-    def normalisation(self):
+    def normalisation(self) -> float:
         """Additive: ``N_st`` of Eq. N07b (areal density at the origin), overflow-safe."""
-        self._closed_form()
-        if self.noise != "additive":
-            raise ValueError("normalisation N_st (Eq. N07b) is the additive model's")
-        d, z = self.D_r, self.ke / (2.0 * np.sqrt(self.D_r * self.kn))
-        return 1.0 / (np.pi * np.sqrt(np.pi * d / self.kn) * erfcx(z))
+        return self._forms.normalisation(self)
 
-    def paper_normalisation_n25b(self):
-        """The paper's Eq. N25b as printed (for the errata; not a normalisation)."""
-        self._closed_form()
-        a, b = self._ab()
-        return np.sqrt(2) / np.pi * np.sqrt(b) ** (a - 1) / np.exp(gammaln(a / 2))
+    def paper_normalisation_n25b(self) -> float:
+        """The paper's Eq. N25b as printed (for the errata; not a normalisation), from
+        the multiplicative model's ``a, b``."""
+        if not isinstance(self._forms, MultiplicativeForms):
+            raise ValueError("Eq. N25b is the multiplicative model's")
+        a, b = MultiplicativeForms().ab(self)
+        return float(np.sqrt(2) / np.pi * np.sqrt(b) ** (a - 1) / np.exp(gammaln(a / 2)))
 
-    def peak_radius(self, measure="radial"):
+    def peak_radius(self, measure: str = "radial") -> float:
         """Radius of the density maximum, for the ``radial`` or ``areal`` measure.
 
         Multiplicative: ``sqrt((|ke| - D_r) / kn)`` (radial, the paper's r*) and
@@ -190,42 +160,21 @@ class NoisyLimitCycle:
         singular at the origin instead.  Additive: ``sqrt(|ke| / kn)`` for
         ke < 0 (areal), 0 otherwise.
         """
-        self._closed_form()
+        forms = self._forms
         if measure not in ("radial", "areal"):
             raise ValueError(f"measure must be 'radial' or 'areal', got {measure!r}")
-        if self.noise == "additive":
-            if measure == "areal":
-                return float(np.sqrt(max(-self.ke, 0.0) / self.kn))
-            # maximise r exp(-U/D): kn r^4 + ke r^2 - D = 0
-            u = (-self.ke + np.sqrt(self.ke**2 + 4 * self.kn * self.D_r)) / (2 * self.kn)
-            return float(np.sqrt(u))
-        a, b = self._ab()
-        shift = 1 if measure == "radial" else 2
-        if a <= shift:
-            raise ValueError(f"the {measure} density is singular (or flat) at the origin for "
-                             f"D_r = {self.D_r} >= |ke| / {shift}: no maximum at r > 0")
-        return float(np.sqrt((a - shift) / (2 * b)))
+        return forms.peak_radius(self, measure)
 
     # -- moments and fluxes ----------------------------------------------------------
-    def moment(self, n):
+    def moment(self, n: int) -> float:
         """``<r^n>`` in the steady state (0 for the delta at the origin)."""
-        self._closed_form()
+        forms = self._forms
         if self.collapses_to_origin:
             return 0.0
-        if self.noise == "multiplicative":
-            a, b = self._ab()
-            return float(np.exp(gammaln((a + n) / 2) - gammaln(a / 2)) / b ** (n / 2))
-        if n % 2:
-            raise ValueError("additive moments are implemented for even n")
-        alpha, beta = self.ke / (2 * self.D_r), self.kn / (4 * self.D_r)
-        m = [1.0, (np.pi * self.normalisation - alpha) / (2 * beta)]
-        for k in range(1, n // 2):
-            m.append((k * m[k - 1] - alpha * m[k]) / (2 * beta))
-        return float(m[n // 2])
+        return forms.moment(self, n)
 
-    def _mean_poly(self, coeffs):
+    def _mean_poly(self, coeffs: list[float]) -> float:
         """``<sum_k c_k r^(2k)>``."""
-        self._closed_form()
         return sum(c * self.moment(2 * k) for k, c in enumerate(coeffs))
 
     @property
@@ -248,19 +197,12 @@ class NoisyLimitCycle:
         return self._mean_poly([0.0, ko**2, 2 * ko * kno, kno**2])
 
     @property
-    def entropy_production(self):
+    def entropy_production(self) -> float:
         """``<v D^-1 v>`` with ``v = r f_theta e_theta`` (Eqs. E03-E05)."""
-        self._closed_form()
-        ko, kno = self.ko, self.kno
-        if self.noise == "multiplicative":
-            if self.collapses_to_origin:
-                return ko**2 / self.D_theta
-            return self._mean_poly([ko**2, 2 * ko * kno, kno**2]) / self.D_theta
-        return self.work_rate / self.D_r
+        return self._forms.entropy_production(self)
 
-    def current(self, q1, q2):
+    def current(self, q1: npt.ArrayLike, q2: npt.ArrayLike) -> tuple[np.ndarray, np.ndarray]:
         """Steady probability current ``j = r f_theta P e_theta`` (areal P), components."""
-        self._closed_form()
         q1, q2 = np.asarray(q1, float), np.asarray(q2, float)
         r = np.hypot(q1, q2)
         with np.errstate(invalid="ignore"):

@@ -8,7 +8,7 @@ can infer it, the Ito shift of ``ke`` that its state-dependent noise adds to a f
 drift, its diffusion tensor's basis on points (for the fit's corrections; SFI's basis
 is built from the same fields, :func:`oddehd.stochastic.sfi.sfi_bases`), and the
 ``(D_r, D_theta)`` of the :class:`oddehd.stochastic.noise.NoisyLimitCycle` it stands
-for.  The closed forms of each are in :mod:`oddehd.stochastic.noise`.
+for, and its steady state's closed forms (:mod:`oddehd.stochastic.closed_forms`).
 """
 
 from __future__ import annotations
@@ -17,6 +17,8 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
+
+from .closed_forms import AdditiveForms, MultiplicativeForms
 
 __all__ = ["NoiseModel", "Estimator", "NOISE_MODEL_REGISTRY", "ESTIMATOR_REGISTRY"]
 
@@ -58,6 +60,9 @@ class NoiseModel:
         Ito drift a fit infers to the Stratonovich constant; None where there is none.
     pair : callable
         ``pair(strengths)``: the ``(D_r, D_theta)`` of its noisy limit cycle.
+    closed_forms : object or None
+        Its steady state's closed forms (:mod:`oddehd.stochastic.closed_forms`); None
+        for a model that is simulated only.
     """
 
     name: str
@@ -66,6 +71,7 @@ class NoiseModel:
     fields: Callable[[np.ndarray], np.ndarray] | None
     ito_shift: Callable[[Sequence[float], Sequence[float]], tuple[float, float]] | None
     pair: Callable[[Sequence[float]], tuple[float, float]]
+    closed_forms: AdditiveForms | MultiplicativeForms | None
 
     @property
     def fitted(self) -> bool:
@@ -98,9 +104,10 @@ class Estimator:
 #: (simulated only: no closed forms, no fit).  The order is that of the messages.
 NOISE_MODEL_REGISTRY = {model.name: model for model in (
     NoiseModel("multiplicative", ("D_r", "D_theta"), 0, _multiplicative_fields,
-               _multiplicative_shift, lambda d: (d[0], d[1])),
-    NoiseModel("additive", ("D",), 2, _additive_fields, None, lambda d: (d[0], d[0])),
-    NoiseModel("literal", ("D_r", "D_theta"), 1, None, None, lambda d: (d[0], d[1])),
+               _multiplicative_shift, lambda d: (d[0], d[1]), MultiplicativeForms()),
+    NoiseModel("additive", ("D",), 2, _additive_fields, None, lambda d: (d[0], d[0]),
+               AdditiveForms()),
+    NoiseModel("literal", ("D_r", "D_theta"), 1, None, None, lambda d: (d[0], d[1]), None),
 )}
 #: SFI's estimator families by name.
 ESTIMATOR_REGISTRY = {estimator.name: estimator for estimator in (

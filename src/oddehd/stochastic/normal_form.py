@@ -76,9 +76,16 @@ class NormalForm:
         return self.ko + self.kno * np.asarray(r) ** 2
 
     @property
+    def limit_cycle_angular_velocity(self) -> float:
+        """``omega_lc = ko + kno r_lc**2 = ko + kno |ke| / kn`` (from ``r_lc**2`` itself,
+        not from the rounded square of ``r_lc``)."""
+        self._require_limit_cycle()
+        return float(self.ko + self.kno * (-self.ke / self.kn))
+
+    @property
     def limit_cycle_period(self) -> float:
-        """``T = 2 pi / |ko + kno r_lc**2|``."""
-        return float(2.0 * np.pi / abs(self.angular_velocity(self.limit_cycle_radius)))
+        """``T = 2 pi / |omega_lc|``."""
+        return float(2.0 * np.pi / abs(self.limit_cycle_angular_velocity))
 
     def apparent_elasticity(self, q: npt.ArrayLike) -> np.ndarray:
         """Apparent elastic matrix ``K_hat(q)``.

@@ -3,7 +3,7 @@
 import numpy as np
 
 from oddehd.analysis.bands import BAND_LEVEL, band_variables, block_resample
-from oddehd.analysis.cycle_modulus import odd_peak
+from oddehd.analysis.peaks import modulus_extremum
 
 
 def test_a_block_resample_is_whole_blocks_of_the_record():
@@ -21,9 +21,9 @@ def test_the_band_is_the_envelope_of_its_sources_and_the_smoothing_band_is_symme
     rng = np.random.default_rng(0)
     bands = {"covariance": central * (1 + 0.05 * rng.standard_normal((400, 1))),
              "bootstrap": central * (1 + 0.2 * rng.standard_normal((100, 1)))}
-    height, position = odd_peak(nu_hat, central.imag)
+    height, position = modulus_extremum(nu_hat, central.imag)
     shifted = 1.1 * central
-    alt = odd_peak(nu_hat, shifted.imag, 1)
+    alt = modulus_extremum(nu_hat, shifted.imag, 1)
     data, widths = band_variables(nu_hat, central, bands, height, position, 1,
                                   (shifted, *alt))
     tail = 100 * (1 - BAND_LEVEL) / 2

@@ -30,7 +30,7 @@ def test_a_sperm_number_derived_by_the_sp4_law_equals_its_direct_computation(mod
                                                                            hydrodynamics):
     """A point computed at Sp = 2.7 directly against the reference computation scaled by
     (2.7 / Sp_ref)^4, for RFT and for Stokeslets with a head (clamped): equal to 1e-12 of
-    the modulus's scale; positions and excluded samples identical."""
+    the modulus's scale; positions equal to rounding, excluded samples identical."""
     section = small(model)
     reference = sweep_point_dataset(section, 1.0, 16, hydrodynamics, elastic_matrix=True)
     derived = at_sperm_numbers(reference, [2.7])
@@ -46,9 +46,12 @@ def test_a_sperm_number_derived_by_the_sp4_law_equals_its_direct_computation(mod
         np.testing.assert_allclose(derived[f"{name}_over_sp4"] * 2.7 ** 4, field, rtol=0,
                                    atol=1e-12 * float(np.abs(field).max()), err_msg=name)
         assert "sperm_number" not in derived[f"{name}_over_sp4"].dims
-    for name in ("odd_position", "even_position", "n_excluded_phase_samples"):
-        np.testing.assert_array_equal(derived[name], direct[name], err_msg=name)
+    # A peak's position is refined from ratios of heights: the same to rounding.
+    for name in ("odd_position", "even_position"):
+        np.testing.assert_allclose(derived[name], direct[name], rtol=1e-12, err_msg=name)
         assert "sperm_number" not in derived[name].dims
+    np.testing.assert_array_equal(derived.n_excluded_phase_samples,
+                                  direct.n_excluded_phase_samples)
     assert "Sp^4" in derived.attrs["sperm_number_rule"]
 
 

@@ -11,7 +11,7 @@ from helpers.cli import beat, oddehd_cli
 
 from oddehd.data.synthetic import microscopy_record
 from oddehd.analysis.models import travelling_wave_basis
-from oddehd.analysis.cycle_modulus import odd_peak
+from oddehd.analysis.peaks import modulus_extremum
 from oddehd.filament.elasticity import (elastic_parts_on_circles, modulus_on_circles,
                                         odd_elastic_modulus)
 from oddehd.filament.hydrodynamics import Filament
@@ -65,7 +65,8 @@ def test_the_peak_is_refined_between_grid_points():
     nu_hat = 2 * np.pi * np.linspace(-4, 4, 321)
     k = nu_hat / (2 * np.pi)
     for centre in (0.7234, 1.3111):
-        height, position = odd_peak(nu_hat, 5 * np.exp(-(k - centre) ** 2 / 0.5) * np.sign(k))
+        peak = 5 * np.exp(-(k - centre) ** 2 / 0.5) * np.sign(k)
+        height, position = modulus_extremum(nu_hat, peak)
         assert position[0] == pytest.approx(centre, abs=1e-4)  # the grid's step is 0.025
         assert height[0] == pytest.approx(5.0, rel=1e-6)
 
@@ -77,13 +78,13 @@ def test_the_peak_is_the_extremum_whichever_way_the_wave_runs():
     nu_hat = 2 * np.pi * np.linspace(-4, 4, 321)
     k = nu_hat / (2 * np.pi)
     im = -1.43e4 * np.exp(-(k - 0.93) ** 2 / 0.1) + 8.8 * np.exp(-(k - 3.35) ** 2 / 0.01)
-    height, position = odd_peak(nu_hat, im * np.sign(k))
+    height, position = modulus_extremum(nu_hat, im * np.sign(k))
     assert height[0] == pytest.approx(-1.43e4, rel=1e-3)
     assert position[0] == pytest.approx(0.93, abs=1e-3)
-    height, position = odd_peak(nu_hat, im * np.sign(k), sign=1)
+    height, position = modulus_extremum(nu_hat, im * np.sign(k), sign=1)
     assert height[0] == pytest.approx(8.8, rel=1e-2)
     assert position[0] == pytest.approx(3.35, abs=1e-2)
-    assert np.all(np.isnan(odd_peak(nu_hat, np.full(321, np.nan))))
+    assert np.all(np.isnan(modulus_extremum(nu_hat, np.full(321, np.nan))))
 
 
 @pytest.fixture(scope="module")
@@ -290,7 +291,7 @@ def _study():
 
 def _covered(ds, truth):
     """(band covers the exact Im at its peak, height ratio, position interval covers)."""
-    height, position = (float(v[0]) for v in odd_peak(ds.nu_hat.values, truth.imag))
+    height, position = (float(v[0]) for v in modulus_extremum(ds.nu_hat.values, truth.imag))
     i = int(np.argmin(np.abs(ds.nu_hat.values - 2 * np.pi * position)))
     band = float(ds.modulus_imag_low[i]) <= truth.imag[i] <= float(ds.modulus_imag_high[i])
     where = float(ds.odd_peak_position_low) <= position <= float(ds.odd_peak_position_high)

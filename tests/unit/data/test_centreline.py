@@ -13,7 +13,7 @@ from oddehd.data.centreline import (
 )
 from oddehd.data.shape_basis import basis_dataset
 from oddehd.data.centreline import data_waveform, dresdner_katz_waveform
-from oddehd.data.shape_basis import project
+from oddehd.filament.shape_basis import ShapeBasis
 from oddehd.data.waveforms import travelling_wave
 
 
@@ -100,7 +100,8 @@ def test_scaling_to_the_data_orbit():
     q = scaled.q
     np.testing.assert_allclose(np.hypot(q.sel(mode=1), q.sel(mode=2)).mean(), 1.0)
     assert scaled.attrs["mean_orbit_radius"] == pytest.approx(plain.attrs["mean_orbit_radius"])
-    np.testing.assert_allclose(project(wave.sigma, scaled).sel(mode=3), 0, atol=1e-12)
+    q3 = ShapeBasis.from_dataset(scaled).project(wave.sigma).sel(mode=3)
+    np.testing.assert_allclose(q3, 0, atol=1e-12)
 
 
 def test_two_mode_variance_is_the_pca_share():

@@ -4,7 +4,8 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from oddehd.data.shape_basis import circle_shapes, pca_basis, project
+from oddehd.data.shape_basis import pca_basis
+from oddehd.filament.shape_basis import ShapeBasis
 from oddehd.data.waveforms import shape_dataarray, travelling_wave
 
 
@@ -24,19 +25,19 @@ def test_basis_orthonormal_and_variance(wave):
 
 def test_projection_inverts_reconstruction(wave):
     b = pca_basis(wave)
-    q = project(wave, b)
+    q = b.project(wave)
     back = b.sigma0.values + q.values @ b.W.values.T
     np.testing.assert_allclose(back, wave.values, atol=1e-12)
 
 
 def test_data_turns_counter_clockwise(wave):
     b = pca_basis(wave)
-    q = project(wave, b).values
+    q = b.project(wave).values
     area = np.sum(q[:-1, 0] * q[1:, 1] - q[:-1, 1] * q[1:, 0])
     assert area > 0
     # Reversing time flips the rotation in the data, not in the basis convention.
     b_rev = pca_basis(wave.isel(time=slice(None, None, -1)).assign_coords(time=wave.time))
-    q_rev = project(wave.isel(time=slice(None, None, -1)), b_rev).values
+    q_rev = b_rev.project(wave.isel(time=slice(None, None, -1))).values
     assert np.sum(q_rev[:-1, 0] * q_rev[1:, 1] - q_rev[:-1, 1] * q_rev[1:, 0]) > 0
 
 
@@ -48,7 +49,7 @@ def test_reconstructed_limit_cycle_travels_like_the_input(direction):
     b = pca_basis(wave)
     s = b.s.values
     phi = np.linspace(0, 2 * np.pi, 65)[:-1]
-    shapes = circle_shapes(b, 1.0, phi)
+    shapes = b.circle_shapes(1.0, phi)
     # Spatial phase of each shape against exp(i nu s): dphase/dphi = -direction for
     # sigma ~ sin(direction nu s - phi), i.e. crests move toward +s for direction = +1.
     spatial = np.unwrap(np.angle(shapes @ np.exp(-1j * direction * nu * s)))
@@ -59,9 +60,8 @@ def test_reconstructed_limit_cycle_travels_like_the_input(direction):
 
 def test_non_orthonormal_basis_uses_inverse(wave):
     b = pca_basis(wave)
-    b2 = b.copy()
-    b2["W"] = b.W * 3.0 + 0.1 * np.eye(b.sizes["s"])
-    q = project(wave, b2)
+    b2 = ShapeBasis(b.sigma0, b.W * 3.0 + 0.1 * np.eye(b.s.size), b.explained_variance)
+    q = b2.project(wave)
     back = b2.sigma0.values + q.values @ b2.W.values.T
     np.testing.assert_allclose(back, wave.values, atol=1e-10)
 
@@ -84,3 +84,27 @@ def test_shape_dataarray_labels():
     da = shape_dataarray(np.zeros((3, 4)), [0, 1, 2], 5)
     np.testing.assert_allclose(da.s, [0.2, 0.4, 0.6, 0.8])
     assert da.attrs["units"] == "rad"
+
+
+def test_a_basis_file_reads_back_as_the_same_basis(wave, tmp_path):
+    from oddehd.data.shape_basis import basis_dataset
+
+    ds = basis_dataset(wave.to_dataset(name="sigma"), scale_to_data_orbit=True)
+    ds.to_netcdf(tmp_path / "basis.nc")
+    back = ShapeBasis.from_dataset(xr.open_dataset(tmp_path / "basis.nc"))
+    np.testing.assert_array_equal(back.project(wave).values, ds.q.values)
+    assert ShapeBasis.from_dataset(back) is back
+    with pytest.raises(ValueError, match="needs the variable 'W'"):
+        ShapeBasis.from_dataset(ds.drop_vars("W"))
+    with pytest.raises(ValueError, match=r"W must be on \('s', 'mode'\)"):
+        ShapeBasis.from_dataset(ds.assign(W=ds.W.T))
+
+
+def test_scaling_to_the_mean_orbit_makes_it_the_unit_circle(wave):
+    b = pca_basis(wave)
+    scaled, radius = b.scaled_to_mean_orbit(b.project(wave))
+    q = scaled.project(wave)
+    np.testing.assert_allclose(np.hypot(q.sel(mode=1), q.sel(mode=2)).mean(), 1.0, rtol=1e-12)
+    np.testing.assert_array_equal(scaled.W.values[:, 2:], b.W.values[:, 2:])
+    assert radius == pytest.approx(float(np.hypot(b.project(wave).sel(mode=1),
+                                                  b.project(wave).sel(mode=2)).mean()))

@@ -5,7 +5,8 @@ import numpy as np
 import pytest
 
 from oddehd.data.centreline import data_waveform, relative_angles
-from oddehd.data.shape_basis import basis_dataset, project
+from oddehd.data.shape_basis import basis_dataset
+from oddehd.filament.shape_basis import ShapeBasis
 from oddehd.data.synthetic import TrackerErrors, microscopy_record, public_record_twin, true_basis
 from oddehd.data.tracking import (centreline_length_um, length_scale_um, measurement_noise,
                                   record_noise, shapes_as_centrelines, tracking_noise)
@@ -68,14 +69,15 @@ def test_the_noise_image_in_q_is_that_of_noise_on_the_clean_shapes():
     and without tracking noise, projected on one basis.  The noisy record itself plus
     more noise would overestimate it several times (the map is not linear there)."""
     clean, noisy = record(0.0), record(0.2)
-    basis = basis_dataset(data_waveform(clean, 40, 5), scale_to_data_orbit=True)
+    basis = ShapeBasis.from_dataset(basis_dataset(data_waveform(clean, 40, 5),
+                                                  scale_to_data_orbit=True))
     sigma = data_waveform(noisy, 40, 5).sigma
-    actual = (project(sigma, basis) - project(data_waveform(clean, 40, 5).sigma, basis))
+    actual = basis.project(sigma) - basis.project(data_waveform(clean, 40, 5).sigma)
     actual = np.cov(actual.isel(mode=[0, 1]).values.T)
 
     def pipeline(points):
         angles = relative_angles(points.x.values, points.y.values, 40, points.time.values, 5)
-        return project(angles, basis).isel(mode=[0, 1]).values
+        return basis.project(angles).isel(mode=[0, 1]).values
 
     base = shapes_as_centrelines(sigma, noisy.sizes["point"])
     estimate = measurement_noise(base, pipeline, np.full(41, (0.2 / 46.0) ** 2), n_draws=8)
@@ -94,8 +96,9 @@ def test_the_noise_image_of_a_denoised_record_is_that_of_its_error():
     clean = public_record_twin(6, errors=TrackerErrors(), tracking_noise_um=0.0)
     prepared = prepare_record(noisy)
     waveform, basis = checked_basis(prepared.record, "twin", 40, 5, None)
-    truth = project(data_waveform(clean.drop_vars("q_true"), 40, 5).sigma, basis)
-    change = (project(waveform.sigma, basis) - truth).isel(mode=[0, 1]).values
+    shape_basis = ShapeBasis.from_dataset(basis)
+    truth = shape_basis.project(data_waveform(clean.drop_vars("q_true"), 40, 5).sigma)
+    change = (shape_basis.project(waveform.sigma) - truth).isel(mode=[0, 1]).values
     actual = np.cov(change.T)
     estimate = record_noise(noisy, prepared.denoised, waveform.sigma, basis, 5)
     assert np.trace(estimate["measurement_noise"]) == pytest.approx(np.trace(actual), rel=0.4)

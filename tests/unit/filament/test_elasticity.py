@@ -9,6 +9,7 @@ from oddehd.filament.elasticity import (
     odd_elastic_modulus,
 )
 from oddehd.filament.hydrodynamics import Filament
+from oddehd.filament.shape_basis import ShapeBasis
 from oddehd.filament.kinematics import joint_positions
 from oddehd.stochastic.normal_form import NormalForm
 from oddehd.data.shape_basis import pca_basis
@@ -126,8 +127,8 @@ def test_scaled_basis_uses_inverse_not_transpose(sinusoid):
     W'^-1 the two would differ by rho^2."""
     filament, basis = sinusoid
     rho = 0.37
-    scaled = basis.copy(deep=True)
-    scaled["W"][:, :2] = basis.W[:, :2] * rho
+    scaled = ShapeBasis(basis.sigma0, basis.W * np.where(basis.mode <= 2, rho, 1.0),
+                        basis.explained_variance)
     a = modulus_on_circles(filament, scaled, NormalForm(kn=1.0), [1.0], 8, NU_HAT)
     b = modulus_on_circles(filament, basis, NormalForm(kn=1.0 / rho**2), [rho], 8, NU_HAT)
     np.testing.assert_allclose(a.modulus_imag, b.modulus_imag, rtol=1e-9, atol=1e-12)

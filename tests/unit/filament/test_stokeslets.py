@@ -1,5 +1,7 @@
 """Regularized Stokeslets: the method against exact drags, and the filament built on it."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -224,7 +226,7 @@ def test_the_circle_of_radius_zero_is_the_mean_shape():
     np.testing.assert_array_equal(ds.K.sel(r=0.0), direct)
     assert calls[-1] == (12, 12) and [d for d, _ in calls] == sorted(d for d, _ in calls)
     # A mean shape the model cannot describe: all six phase samples are left out.
-    looped = basis.assign(sigma0=basis.sigma0 + 2 * np.pi / 39 * 1.1)
+    looped = dataclasses.replace(basis, sigma0=basis.sigma0 + 2 * np.pi / 39 * 1.1)
     with pytest.warns(GeometryWarning, match="crosses itself"), pytest.warns(
             SparseCircleWarning, match="0 of 1 phase samples"):
         bad = modulus_on_circles(Filament(40, 3.0), looped, nf, radii=[0.0], n_phase=6,

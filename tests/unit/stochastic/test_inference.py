@@ -18,6 +18,7 @@ from oddehd.stochastic.fit_statistics import areal_velocity
 from oddehd.stochastic.inference import ELASTIC, fit_normal_form
 from oddehd.stochastic.sfi import NORMAL_FORM_TERMS
 from oddehd.stochastic.noise import NoisyLimitCycle
+from oddehd.stochastic.noise_models import NOISE_MODEL_REGISTRY
 from oddehd.stochastic.sde import trajectories
 from oddehd.stochastic.normal_form import NormalForm
 
@@ -54,7 +55,7 @@ def _fits(model, n_traj):
     i is the same in every call: one random stream per trajectory)."""
     q = simulated(model, n_traj=n_traj, seed=11)
     return [fit_normal_form(q.isel(trajectory=i), noise=model, estimator="linear",
-                            select_model=False) for i in range(n_traj)]
+                            select_model=False).to_dataset() for i in range(n_traj)]
 
 
 @pytest.fixture(scope="module", params=["additive", "multiplicative"])
@@ -94,12 +95,36 @@ def test_standard_errors_are_honest(seeds):
     assert all(abs(mean[k]) < 1.0 for k in NOISE[model]), mean
 
 
+def test_the_fit_result_reads_the_same_numbers_as_its_dataset():
+    q = simulated("multiplicative", seed=4).isel(trajectory=0)
+    fit = fit_normal_form(q, estimator=("linear", "parametric"), select_model=False)
+    ds = fit.to_dataset()
+    for noise in fit.noise:
+        for est in fit.estimator:
+            at = dict(noise=noise, estimator=est)
+            np.testing.assert_array_equal(fit.values(noise, est),
+                                          [float(ds[k].sel(**at)) for k in ELASTIC])
+            np.testing.assert_array_equal(fit.covariance(noise, est),
+                                          ds.elastic_cov.sel(**at).values)
+            names = NOISE_MODEL_REGISTRY[noise].strengths
+            np.testing.assert_array_equal(fit.noise_strengths(noise, est),
+                                          [float(ds[n].sel(estimator=est)) for n in names])
+            form = fit.normal_form(noise, est, kd=0.5)
+            assert (form.ke, form.ko, form.kn, form.kno, form.kd) == (
+                *fit.values(noise, est), 0.5)
+    # The defaults are the first fitted; a model not fitted is named.
+    np.testing.assert_array_equal(fit.values(), fit.values(fit.noise[0], "linear"))
+    assert "pastis_kept" not in ds and ds.attrs["n_samples"] == q.sizes["time"]
+    with pytest.raises(ValueError, match="estimator 'quadratic' was not fitted"):
+        fit.values(estimator="quadratic")
+
+
 def test_the_ito_shift_of_multiplicative_noise_is_applied():
     """With D_r != D_theta the Ito drift's linear coefficient is -(ke - D_r + D_theta):
     the same data read as additive noise (no shift) give ke higher by D_theta - D_r."""
     noise = {"D_r": 0.05, "D_theta": 0.45}
     q = simulated("multiplicative", seed=3, noise=noise).isel(trajectory=0)
-    fit = fit_normal_form(q, estimator="linear", select_model=False)
+    fit = fit_normal_form(q, estimator="linear", select_model=False).to_dataset()
     ke, err = fit.ke.sel(estimator="linear"), fit.ke_stderr.sel(estimator="linear")
     assert abs(float(ke.sel(noise="multiplicative")) - TRUTH["ke"]) < 3 * float(
         err.sel(noise="multiplicative"))
@@ -115,7 +140,7 @@ def test_the_ito_shift_of_multiplicative_noise_is_applied():
 def test_a_pure_normal_form_gains_no_cubic_terms(model):
     """PASTIS on a general cubic drift keeps the normal form's four terms, nothing else."""
     fit = fit_normal_form(simulated(model, seed=5).isel(trajectory=0), noise=model,
-                          estimator="linear")
+                          estimator="linear").to_dataset()
     kept = fit.pastis_kept.to_series()
     assert int(fit.n_terms_beyond_normal_form) == 0, kept[kept > 0]
     assert kept[list(NORMAL_FORM_TERMS)].all()
@@ -136,7 +161,8 @@ def realized(x, model):
 def long_record(model, samples):
     """The samples and the fit of a 1000-period record of one noise model."""
     q = simulated(model, seed=21, samples_per_period=samples, n_periods=1000).isel(trajectory=0)
-    return q.values, fit_normal_form(q, noise=model, estimator="linear", select_model=False)
+    fit = fit_normal_form(q, noise=model, estimator="linear", select_model=False)
+    return q.values, fit.to_dataset()
 
 
 #: The long records of the convergence study: additive at 64 and 128 samples per period,
@@ -191,7 +217,8 @@ def test_coarse_sampling_parametric_beats_linear(n_periods):
     Euler secant underestimates the phase speed; the parametric one (RK4 flow) does not
     (a record of 100 beats in the quick tier, 400 in the validation tier)."""
     q = simulated("multiplicative", seed=4, samples_per_period=8.8, n_periods=n_periods)
-    fit = fit_normal_form(q.isel(trajectory=0), noise="multiplicative", select_model=False)
+    fit = fit_normal_form(q.isel(trajectory=0), noise="multiplicative",
+                          select_model=False).to_dataset()
     assert fit.attrs["recommended_estimator"] == "parametric"
     omega = (fit.ko + fit.kno * np.sqrt(np.abs(fit.ke / fit.kn)) ** 2).sel(
         noise="multiplicative")
@@ -250,7 +277,7 @@ def test_frames_dropped_from_a_trajectory_are_gaps():
     q = q.assign_coords(time=q.time.assign_attrs(units="s"))
     gaps = q.copy()
     gaps[[100, 101, 350, 600, 799]] = np.nan
-    whole, holed = (fit_normal_form(x, "multiplicative", "linear", select_model=False)
+    whole, holed = (fit_normal_form(x, "multiplicative", "linear", select_model=False).to_dataset()
                     for x in (q, gaps))
     for name in ("ke", "ko", "kn", "kno", "D_r", "D_theta"):
         a, b = float(whole[name].squeeze()), float(holed[name].squeeze())
@@ -275,7 +302,8 @@ def test_an_entropy_production_sfi_cannot_form_is_nan_with_a_warning(monkeypatch
     monkeypatch.setattr(_sfi_class(), "compute_entropy_production", negative_delta_s)
     q = simulated("additive", n_periods=20).isel(trajectory=0)
     with pytest.warns(InferenceWarning, match="entropy production cannot be formed"):
-        fit = fit_normal_form(q, noise="additive", estimator="linear", select_model=False)
+        fit = fit_normal_form(q, noise="additive", estimator="linear",
+                              select_model=False).to_dataset()
     assert np.isnan(float(fit.entropy_production_sfi))
     assert np.isfinite(float(fit.ke.squeeze()))
 
@@ -412,10 +440,11 @@ def test_white_measurement_noise_is_corrected_for(noisy_positions):
     and as a restoring force; given Lambda, D, ke and ko are within 4 standard errors
     of the truth, and the fit records the ratio and its choice of estimator."""
     observed, lam = noisy_positions
-    raw = fit_normal_form(observed, noise="additive", estimator="linear", select_model=False)
+    raw = fit_normal_form(observed, noise="additive", estimator="linear",
+                          select_model=False).to_dataset()
     assert z_scores(raw, "additive")["D"] > 10
     fit = fit_normal_form(observed, noise="additive", estimator="linear", select_model=False,
-                          measurement_noise=lam)
+                          measurement_noise=lam).to_dataset()
     z = z_scores(fit, "additive")
     assert all(abs(z[k]) < 4 for k in ("D", "ke", "ko")), z
     assert fit.attrs["measurement_noise_ratio"] == pytest.approx(1.0, rel=0.15)
@@ -442,7 +471,7 @@ def test_the_resample_fit_matches_the_full_fit_and_skips_the_joins(noisy_positio
 
     observed, lam = noisy_positions
     fit = fit_normal_form(observed, noise="additive", estimator="linear", select_model=False,
-                          measurement_noise=lam)
+                          measurement_noise=lam).to_dataset()
     x, dt = observed.values, float(observed.time[1] - observed.time[0])
     strengths = [float(fit.D.squeeze())]
     whole = fit_constants(x, dt, "additive", "linear", strengths, lam)

@@ -55,8 +55,8 @@ def test_a_bootstrap_refit_reuses_the_programs_and_its_numbers():
 def test_a_full_parametric_fit_is_the_same_with_shared_programs():
     q = _record(3)
     kwargs = dict(noise="multiplicative", estimator="parametric", select_model=False)
-    alone = fit_normal_form.__wrapped__(q, **kwargs)
-    shared = fit_normal_form(q, **kwargs)
+    alone = fit_normal_form.__wrapped__(q, **kwargs).to_dataset()
+    shared = fit_normal_form(q, **kwargs).to_dataset()
     for name in alone.data_vars:
         np.testing.assert_array_equal(shared[name].values, alone[name].values, err_msg=name)
 
