@@ -112,7 +112,7 @@ class NoisyLimitCycle:
         """The closed forms of this noise model (its registry entry's)."""
         forms = NOISE_MODEL_REGISTRY[self.noise].closed_forms
         if forms is None:
-            raise ValueError(f"the {self.noise} noise model has no closed forms here: "
+            raise ValueError(f"the {self.noise} A02 tensor has no closed forms here: "
                              "simulate it (oddehd.stochastic.sde)")
         return forms
 
