@@ -593,10 +593,14 @@ def test_sweep_data(built_workflow):
     for name in ("odd_height", "even_height"):
         reduced = ds[name] / sp ** 4  # the same at every Sp, NaN where left out
         np.testing.assert_allclose(reduced, reduced.isel(sperm_number=[0, 0, 0]), rtol=1e-12)
-    # The peak heights are those of the stored modulus (divided by Sp^4).
-    positive = ds.modulus_imag_over_sp4.sel(nu_hat=ds.nu_hat > 0)
-    np.testing.assert_allclose(positive.max("nu_hat"), ds.odd_height.isel(sperm_number=0)
-                               / float(sp[0]) ** 4, rtol=1e-12)
+    # The peak heights are those of the stored modulus (divided by Sp^4), refined by the
+    # parabola through the largest sample: never below that sample, and within 0.1 %.
+    grid_max = ds.modulus_imag_over_sp4.sel(nu_hat=ds.nu_hat > 0).max("nu_hat")
+    height = ds.odd_height.isel(sperm_number=0) / float(sp[0]) ** 4
+    np.testing.assert_array_equal(np.isnan(height), np.isnan(grid_max))
+    finite = np.isfinite(grid_max.values)
+    ratio = (height / grid_max).values[finite]
+    assert np.all(ratio >= 1 - 1e-12) and np.all(ratio <= 1 + 1e-3), ratio
     # nu/2pi = 1.0 at r = 1.5 crosses itself in 46 of 64 phase samples: below the 0.9
     # of min_phase_fraction its modulus is NaN, the count kept; exactly the circles
     # below the fraction are NaN.

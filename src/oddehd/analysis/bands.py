@@ -5,7 +5,12 @@ moving-block bootstrap of the whole pipeline, and from another smoothing; each s
 
 from __future__ import annotations
 
+from collections.abc import Callable, Mapping
+from typing import Any
+
 import numpy as np
+import numpy.typing as npt
+import xarray as xr
 
 from ..data.shape_basis import basis_dataset
 from ..filament.shape_basis import ShapeBasis
@@ -25,12 +30,14 @@ MIN_BLOCKS = 4
 N_RADIUS_GRID = 9
 
 
-def interval(samples, axis=0):
+def interval(samples: np.ndarray, axis: int = 0) -> np.ndarray:
     tail = 100 * (1 - BAND_LEVEL) / 2
     return np.nanpercentile(samples, [tail, 100 - tail], axis=axis)
 
 
-def covariance_band(values, cov, parts_at, n_draws, kd, s, nu_hat, dl, rng):
+def covariance_band(values: np.ndarray, cov: np.ndarray, parts_at: Callable[..., np.ndarray],
+                    n_draws: int, kd: float, s: np.ndarray, nu_hat: np.ndarray, dl: float,
+                    rng: np.random.Generator) -> tuple[np.ndarray, int, int]:
     """Moduli of ``n_draws`` parameter sets drawn from the fit's joint normal law.
 
     The parts are computed on a grid of radii spanning the draws' limit cycles and
@@ -74,7 +81,8 @@ def covariance_band(values, cov, parts_at, n_draws, kd, s, nu_hat, dl, rng):
     return moduli, int((~ok).sum()), int(np.sum(~np.all(np.isfinite(moduli), axis=1)))
 
 
-def block_resample(n_frames, block, rng):
+def block_resample(n_frames: int, block: int,
+                   rng: np.random.Generator) -> tuple[np.ndarray, int]:
     """Frame indices of a moving-block resample (blocks of ``block`` frames starting
     anywhere, as many as fit in the record) and the number of blocks."""
     n_blocks = n_frames // block
@@ -82,8 +90,13 @@ def block_resample(n_frames, block, rng):
     return np.concatenate([np.arange(a, a + block) for a in starts]), n_blocks
 
 
-def bootstrap_band(waveform, basis, *, block, fit_step, parts_at, unit, kd, s, nu_hat, dl,
-                   rng, measurement_noise=None, n_bootstrap=40, progress=None):
+def bootstrap_band(waveform: xr.Dataset, basis: ShapeBasis | xr.Dataset, *, block: int,
+                   fit_step: Callable[[np.ndarray, float, np.ndarray | None], np.ndarray],
+                   parts_at: Callable[..., np.ndarray], unit: float, kd: float,
+                   s: np.ndarray, nu_hat: np.ndarray, dl: float, rng: np.random.Generator,
+                   measurement_noise: npt.ArrayLike | None = None, n_bootstrap: int = 40,
+                   progress: Callable[[int, int], None] | None = None
+                   ) -> tuple[np.ndarray, np.ndarray]:
     """Moduli of ``n_bootstrap`` moving-block resamples of the whole pipeline from the
     relative angles on (PCA basis, orbit scaling, fit, modulus), and their constants.
 
@@ -147,7 +160,10 @@ def bootstrap_band(waveform, basis, *, block, fit_step, parts_at, unit, kd, s, n
     return replicates, constants_b
 
 
-def band_variables(nu_hat, central, bands, height, position, peak_sign, smoothing=None):
+def band_variables(nu_hat: np.ndarray, central: np.ndarray, bands: Mapping[str, np.ndarray],
+                   height: np.ndarray, position: np.ndarray, peak_sign: float,
+                   smoothing: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
+                   ) -> tuple[dict[str, Any], dict[str, float]]:
     """The bands' variables of a modulus from data, in pN um^2: each source's band of
     each part and its interval of the odd peak's height and position, and their
     envelope (the bands ``_low``, ``_high``).
@@ -173,8 +189,9 @@ def band_variables(nu_hat, central, bands, height, position, peak_sign, smoothin
         the imaginary part.
     """
     pn = {"units": "pN um2"}
-    data = {}
-    limits, peaks = {}, {}
+    data: dict[str, Any] = {}
+    limits: dict[str, dict[str, np.ndarray]] = {}
+    peaks: dict[str, tuple[np.ndarray, ...]] = {}
     for source, samples in bands.items():
         limits[source] = {"real": interval(samples.real), "imag": interval(samples.imag)}
         h, p = modulus_extremum(nu_hat, samples.imag, peak_sign)

@@ -9,7 +9,13 @@ on every run, so the physics is imported inside the functions.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+from typing import TYPE_CHECKING, Any
+
 import numpy as np
+
+if TYPE_CHECKING:  # imported inside the functions: the Snakefile reads this module
+    from ..filament.hydrodynamics import Filament
 
 __all__ = ["FILAMENT_KEYS", "NU_HAT_MAX_OVER_2PI", "N_NU_HAT", "filament_of", "build_filament",
            "nu_hat_grid", "modulus_arguments", "swimming_arguments"]
@@ -19,12 +25,12 @@ __all__ = ["FILAMENT_KEYS", "NU_HAT_MAX_OVER_2PI", "N_NU_HAT", "filament_of", "b
 FILAMENT_KEYS = ("n_links", "sperm_number", "drag_ratio", "hydrodynamics")
 
 
-def filament_of(section):
+def filament_of(section: Mapping[str, Any]) -> dict[str, Any]:
     """The filament mapping of a model section (its :data:`FILAMENT_KEYS`)."""
     return {k: section[k] for k in FILAMENT_KEYS if k in section}
 
 
-def build_filament(filament, elasticity):
+def build_filament(filament: Mapping[str, Any], elasticity: Mapping[str, Any]) -> Filament:
     """:class:`Filament` in the paper's units (``xi_perp = Sp**4 |ke| / |ko|``).
 
     ``filament`` holds ``n_links``, ``sperm_number``, ``drag_ratio`` and optionally
@@ -35,7 +41,7 @@ def build_filament(filament, elasticity):
     from ..filament.hydrodynamics import Filament
 
     hydro = dict(filament.get("hydrodynamics") or {})
-    options = {key: cast(hydro[name]) for key, name, cast in (
+    options: dict[str, Any] = {key: cast(hydro[name]) for key, name, cast in (
         ("hydrodynamics", "model", str), ("head_radius", "head_radius", float),
         ("filament_radius", "filament_radius", float),
         ("points_per_link", "points_per_link", int), ("head_points", "head_points", int))
@@ -56,12 +62,13 @@ NU_HAT_MAX_OVER_2PI = 4.0
 N_NU_HAT = 321
 
 
-def nu_hat_grid(nu_hat_max_over_2pi, n_nu_hat):
+def nu_hat_grid(nu_hat_max_over_2pi: float, n_nu_hat: int) -> np.ndarray:
     """Symmetric grid of ``nu_hat`` (radians per length), ``n_nu_hat`` points."""
     return 2.0 * np.pi * np.linspace(-nu_hat_max_over_2pi, nu_hat_max_over_2pi, n_nu_hat)
 
 
-def modulus_arguments(filament, clamped, elasticity, modulus):
+def modulus_arguments(filament: Mapping[str, Any], clamped: bool, elasticity: Mapping[str, Any],
+                      modulus: Mapping[str, Any]) -> dict[str, Any]:
     """Arguments of :func:`oddehd.analysis.models.modulus_dataset` from a model's config:
     its filament mapping, ``clamped``, ``elasticity`` (``ke, ko, kn, kno, kd``) and
     ``modulus`` (``radii`` in units of the limit cycle, ``n_phase``,
@@ -78,7 +85,9 @@ def modulus_arguments(filament, clamped, elasticity, modulus):
             "min_phase_fraction": float(modulus.get("min_phase_fraction", MIN_PHASE_FRACTION))}
 
 
-def swimming_arguments(filament, clamped, elasticity, swimming):
+def swimming_arguments(filament: Mapping[str, Any], clamped: bool,
+                       elasticity: Mapping[str, Any],
+                       swimming: Mapping[str, Any]) -> dict[str, Any]:
     """Arguments of :func:`oddehd.analysis.models.swimming_dataset` from a model's config
     (``swimming``: ``n_beats``, ``n_steps``, ``n_snapshots``, ``initial_angle``)."""
     from ..stochastic.normal_form import NormalForm

@@ -2,14 +2,20 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+from typing import Any
+
 import numpy as np
+import numpy.typing as npt
+import xarray as xr
 
 from ..stochastic.normal_form import NormalForm, integrate_normal_form
 
 __all__ = ["trajectory_dataset"]
 
 
-def trajectory_dataset(elasticity, q0, t_end, n_times):
+def trajectory_dataset(elasticity: Mapping[str, Any], q0: npt.ArrayLike, t_end: float,
+                       n_times: int) -> xr.Dataset:
     """Normal-form trajectory from ``q0`` (Fig. 5 inset), with the limit-cycle radius.
 
     Parameters

@@ -10,7 +10,11 @@ from __future__ import annotations
 
 import warnings
 
+from collections.abc import Callable, Iterable, Mapping, Sequence
+from typing import TYPE_CHECKING, Any
+
 import numpy as np
+import numpy.typing as npt
 import xarray as xr
 
 from ..filament.elasticity import MIN_PHASE_FRACTION, modulus_on_circles
@@ -22,9 +26,15 @@ from ..data.waveforms import travelling_wave
 from .config import filament_of, modulus_arguments
 from .peaks import modulus_peaks
 
+if TYPE_CHECKING:
+    from ..filament.hydrodynamics import Filament
+    from ..stochastic.normal_form import NormalForm
 
-def modulus_dataset(basis, filament, normal_form, radii, n_phase, nu_hat, clamped=False,
-                    progress=None, min_phase_fraction=MIN_PHASE_FRACTION):
+
+def modulus_dataset(basis: ShapeBasis | xr.Dataset, filament: Filament, normal_form: NormalForm,
+                    radii: Sequence[float], n_phase: int, nu_hat: npt.ArrayLike,
+                    clamped: bool = False, progress: Callable[[int, int], None] | None = None,
+                    min_phase_fraction: float = MIN_PHASE_FRACTION) -> xr.Dataset:
     """Odd-bending modulus on circles of the (q1, q2) plane for one model.
 
     Parameters
@@ -69,8 +79,9 @@ def modulus_dataset(basis, filament, normal_form, radii, n_phase, nu_hat, clampe
     return ds
 
 
-def swimming_dataset(basis, filament, normal_form, n_beats, n_steps, n_snapshots,
-                     initial_angle=None, clamped=False):
+def swimming_dataset(basis: ShapeBasis | xr.Dataset, filament: Filament,
+                     normal_form: NormalForm, n_beats: int, n_steps: int, n_snapshots: int,
+                     initial_angle: float | None = None, clamped: bool = False) -> xr.Dataset:
     """Free swimming along the limit cycle, base starting at (0, 0).
 
     Parameters
@@ -108,7 +119,7 @@ def swimming_dataset(basis, filament, normal_form, n_beats, n_steps, n_snapshots
     return ds
 
 
-def travelling_wave_basis(model, n_links=None):
+def travelling_wave_basis(model: Mapping[str, Any], n_links: int | None = None) -> xr.Dataset:
     """PCA basis of a travelling-wave config section, optionally at another ``n_links``."""
     wave = model["waveform"]
     n = int(model["n_links"] if n_links is None else n_links)
@@ -126,9 +137,11 @@ HEIGHT_VARIABLES = ("odd_height", "even_height")
 FIELD_VARIABLES = ("modulus_real", "modulus_imag", "K")
 
 
-def sweep_point_dataset(model, wavenumber_over_2pi, n_links, hydrodynamics=("rft", {}),
-                        sperm_number=REFERENCE_SPERM_NUMBER, elastic_matrix=False,
-                        drag_ratio=None):
+def sweep_point_dataset(model: Mapping[str, Any], wavenumber_over_2pi: float, n_links: int,
+                        hydrodynamics: tuple[str, Mapping[str, Any]] = ("rft", {}),
+                        sperm_number: float = REFERENCE_SPERM_NUMBER,
+                        elastic_matrix: bool = False,
+                        drag_ratio: float | None = None) -> xr.Dataset:
     """Modulus and its peaks for one point of a parameter sweep of a travelling-wave model.
 
     ``model`` is the config section (its own values of the swept parameters, if
@@ -149,8 +162,9 @@ def sweep_point_dataset(model, wavenumber_over_2pi, n_links, hydrodynamics=("rft
     """
     name, hydro = hydrodynamics
     drag_ratio = float(model["drag_ratio"] if drag_ratio is None else drag_ratio)
-    point = dict(model) | {"sperm_number": float(sperm_number), "n_links": int(n_links),
-                           "hydrodynamics": dict(hydro), "drag_ratio": drag_ratio}
+    point: dict[str, Any] = dict(model) | {
+        "sperm_number": float(sperm_number), "n_links": int(n_links),
+        "hydrodynamics": dict(hydro), "drag_ratio": drag_ratio}
     point["waveform"] = dict(model["waveform"]) | {
         "wavenumber_over_2pi": float(wavenumber_over_2pi)}
     basis = travelling_wave_basis(point)
@@ -174,7 +188,10 @@ def sweep_point_dataset(model, wavenumber_over_2pi, n_links, hydrodynamics=("rft
 SWEEP_AXES = ("wavenumber_over_2pi", "n_links", "drag_ratio", "hydrodynamics")
 
 
-def sweep_block_dataset(model, points, hydrodynamics, elastic_matrix=False):
+def sweep_block_dataset(model: Mapping[str, Any],
+                        points: Sequence[tuple[float, int, float, str]],
+                        hydrodynamics: Mapping[str, Mapping[str, Any]],
+                        elastic_matrix: bool = False) -> xr.Dataset:
     """A block of sweep points computed in one process, on a ``point`` dimension.
 
     Parameters
@@ -211,10 +228,10 @@ def sweep_block_dataset(model, points, hydrodynamics, elastic_matrix=False):
                              for axis in SWEEP_AXES})
 
 
-def _summarise_warnings(caught, where):
+def _summarise_warnings(caught: Iterable[warnings.WarningMessage], where: str) -> None:
     """Re-issue recorded warnings once per category and message (phase samples of one
     kind counted), prefixed by ``where``."""
-    by_kind = {}
+    by_kind: dict[tuple[type[Warning], str], list[warnings.WarningMessage]] = {}
     for w in caught:
         text = str(w.message)
         if issubclass(w.category, GeometryWarning):  # "r = 1.5, phase 0.491: why; ..."
@@ -226,7 +243,7 @@ def _summarise_warnings(caught, where):
         warnings.warn(f"{where}: {text}{count}", category, stacklevel=3)
 
 
-def sweep_grid(blocks):
+def sweep_grid(blocks: Sequence[xr.Dataset]) -> xr.Dataset:
     """Sweep blocks (:func:`sweep_block_dataset`) on the grid of :data:`SWEEP_AXES`.
 
     One concatenation and one unstacking: linear in the number of points.  A point
@@ -250,7 +267,7 @@ def sweep_grid(blocks):
     return ds.unstack("point").drop_encoding().transpose(*SWEEP_AXES, ...)
 
 
-def at_sperm_numbers(points, sperm_numbers):
+def at_sperm_numbers(points: xr.Dataset, sperm_numbers: Sequence[float]) -> xr.Dataset:
     """Sweep points (:func:`sweep_point_dataset`) on a ``sperm_number`` axis, by the exact
     law modulus ∝ Sp^4.
 

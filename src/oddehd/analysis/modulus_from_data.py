@@ -12,13 +12,18 @@ from __future__ import annotations
 
 import warnings
 
+from collections.abc import Callable, Sequence
+from typing import Any
+
 import numpy as np
+import numpy.typing as npt
 import xarray as xr
 
 from ..data.shape_basis import basis_dataset
 from ..errors import InferenceWarning
 from ..filament.elasticity import elastic_parts_on_circles
 from ..filament.hydrodynamics import Filament
+from ..filament.shape_basis import ShapeBasis
 from ..filament.units import drag_coefficients, modulus_unit_pn_um2
 from ..stochastic.inference import ELASTIC, fit_constants, fit_normal_form
 from .config import N_NU_HAT, NU_HAT_MAX_OVER_2PI, nu_hat_grid
@@ -32,11 +37,14 @@ __all__ = ["modulus_from_data", "true_modulus", "N_DRAWS"]
 N_DRAWS = 400
 
 
-def modulus_from_data(sigma, *, viscosity_pa_s, flagellum_length_um, flagellum_radius_um,
-                      noise="multiplicative", estimator="parametric", kd=0.1,
-                      measurement_noise=None, n_phase=64, nu_hat=None, n_draws=N_DRAWS,
-                      n_bootstrap=40, block_beats=2.0, seed=0, clamped=False,
-                      alternative=None, progress=None):
+def modulus_from_data(sigma: xr.DataArray, *, viscosity_pa_s: float, flagellum_length_um: float,
+                      flagellum_radius_um: float, noise: str = "multiplicative",
+                      estimator: str = "parametric", kd: float = 0.1,
+                      measurement_noise: npt.ArrayLike | None = None, n_phase: int = 64,
+                      nu_hat: npt.ArrayLike | None = None, n_draws: int = N_DRAWS,
+                      n_bootstrap: int = 40, block_beats: float = 2.0, seed: int = 0,
+                      clamped: bool = False, alternative: xr.DataArray | None = None,
+                      progress: Callable[[int, int], None] | None = None) -> xr.Dataset:
     """The odd-bending modulus of a flagellum in pN um^2, from its record alone.
 
     Parameters
@@ -109,11 +117,13 @@ def modulus_from_data(sigma, *, viscosity_pa_s, flagellum_length_um, flagellum_r
     filament = Filament(n_links, 1.0, xi_par / xi_perp)
     s, dl = basis.s.values, filament.link_length
 
-    def parts_at(radii, on=basis):
-        return elastic_parts_on_circles(filament, on, list(radii), n_phase, clamped)[0]
+    def parts_at(radii: Sequence[float] | np.ndarray,
+                 on: ShapeBasis | xr.Dataset = basis) -> np.ndarray:
+        return elastic_parts_on_circles(filament, ShapeBasis.from_dataset(on), list(radii),
+                                        n_phase, clamped)[0]
 
-    central_parts, excluded = elastic_parts_on_circles(filament, basis, [radius], n_phase,
-                                                       clamped)
+    central_parts, excluded = elastic_parts_on_circles(
+        filament, ShapeBasis.from_dataset(basis), [radius], n_phase, clamped)
     central = unit * cycle_modulus(central_parts[0], omega, kd_per_s, s, nu_hat, dl)
     rng = np.random.default_rng(seed)
     draws, n_no_cycle, n_outside = covariance_band(values, cov, parts_at, n_draws, kd_per_s,
@@ -129,7 +139,7 @@ def modulus_from_data(sigma, *, viscosity_pa_s, flagellum_length_um, flagellum_r
         n_bootstrap = 0
     boot_constants = np.full((0, 4), np.nan)
     if n_bootstrap:
-        def fit_step(x, dt, lam):
+        def fit_step(x: np.ndarray, dt: float, lam: np.ndarray | None) -> np.ndarray:
             return fit_constants(x, dt, noise, estimator, strengths, lam)
 
         bands["bootstrap"], boot_constants = bootstrap_band(
@@ -152,7 +162,7 @@ def modulus_from_data(sigma, *, viscosity_pa_s, flagellum_length_um, flagellum_r
                                  nu_hat, dl)
 
     pn = {"units": "pN um2"}
-    data = {
+    data: dict[str, Any] = {
         "modulus_real": ("nu_hat", central.real, pn | {
             "long_name": "real (reciprocal, even) part of the odd-bending modulus"}),
         "modulus_imag": ("nu_hat", central.imag, pn | {
@@ -194,7 +204,7 @@ def modulus_from_data(sigma, *, viscosity_pa_s, flagellum_length_um, flagellum_r
                           "band (central value +- the change with the other smoothing)",
              "band_sources": " ".join(widths),
              "median_band_width_imag": ", ".join(f"{k} {v:.4g}" for k, v in widths.items()),
-             "dominant_uncertainty": max(widths, key=widths.get),
+             "dominant_uncertainty": max(widths, key=widths.__getitem__),
              "measurement_noise_variance": fit.measurement_noise_variance,
              "measurement_noise_ratio": fit.measurement_noise_ratio,
              "samples_per_period": fit.samples_per_period}
@@ -212,8 +222,9 @@ def modulus_from_data(sigma, *, viscosity_pa_s, flagellum_length_um, flagellum_r
     return ds
 
 
-def true_modulus(record, *, n_links, viscosity_pa_s, flagellum_radius_um, kd=0.1, n_phase=64,
-                 nu_hat=None):
+def true_modulus(record: xr.Dataset, *, n_links: int, viscosity_pa_s: float,
+                 flagellum_radius_um: float, kd: float = 0.1, n_phase: int = 64,
+                 nu_hat: npt.ArrayLike | None = None) -> np.ndarray:
     """The exact modulus of a :func:`oddehd.data.synthetic.microscopy_record` in pN um^2,
     from its known constants and shape basis (:func:`oddehd.data.synthetic.true_basis`),
     with the conventions of :func:`modulus_from_data`.
@@ -231,6 +242,7 @@ def true_modulus(record, *, n_links, viscosity_pa_s, flagellum_radius_um, kd=0.1
     filament = Filament(int(n_links), 1.0, xi_par / xi_perp)
     basis = true_basis(record, int(n_links))
     radius, omega = limit_cycle_of([a["ke"], a["ko"], a["kn"], a["kno"]])
-    parts = elastic_parts_on_circles(filament, basis, [radius], n_phase)[0][0]
+    parts = elastic_parts_on_circles(filament, ShapeBasis.from_dataset(basis), [radius],
+                                     n_phase)[0][0]
     return modulus_unit_pn_um2(xi_perp, a["length_um"]) * cycle_modulus(
         parts, omega, float(kd) * abs(a["ko"]), basis.s.values, nu_hat, filament.link_length)

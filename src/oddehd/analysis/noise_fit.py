@@ -6,7 +6,12 @@ from __future__ import annotations
 
 import warnings
 
+from collections.abc import Mapping, Sequence
+from typing import Any
+
 import numpy as np
+import numpy.typing as npt
+import xarray as xr
 
 from ..stochastic.inference import fit_normal_form
 from ..errors import InferenceWarning
@@ -17,14 +22,16 @@ from ..stochastic.sde import simulate
 __all__ = ["noise_fit_dataset"]
 
 
-def _g(value):
+def _g(value: float) -> str:
     """A number for a message: three digits, and no "-0"."""
     return f"{value + 0.0:.3g}"
 
 
-def noise_fit_dataset(q, noise=("additive", "multiplicative"),
-                      estimator=("linear", "parametric"), select_model=True,
-                      simulation=None, histogram=None, measurement_noise=None):
+def noise_fit_dataset(q: xr.DataArray, noise: str | Sequence[str] = ("additive", "multiplicative"),
+                      estimator: str | Sequence[str] = ("linear", "parametric"),
+                      select_model: bool = True, simulation: Mapping[str, Any] | None = None,
+                      histogram: Mapping[str, Any] | None = None,
+                      measurement_noise: npt.ArrayLike | None = None) -> xr.Dataset:
     """The stochastic normal form inferred from data, beside its closed forms and a
     simulation of the inferred SDE (Fig. 13).
 

@@ -6,6 +6,9 @@ simulations :mod:`oddehd.stochastic.sde`.
 
 from __future__ import annotations
 
+from collections.abc import Mapping, Sequence
+from typing import Any
+
 import numpy as np
 import xarray as xr
 
@@ -14,7 +17,9 @@ from ..stochastic.normal_form import NormalForm
 from ..stochastic.sde import simulate
 
 
-def noise_dataset(noise, elasticity, D_r, D_theta, sweep, simulation, histogram):
+def noise_dataset(noise: str, elasticity: Mapping[str, Any], D_r: float, D_theta: float,
+                  sweep: Mapping[str, Any], simulation: Mapping[str, Any],
+                  histogram: Mapping[str, Any]) -> xr.Dataset:
     """Theory and simulation of the noisy limit cycle for Figs 9 and 10.
 
     Parameters
@@ -73,7 +78,8 @@ def noise_dataset(noise, elasticity, D_r, D_theta, sweep, simulation, histogram)
     return ds
 
 
-def _noise_sweep(simulated, normal_form, sweep, sim_kw):
+def _noise_sweep(simulated: Sequence[str], normal_form: NormalForm, sweep: Mapping[str, Any],
+                 sim_kw: Mapping[str, Any]) -> xr.Dataset:
     """J and entropy production against the noise strength, theory (for the first of the
     ``simulated`` noise models) and simulation (each of them)."""
     kw = dict(sim_kw) | {"n_traj": max(64, int(sim_kw["n_traj"]) // 8)}
@@ -103,5 +109,5 @@ def _noise_sweep(simulated, normal_form, sweep, sim_kw):
         "D_fine": ("D_fine", fine, {"long_name": "noise strength (fine grid)", "units": "1"}),
     })
     for name in ds.data_vars:
-        ds[name].attrs = {"long_name": name.replace("_", " "), "units": "1"}
+        ds[name].attrs = {"long_name": str(name).replace("_", " "), "units": "1"}
     return ds

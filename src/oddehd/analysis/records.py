@@ -14,7 +14,11 @@ argument parsing and no plotting here (the command, :mod:`oddehd.cli`, adds thos
 from __future__ import annotations
 
 
+import os
+from collections.abc import Callable, Sequence
+
 import numpy as np
+import xarray as xr
 
 from ..data.centreline import data_waveform
 from ..data.loaders import GIVE_FRAME_RATE, load_waveform
@@ -39,11 +43,15 @@ KD = 0.1
 N_PHASE = 64
 
 
-def modulus_from_file(path, *, n_links=N_LINKS, sperm_number=3.0, drag_ratio=0.5, clamped=False,
-                      kd=KD, frame_rate=None, cell=None, smoothing_degree=SMOOTHING_DEGREE,
-                      plane_angle=None, n_phase=N_PHASE, nu_hat_max_over_2pi=NU_HAT_MAX_OVER_2PI,
-                      n_nu_hat=N_NU_HAT, progress=None, min_phase_fraction=MIN_PHASE_FRACTION,
-                      denoise="spline", frame="auto"):
+def modulus_from_file(path: str | os.PathLike[str], *, n_links: int = N_LINKS,
+                      sperm_number: float = 3.0, drag_ratio: float = 0.5, clamped: bool = False,
+                      kd: float = KD, frame_rate: float | None = None, cell: int | None = None,
+                      smoothing_degree: int = SMOOTHING_DEGREE,
+                      plane_angle: float | None = None, n_phase: int = N_PHASE,
+                      nu_hat_max_over_2pi: float = NU_HAT_MAX_OVER_2PI, n_nu_hat: int = N_NU_HAT,
+                      progress: Callable[[int, int], None] | None = None,
+                      min_phase_fraction: float = MIN_PHASE_FRACTION, denoise: str = "spline",
+                      frame: str = "auto") -> xr.Dataset:
     """Odd-bending modulus on the limit cycle of a user's waveform file.
 
     The limit cycle is the unit circle of the PCA plane scaled to the data's mean
@@ -94,13 +102,18 @@ def modulus_from_file(path, *, n_links=N_LINKS, sperm_number=3.0, drag_ratio=0.5
     return ds
 
 
-def modulus_from_data_file(path, *, viscosity_pa_s, flagellum_radius_um=0.25,
-                           flagellum_length_um=None, noise="multiplicative",
-                           estimator="parametric", n_bootstrap=40, block_beats=2.0, kd=KD,
-                           n_links=N_LINKS, frame_rate=None, cell=None,
-                           smoothing_degree=SMOOTHING_DEGREE, plane_angle=None, n_phase=N_PHASE,
-                           nu_hat_max_over_2pi=NU_HAT_MAX_OVER_2PI, n_nu_hat=N_NU_HAT,
-                           n_draws=N_DRAWS, seed=0, progress=None, denoise="spline", frame="auto"):
+def modulus_from_data_file(path: str | os.PathLike[str], *, viscosity_pa_s: float,
+                           flagellum_radius_um: float = 0.25,
+                           flagellum_length_um: float | None = None,
+                           noise: str = "multiplicative", estimator: str = "parametric",
+                           n_bootstrap: int = 40, block_beats: float = 2.0, kd: float = KD,
+                           n_links: int = N_LINKS, frame_rate: float | None = None,
+                           cell: int | None = None, smoothing_degree: int = SMOOTHING_DEGREE,
+                           plane_angle: float | None = None, n_phase: int = N_PHASE,
+                           nu_hat_max_over_2pi: float = NU_HAT_MAX_OVER_2PI,
+                           n_nu_hat: int = N_NU_HAT, n_draws: int = N_DRAWS, seed: int = 0,
+                           progress: Callable[[int, int], None] | None = None,
+                           denoise: str = "spline", frame: str = "auto") -> xr.Dataset:
     """Odd-bending modulus in pN um^2 of a waveform file from the record alone.
 
     The normal form is fitted to the record's (q1, q2) (with the tracking noise,
@@ -174,10 +187,13 @@ def modulus_from_data_file(path, *, viscosity_pa_s, flagellum_radius_um=0.25,
     return ds
 
 
-def noise_from_file(path, *, noise=("additive", "multiplicative"),
-                    estimator=("linear", "parametric"), select_model=True, n_links=N_LINKS,
-                    frame_rate=None, cell=None, smoothing_degree=SMOOTHING_DEGREE,
-                    plane_angle=None, denoise="spline", frame="auto"):
+def noise_from_file(path: str | os.PathLike[str], *,
+                    noise: str | Sequence[str] = ("additive", "multiplicative"),
+                    estimator: str | Sequence[str] = ("linear", "parametric"),
+                    select_model: bool = True, n_links: int = N_LINKS,
+                    frame_rate: float | None = None, cell: int | None = None,
+                    smoothing_degree: int = SMOOTHING_DEGREE, plane_angle: float | None = None,
+                    denoise: str = "spline", frame: str = "auto") -> xr.Dataset:
     """The noisy limit cycle inferred from a trajectory or waveform file (Fig. 13 data).
 
     For a centreline record the tracking noise is estimated from the points and the

@@ -6,7 +6,11 @@ Fig. 3 draws a real intrinsic elastic matrix, Fig. 11 checks the swimming formul
 
 from __future__ import annotations
 
+from collections.abc import Mapping, Sequence
+from typing import Any
+
 import numpy as np
+import numpy.typing as npt
 import xarray as xr
 
 from ..filament.gauge import curvature, mean_body_velocity
@@ -26,7 +30,9 @@ from ..data.waveforms import travelling_wave
 ROUNDING_FLOOR = 1e-12
 
 
-def swimming_formula_dataset(basis, filament, elasticity, radii, n_steps):
+def swimming_formula_dataset(basis: ShapeBasis | xr.Dataset, filament: Mapping[str, Any],
+                             elasticity: Mapping[str, Any], radii: npt.ArrayLike,
+                             n_steps: int) -> xr.Dataset:
     """Swimming formula (Eqs. M05-M05d) against free swimming as the cycle shrinks.
 
     For each limit-cycle radius ``r`` (``kn = |ke| / r^2``) the filament swims one
@@ -62,7 +68,9 @@ def swimming_formula_dataset(basis, filament, elasticity, radii, n_steps):
     )
 
 
-def convergence_dataset(model, n_links_values, n_phase_values, nu_hat_max_over_2pi, n_nu_hat):
+def convergence_dataset(model: Mapping[str, Any], n_links_values: Sequence[int],
+                        n_phase_values: Sequence[int], nu_hat_max_over_2pi: float,
+                        n_nu_hat: int) -> xr.Dataset:
     """The modulus on the limit cycle against n_links at a fixed physical waveform.
 
     ``model`` is a config section of a travelling-wave model.  The waveform of
@@ -90,7 +98,7 @@ def convergence_dataset(model, n_links_values, n_phase_values, nu_hat_max_over_2
     unit_cycle = dict(e) | {"kn": -float(e["ke"])}  # r = 1 in the scaled basis
     nu_hat = nu_hat_grid(nu_hat_max_over_2pi, n_nu_hat)
 
-    def modulus(n, n_phase):
+    def modulus(n: int, n_phase: int) -> xr.Dataset:
         sigma = travelling_wave(n, nu, kappa1 / n, mean=kappa0 / n).to_dataset()
         basis = basis_dataset(sigma, scale_to_data_orbit=True)
         fil = dict(model) | {"n_links": n}
@@ -125,7 +133,7 @@ def convergence_dataset(model, n_links_values, n_phase_values, nu_hat_max_over_2
     return ds.merge(convergence_measures(ds))
 
 
-def convergence_measures(convergence):
+def convergence_measures(convergence: xr.Dataset) -> xr.Dataset:
     """Relative changes of the modulus with ``n_links`` and with the phase samples.
 
     Parameters
@@ -162,8 +170,9 @@ def convergence_measures(convergence):
     )
 
 
-def elastic_matrix_dataset(basis, filament, clamped, elasticity, n_phase, nu_hat_max_over_2pi,
-                           n_nu_hat):
+def elastic_matrix_dataset(basis: ShapeBasis | xr.Dataset, filament: Mapping[str, Any],
+                           clamped: bool, elasticity: Mapping[str, Any], n_phase: int,
+                           nu_hat_max_over_2pi: float, n_nu_hat: int) -> xr.Dataset:
     """Intrinsic elastic matrix on the limit cycle, its parts and 2-D transform (Fig. 3).
 
     ``K``, its symmetric and antisymmetric parts on (``s``, ``s_prime``), and

@@ -23,15 +23,16 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+import numpy.typing as npt
 
 from .kinematics import centreline, link_angles, segments_cross
-from .resistance import RESISTANCE_MODELS
+from .resistance import RESISTANCE_MODELS, RFT, Stokeslets
 
 #: Number of rigid-body coordinates (x1, y1, theta1) of a planar filament.
 N_RIGID = 3
 
 
-def viscosity(xi_perp, filament_radius, length=1.0):
+def viscosity(xi_perp: float, filament_radius: float, length: float = 1.0) -> float:
     """Viscosity at which a straight filament has the perpendicular drag ``xi_perp``
     per unit length.
 
@@ -59,7 +60,7 @@ def viscosity(xi_perp, filament_radius, length=1.0):
     return float(xi_perp * length / spheroid_drag(length, filament_radius)[1])
 
 
-def spd_inverse(a):
+def spd_inverse(a: np.ndarray) -> np.ndarray:
     """Inverse of a symmetric positive-definite matrix by Cholesky (LAPACK potri).
 
     About twice as fast as a general inverse, and exactly symmetric.
@@ -116,7 +117,7 @@ class Filament:
     points_per_link: int = 5
     head_points: int = 200
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         if int(self.n_links) != self.n_links or self.n_links < 3:
             raise ValueError(f"n_links must be an integer >= 3, got {self.n_links!r}")
         for name in ("sperm_number", "drag_ratio", "filament_radius"):
@@ -133,43 +134,43 @@ class Filament:
         self.resistance_model.check(self)
 
     @property
-    def resistance_model(self):
+    def resistance_model(self) -> RFT | Stokeslets:
         """The resistance model named by ``hydrodynamics``
         (:data:`oddehd.filament.resistance.RESISTANCE_MODELS`)."""
         return RESISTANCE_MODELS[self.hydrodynamics]
 
     @property
-    def n_shape(self):
+    def n_shape(self) -> int:
         """Number of shape coordinates, ``n_links - 1``."""
         return self.n_links - 1
 
     @property
-    def link_length(self):
+    def link_length(self) -> float:
         """``h = ell / n_links``."""
         return 1.0 / self.n_links
 
     @property
-    def xi_perp(self):
+    def xi_perp(self) -> float:
         """Perpendicular drag coefficient per unit length."""
         return self.sperm_number**4
 
     @property
-    def xi_par(self):
+    def xi_par(self) -> float:
         """Tangential drag coefficient per unit length."""
         return self.drag_ratio * self.xi_perp
 
     @property
-    def viscosity(self):
+    def viscosity(self) -> float:
         """Viscosity of the fluid in the paper's units (:func:`viscosity`)."""
         return viscosity(self.xi_perp, self.filament_radius)
 
-    def head_centre(self, origin=(0.0, 0.0), angle=0.0):
+    def head_centre(self, origin: npt.ArrayLike = (0.0, 0.0), angle: float = 0.0) -> np.ndarray:
         """Centre of the head, ``head_radius`` behind the base along the first link (at
         ``origin``, at ``angle``): the head moves with the first link only."""
         t = np.array([np.cos(angle), np.sin(angle)])
         return np.asarray(origin, dtype=float) - self.head_radius * t
 
-    def geometry_problem(self, sigma):
+    def geometry_problem(self, sigma: npt.ArrayLike) -> str | None:
         """Why a shape is outside the model, or ``None``.
 
         The filament must not cross itself (for Stokeslets: no two points further
@@ -195,7 +196,7 @@ class Filament:
                 return "the filament enters the head"
         return None
 
-    def _check_sigma(self, sigma):
+    def _check_sigma(self, sigma: npt.ArrayLike) -> np.ndarray:
         sigma = np.asarray(sigma, dtype=float)
         if sigma.shape != (self.n_shape,):
             raise ValueError(
@@ -204,7 +205,8 @@ class Filament:
             )
         return sigma
 
-    def resistance(self, sigma, origin=(0.0, 0.0), angle=0.0):
+    def resistance(self, sigma: npt.ArrayLike, origin: npt.ArrayLike = (0.0, 0.0),
+                   angle: float = 0.0) -> np.ndarray:
         """Grand resistance matrix ``M`` with ``f_hyd = -M zdot``.
 
         Parameters
@@ -222,7 +224,7 @@ class Filament:
         """
         return self.resistance_model.resistance(self, self._check_sigma(sigma), origin, angle)
 
-    def shape_resistance(self, sigma, clamped=False):
+    def shape_resistance(self, sigma: npt.ArrayLike, clamped: bool = False) -> np.ndarray:
         """Inverse shape mobility ``Q^{-1}`` (no matrix inversion needed).
 
         For a free swimmer ``Q^{-1}`` is the Schur complement of the rigid
@@ -239,7 +241,7 @@ class Filament:
             return m_ss
         return m_ss - m[r:, :r] @ np.linalg.solve(m[:r, :r], m[:r, r:])
 
-    def shape_mobility(self, sigma, clamped=False):
+    def shape_mobility(self, sigma: npt.ArrayLike, clamped: bool = False) -> np.ndarray:
         """Shape mobility ``Q`` in ``sigma_dot = -Q K sigma``.
 
         ``Q`` is the shape block of ``M^{-1}`` for a free swimmer and the
@@ -252,7 +254,7 @@ class Filament:
         """
         return spd_inverse(self.shape_resistance(sigma, clamped))
 
-    def rigid_velocity(self, sigma, sigma_dot):
+    def rigid_velocity(self, sigma: npt.ArrayLike, sigma_dot: npt.ArrayLike) -> np.ndarray:
         """Body-frame rigid velocity ``(v_x, v_y, theta1_dot)`` of a free swimmer.
 
         Force- and torque-free motion for a prescribed shape rate:

@@ -9,12 +9,13 @@ need it too.
 from __future__ import annotations
 
 import numpy as np
+import numpy.typing as npt
 
 __all__ = ["link_angles", "centreline", "joint_positions", "coordinate_twists",
            "segments_cross"]
 
 
-def link_angles(sigma, angle=0.0):
+def link_angles(sigma: npt.ArrayLike, angle: float = 0.0) -> np.ndarray:
     """Absolute angle of each link.
 
     Parameters
@@ -32,7 +33,8 @@ def link_angles(sigma, angle=0.0):
     return angle + np.concatenate(([0.0], np.cumsum(sigma)))
 
 
-def centreline(sigma, origin=(0.0, 0.0), angle=0.0):
+def centreline(sigma: npt.ArrayLike, origin: npt.ArrayLike = (0.0, 0.0),
+               angle: float = 0.0) -> np.ndarray:
     """Positions of the ``n_links + 1`` nodes (base, joints, tip).
 
     Parameters
@@ -56,12 +58,12 @@ def centreline(sigma, origin=(0.0, 0.0), angle=0.0):
     )
 
 
-def joint_positions(n_links):
+def joint_positions(n_links: int) -> np.ndarray:
     """Arclength of the joints, ``s_alpha = alpha / n_links``, alpha = 1..n_links-1."""
     return np.arange(1, n_links) / n_links
 
 
-def segments_cross(nodes, theta):
+def segments_cross(nodes: np.ndarray, theta: np.ndarray) -> bool:
     """Whether two non-adjacent segments of the polyline ``nodes`` (n + 1, 2), of link
     angles ``theta``, cross.
 
@@ -72,7 +74,7 @@ def segments_cross(nodes, theta):
     if np.ptp(theta) < np.pi:
         return False
 
-    def orient(p, q, r):
+    def orient(p: np.ndarray, q: np.ndarray, r: np.ndarray) -> np.ndarray:
         return np.sign((q[..., 0] - p[..., 0]) * (r[..., 1] - p[..., 1])
                        - (q[..., 1] - p[..., 1]) * (r[..., 0] - p[..., 0]))
 
@@ -83,7 +85,7 @@ def segments_cross(nodes, theta):
                        & (orient(q1, q2, p1) * orient(q1, q2, p2) < 0)))
 
 
-def coordinate_twists(starts):
+def coordinate_twists(starts: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Twists (about the origin) of the coordinates z and the first link each moves.
 
     x1, y1 translate every link; theta1 and sigma_k rotate the links from 0 and k on

@@ -24,9 +24,15 @@ A new model is a class with the same four methods, added to the registry.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
+import numpy.typing as npt
 
 from .kinematics import centreline, coordinate_twists, link_angles
+
+if TYPE_CHECKING:  # the filament holds its model: no import at run time
+    from .hydrodynamics import Filament
 
 __all__ = ["RFT", "Stokeslets", "RESISTANCE_MODELS"]
 
@@ -36,18 +42,19 @@ class RFT:
 
     name = "rft"
 
-    def check(self, filament):
+    def check(self, filament: Filament) -> None:
         """Nothing beyond the filament's own checks."""
 
-    def overlap_problem(self, filament, sigma):
+    def overlap_problem(self, filament: Filament, sigma: np.ndarray) -> str | None:
         """RFT sees no thickness: only crossing (checked by the filament) matters."""
         return None
 
-    def head_clearance(self, filament):
+    def head_clearance(self, filament: Filament) -> float:
         """How far outside the head the filament must stay: its axis on the surface."""
         return 0.0
 
-    def resistance(self, filament, sigma, origin=(0.0, 0.0), angle=0.0):
+    def resistance(self, filament: Filament, sigma: np.ndarray,
+                   origin: npt.ArrayLike = (0.0, 0.0), angle: float = 0.0) -> np.ndarray:
         """``M`` of a checked shape ``sigma`` placed at ``origin``, ``angle``."""
         n, h = filament.n_links, filament.link_length
         xp, xn = filament.xi_par, filament.xi_perp
@@ -93,7 +100,7 @@ class Stokeslets:
 
     name = "stokeslets"
 
-    def check(self, filament):
+    def check(self, filament: Filament) -> None:
         """The blob must cover the gaps between the points of a link."""
         spacing = 1.0 / (filament.n_links * filament.points_per_link)
         if filament.filament_radius < spacing:
@@ -101,7 +108,8 @@ class Stokeslets:
                 f"Stokeslets {spacing:.3g} apart are too sparse for the blob of radius "
                 f"filament_radius = {filament.filament_radius}: raise points_per_link")
 
-    def points(self, filament, sigma, origin=(0.0, 0.0), angle=0.0):
+    def points(self, filament: Filament, sigma: np.ndarray, origin: npt.ArrayLike = (0.0, 0.0),
+               angle: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
         """Stokeslet positions along the links (n_links * points_per_link, 2) and
         their arclengths."""
         k = filament.points_per_link
@@ -113,7 +121,7 @@ class Stokeslets:
         s = (np.arange(filament.n_links)[:, None] * filament.link_length + frac[None, :]).ravel()
         return points.reshape(-1, 2), s
 
-    def overlap_problem(self, filament, sigma):
+    def overlap_problem(self, filament: Filament, sigma: np.ndarray) -> str | None:
         """No two points further apart along the filament than four radii may come
         closer than two radii."""
         p, s = self.points(filament, sigma)
@@ -123,11 +131,13 @@ class Stokeslets:
             return "two parts of the filament overlap"
         return None
 
-    def head_clearance(self, filament):
+    def head_clearance(self, filament: Filament) -> float:
         """The filament's surface, not its axis, must stay outside the head."""
         return filament.filament_radius
 
-    def resistance(self, filament, sigma, origin=(0.0, 0.0), angle=0.0, head_centre=None):
+    def resistance(self, filament: Filament, sigma: np.ndarray,
+                   origin: npt.ArrayLike = (0.0, 0.0), angle: float = 0.0,
+                   head_centre: npt.ArrayLike | None = None) -> np.ndarray:
         """``M = T^T S^-1 T`` (module docstring); the head, moving with the first link, is
         centred at ``head_centre`` (default: ``filament.head_centre``)."""
         from scipy.linalg import blas, cho_factor, cho_solve
@@ -179,7 +189,8 @@ class Stokeslets:
 RESISTANCE_MODELS = {model.name: model for model in (RFT(), Stokeslets())}
 
 
-def _sphere_twist_resistance(centre, radius, viscosity):
+def _sphere_twist_resistance(centre: npt.ArrayLike, radius: float,
+                             viscosity: float) -> np.ndarray:
     """3x3 resistance of a sphere for twists (v0, omega) about the origin: Stokes drag
     6 pi mu a on the velocity of its centre, 8 pi mu a^3 on the rotation."""
     c = np.asarray(centre, dtype=float)

@@ -13,16 +13,20 @@ compare against.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 import numpy as np
+import numpy.typing as npt
 from scipy.linalg import expm
 
 
-def periodic_grid(n, ell=1.0):
+def periodic_grid(n: int, ell: float = 1.0) -> np.ndarray:
     """Material points ``s_alpha = alpha ell / n``, alpha = 0..n-1."""
     return ell * np.arange(n) / n
 
 
-def travelling_wave_samples(s, nu, omega, amplitude=1.0, n_times=16):
+def travelling_wave_samples(s: np.ndarray, nu: float, omega: float, amplitude: float = 1.0,
+                            n_times: int = 16) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Samples of ``A sin(nu s - omega t)`` and its first two time derivatives.
 
     Returns
@@ -35,7 +39,7 @@ def travelling_wave_samples(s, nu, omega, amplitude=1.0, n_times=16):
             -amplitude * omega**2 * np.sin(phase))
 
 
-def inverse_elasticity(zeta, rhs):
+def inverse_elasticity(zeta: npt.ArrayLike, rhs: npt.ArrayLike) -> np.ndarray:
     """Minimum-norm ``K`` with ``K zeta = rhs`` for every sample (``K = rhs zeta^+``).
 
     Parameters
@@ -49,13 +53,15 @@ def inverse_elasticity(zeta, rhs):
     return np.asarray(rhs) @ np.linalg.pinv(np.asarray(zeta), rtol=1e-9)
 
 
-def chain_elasticity(s, nu, omega, m=0.0, gamma=0.0):
+def chain_elasticity(s: np.ndarray, nu: float, omega: float, m: float = 0.0,
+                     gamma: float = 0.0) -> np.ndarray:
     """K sustaining ``sin(nu s - omega t)`` in ``m zeta_dd = -gamma zeta_d - K zeta``."""
     zeta, dot, ddot = travelling_wave_samples(s, nu, omega)
     return inverse_elasticity(zeta, -(m * ddot + gamma * dot))
 
 
-def integrate_chain(k, m, gamma, zeta0, zeta_dot0, t):
+def integrate_chain(k: np.ndarray, m: float, gamma: float, zeta0: np.ndarray,
+                    zeta_dot0: np.ndarray, t: Sequence[float] | np.ndarray) -> np.ndarray:
     """Solve the linear chain ``m zeta_dd = -gamma zeta_d - K zeta`` exactly (matrix exponential).
 
     ``m = 0`` is the overdamped limit ``gamma zeta_d = -K zeta`` (``zeta_dot0`` unused).
@@ -73,14 +79,15 @@ def integrate_chain(k, m, gamma, zeta0, zeta_dot0, t):
     return np.array([(expm(gen * ti) @ y0)[:n] for ti in t])
 
 
-def fourth_derivative_matrix(n, ell=1.0):
+def fourth_derivative_matrix(n: int, ell: float = 1.0) -> np.ndarray:
     """Spectral d^4/ds^4 on the periodic grid (exact for resolved Fourier modes)."""
     k = 2 * np.pi * np.fft.fftfreq(n, d=ell / n)
     eye = np.eye(n)
     return np.real(np.fft.ifft(k[:, None] ** 4 * np.fft.fft(eye, axis=0), axis=0))
 
 
-def filament_kernel(s, nu, omega, xi_perp, ell=1.0):
+def filament_kernel(s: np.ndarray, nu: float, omega: float, xi_perp: float,
+                    ell: float = 1.0) -> np.ndarray:
     """Kernel ``kappa(s_a, s_b)`` of Eq. I18 sustaining ``A sin(nu s - omega t)``.
 
     Discretised as ``xi h_t = -sum_b kappa_ab (D4 h)_b ds``, solved like the chain.

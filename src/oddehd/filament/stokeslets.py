@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import numba as nb
 import numpy as np
+import numpy.typing as npt
 from scipy.linalg import cho_factor, cho_solve
 
 #: Blob parameter of a line of Stokeslets per filament radius (prolate-spheroid drag).
@@ -33,7 +34,8 @@ SURFACE_BLOB_PER_SPACING = 0.35
 
 
 @nb.njit(cache=True)
-def _assemble(x, e2, offset, n_comp, scale):
+def _assemble(x: np.ndarray, e2: np.ndarray, offset: np.ndarray, n_comp: np.ndarray,
+              scale: float) -> np.ndarray:
     """Fill the (reduced) mobility matrix, pairs i <= j mirrored: O(n^2), no temporaries."""
     n = x.shape[0]
     m = offset[-1] + n_comp[-1]
@@ -54,7 +56,8 @@ def _assemble(x, e2, offset, n_comp, scale):
     return s
 
 
-def regularized_stokeslet(points, eps, viscosity, planar=None):
+def regularized_stokeslet(points: npt.ArrayLike, eps: npt.ArrayLike, viscosity: float,
+                          planar: npt.ArrayLike | None = None) -> np.ndarray:
     """Point-mobility matrix ``S`` with ``u = S f`` for point forces on ``points``.
 
     Parameters
@@ -79,7 +82,8 @@ def regularized_stokeslet(points, eps, viscosity, planar=None):
     return _assemble(x, e2, offset, n_comp, 1.0 / (8 * np.pi * viscosity))
 
 
-def sphere_surface(n_points, radius, centre=(0.0, 0.0, 0.0)):
+def sphere_surface(n_points: int, radius: float, centre: npt.ArrayLike = (0.0, 0.0, 0.0)
+                   ) -> tuple[np.ndarray, np.ndarray]:
     """Quasi-uniform points on a sphere, mirror-symmetric about the plane z = c_z.
 
     A Fibonacci lattice on the upper hemisphere (``n_points // 2`` points) and its
@@ -104,7 +108,7 @@ def sphere_surface(n_points, radius, centre=(0.0, 0.0, 0.0)):
     return np.asarray(centre, dtype=float) + radius * unit, eps
 
 
-def rigid_resistance(points, eps, viscosity):
+def rigid_resistance(points: npt.ArrayLike, eps: npt.ArrayLike, viscosity: float) -> np.ndarray:
     """Planar resistance of a rigid body of Stokeslets: the 3x3 matrix of force
     (x, y) and torque (z) about the origin for unit twists (v_x, v_y, omega_z).
 
@@ -130,7 +134,8 @@ def rigid_resistance(points, eps, viscosity):
     return np.vstack([force, torque])
 
 
-def spheroid_drag(length, radius, viscosity=1.0):
+def spheroid_drag(length: float, radius: float,
+                  viscosity: float = 1.0) -> tuple[float, float, float]:
     """Exact drag of a prolate spheroid (Chwang & Wu 1975): semi-axes ``length / 2``
     and ``radius``.
 
@@ -149,7 +154,8 @@ def spheroid_drag(length, radius, viscosity=1.0):
     return float(par), float(perp), float(rot)
 
 
-def cylinder_drag(length, radius, viscosity=1.0):
+def cylinder_drag(length: float, radius: float,
+                  viscosity: float = 1.0) -> tuple[float, float, float]:
     """Drag of a straight cylinder with end effects (Tirado, Martínez & García de la
     Torre 1984, fits for aspect ratios p = length / diameter of 2 to 30).
 

@@ -21,7 +21,8 @@ __all__ = ["PN_UM2_PER_N_M2", "drag_coefficients", "modulus_unit_pn_um2"]
 PN_UM2_PER_N_M2 = 1e24
 
 
-def drag_coefficients(viscosity_pa_s, length_um, radius_um):
+def drag_coefficients(viscosity_pa_s: float, length_um: float,
+                      radius_um: float) -> tuple[float, float]:
     """RFT drag coefficients per unit length of a flagellum, in N s m^-2.
 
     The project's slender-body mapping (:func:`oddehd.filament.hydrodynamics.viscosity`):
@@ -53,7 +54,7 @@ def drag_coefficients(viscosity_pa_s, length_um, radius_um):
     return perp / length, par / length
 
 
-def modulus_unit_pn_um2(xi_perp, length_um):
+def modulus_unit_pn_um2(xi_perp: float, length_um: float) -> float:
     """pN um^2 per unit of the modulus computed with ``Sp = 1``, length 1 and
     ``K_hat`` in s^-1: ``xi_perp L^4`` (N s m^-2 times m^4 is N m^2 s)."""
     return float(xi_perp) * (length_um * 1e-6) ** 4 * PN_UM2_PER_N_M2
