@@ -16,9 +16,12 @@ output file is replaced atomically, and never one that is the input.
 
 from __future__ import annotations
 
+import argparse
 import sys
 import warnings
+from collections.abc import Callable, Sequence
 from pathlib import Path
+from typing import IO, TYPE_CHECKING
 
 from .analysis.records import modulus_from_data_file, modulus_from_file, noise_from_file
 from .cli_arguments import check_arguments, parser
@@ -27,11 +30,15 @@ from .errors import (DenoiseWarning, GeometryWarning, InferenceWarning, SparseCi
 from .provenance import code_digests, git_commit, with_provenance
 from .stochastic.sfi import prefer_cpu
 
+if TYPE_CHECKING:  # the command imports matplotlib only to plot
+    import xarray as xr
+    from matplotlib.figure import Figure
+
 __all__ = ["main"]
 
 
-def _progress_bar(stream, what="phase samples"):
-    def show(done, total):
+def _progress_bar(stream: IO[str], what: str = "phase samples") -> Callable[[int, int], None]:
+    def show(done: int, total: int) -> None:
         width = 30
         filled = int(width * done / total)
         stream.write(f"\r[{'#' * filled}{'.' * (width - filled)}] {done}/{total} {what}")
@@ -41,7 +48,8 @@ def _progress_bar(stream, what="phase samples"):
     return show
 
 
-def _compute(args):
+def _compute(args: argparse.Namespace
+             ) -> tuple[xr.Dataset, str, Callable[[], Figure]]:
     """(dataset, title, figure function) of the command."""
     reading = dict(n_links=args.n_links, frame_rate=args.frame_rate, cell=args.cell,
                    smoothing_degree=args.smoothing_degree or None,
@@ -71,7 +79,7 @@ def _compute(args):
             ds.attrs["bending_rigidity_low_pn_um2"], ds.attrs["bending_rigidity_high_pn_um2"] = (
                 args.bending_rigidity)
 
-        def figure():
+        def figure() -> Figure:
             from .figures.from_data import plot_fig15
 
             return plot_fig15(ds, note=args.input.name)
@@ -84,7 +92,7 @@ def _compute(args):
         progress=_progress_bar(sys.stderr) if show else None,
         min_phase_fraction=args.min_phase_fraction, **reading)
 
-    def figure():
+    def modulus_figure() -> Figure:
         from .figures.axes import subplots
         from .figures.model import plot_modulus
 
@@ -94,14 +102,14 @@ def _compute(args):
         ax.legend(fontsize="small")
         return fig
 
-    return ds, f"odd-bending modulus of {args.input.name}", figure
+    return ds, f"odd-bending modulus of {args.input.name}", modulus_figure
 
 
-def main(argv=None):
+def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``oddehd`` command."""
     from .stopping import Stopped, stop_on_signals, stopped_status
 
-    def say(signame):
+    def say(signame: str) -> None:
         print(f"oddehd: stopped by {signame}", file=sys.stderr, flush=True)
 
     args = parser().parse_args(argv)
@@ -114,7 +122,7 @@ def main(argv=None):
         return status
 
 
-def _run(args):
+def _run(args: argparse.Namespace) -> int:
     """The command, after its arguments are parsed: its exit status."""
     from .io import save_figure, write_netcdf
     from .script import EXPECTED_ERRORS, one_line
@@ -150,7 +158,7 @@ def _run(args):
     return 0
 
 
-def _say_warnings(caught):
+def _say_warnings(caught: list[warnings.WarningMessage]) -> None:
     """Every warning as one line on standard error (phase samples left out as one line
     for them all; a dependency's with its category and where it was raised); the list
     is emptied."""

@@ -8,7 +8,9 @@ from __future__ import annotations
 import argparse
 import inspect
 import os
+from collections.abc import Callable
 from pathlib import Path
+from typing import Any, NoReturn
 
 import numpy as np
 
@@ -24,7 +26,7 @@ from .stochastic.inference import ESTIMATORS, FITTED_NOISE_MODELS
 __all__ = ["parser", "check_arguments", "default_of", "same_file"]
 
 
-def _finite(text):
+def _finite(text: str) -> float:
     """argparse type: a finite number (NaN and infinity are refused, naming the option)."""
     try:
         value = float(text)
@@ -35,7 +37,7 @@ def _finite(text):
     return value
 
 
-def _waveform_options(parser):
+def _waveform_options(parser: argparse.ArgumentParser) -> None:
     """Options of both commands: output, plot and how a waveform file is read."""
     parser.add_argument("--output", "-o", type=Path, required=True,
                         help="NetCDF file to write; an existing file is replaced atomically "
@@ -68,28 +70,28 @@ def _waveform_options(parser):
 class _Parser(argparse.ArgumentParser):
     """argparse with the command's one-line error discipline (no usage block)."""
 
-    def error(self, message):
+    def error(self, message: str) -> NoReturn:
         self.exit(2, f"oddehd: error: {' '.join(message.split())} (see {self.prog} --help)\n")
 
 
-def default_of(function, name):
+def default_of(function: Callable[..., Any], name: str) -> Any:
     """The default of ``function``'s parameter ``name``: the library owns each default,
     the command shows it."""
     return inspect.signature(function).parameters[name].default
 
 
-def parser():
-    def modulus(name):
+def parser() -> argparse.ArgumentParser:
+    def modulus(name: str) -> Any:
         return default_of(modulus_from_file, name)
 
-    def from_data(name):
+    def from_data(name: str) -> Any:
         return default_of(modulus_from_data_file, name)
 
     parser = _Parser(prog="oddehd", description=__doc__.split("\n\n")[0])
     parser.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
     sub = parser.add_subparsers(dest="command", required=True)
     m = sub.add_parser("modulus", help="odd-bending modulus of a waveform file",
-                       description=modulus_from_file.__doc__.split("\n\n")[0])
+                       description=(modulus_from_file.__doc__ or "").split("\n\n")[0])
     m.add_argument("input", type=Path, help="waveform file (.mat, .nc or .csv)")
     _waveform_options(m)
     m.add_argument("--sperm-number", type=_finite, default=modulus("sperm_number"),
@@ -130,7 +132,7 @@ def parser():
                         "the odd peak drawn as a ratio to it in --plot")
     n = sub.add_parser("noise", help="the noisy limit cycle inferred from a trajectory "
                                      "or waveform (StochasticForceInference)",
-                       description=noise_from_file.__doc__.split("\n\n")[0])
+                       description=(noise_from_file.__doc__ or "").split("\n\n")[0])
     n.add_argument("input", type=Path,
                    help="NetCDF with q on (time, mode), or a waveform file (.mat, .nc, .csv)")
     _waveform_options(n)
@@ -143,7 +145,7 @@ def parser():
     return parser
 
 
-def check_arguments(args):
+def check_arguments(args: argparse.Namespace) -> None:
     """Argument errors (before any file is read)."""
     checks = [(args.n_links >= 3, "--n-links must be at least 3"),
               (args.smoothing_degree >= 0, "--smoothing-degree must be >= 0"),
@@ -196,7 +198,7 @@ def check_arguments(args):
         check(costs)
 
 
-def same_file(a, b):
+def same_file(a: str | os.PathLike[str], b: str | os.PathLike[str]) -> bool:
     """Whether two paths name one file (also through symbolic or hard links)."""
     try:
         return os.path.samefile(a, b)

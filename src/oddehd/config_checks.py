@@ -11,7 +11,10 @@ from __future__ import annotations
 import collections
 import itertools
 import math
+import os
 import warnings
+from collections.abc import Mapping, Sequence
+from typing import Any
 
 from .atomic import free_bytes
 from .budget import (Cost, bootstrap_cost, check, filament_cost, format_bytes, format_seconds,
@@ -28,7 +31,8 @@ MODEL_SECTIONS = ("sinusoidal", "chlamydomonas", "human_sperm")
 SWEEP_MODELS = ("sinusoidal", "chlamydomonas")
 
 
-def sweep_points(config, model):
+def sweep_points(config: Mapping[str, Any],
+                 model: str) -> list[tuple[float, int, float, str]]:
     """The points of a model's sweep: ``(wavenumber_over_2pi, n_links, drag_ratio,
     hydrodynamics)``, the product of its lists in their order (no ``drag_ratio`` list:
     the model section's).  The sperm numbers are not points: they follow from one
@@ -39,7 +43,7 @@ def sweep_points(config, model):
                                   grid["hydrodynamics"]))
 
 
-def non_finite_keys(value, key=""):
+def non_finite_keys(value: Any, key: str = "") -> list[str]:
     """Dotted keys (``noise.D_r``, ``sweeps.sinusoidal.sperm_number[2]``) of every
     NaN or infinite number in a nested mapping."""
     if isinstance(value, dict):
@@ -52,13 +56,14 @@ def non_finite_keys(value, key=""):
     return []
 
 
-def _modulus(what, section, hydro, settings, radii=None):
+def _modulus(what: str, section: Mapping[str, Any], hydro: Mapping[str, Any],
+             settings: Mapping[str, Any], radii: Sequence[float] | None = None) -> Cost:
     radii = settings["radii"] if radii is None else radii
     return filament_cost(what, section["n_links"], settings["n_phase"] * len(radii), hydro,
                          settings["n_nu_hat"])
 
 
-def config_costs(config):
+def config_costs(config: Mapping[str, Any]) -> list[Cost]:
     """One :class:`oddehd.budget.Cost` per job of a validated config (defaults filled)."""
     hydro = config["hydrodynamics"]
     costs = []
@@ -134,7 +139,7 @@ def config_costs(config):
     return costs
 
 
-def _combined_doubles(config, name, n_points):
+def _combined_doubles(config: Mapping[str, Any], name: str, n_points: int) -> int:
     """Doubles of a sweep's combined file of ``n_points`` points: the modulus of every
     point (and its K on request)."""
     sweeps, sec = config["sweeps"], config[name]
@@ -144,7 +149,7 @@ def _combined_doubles(config, name, n_points):
     return n_points // len(grid["n_links"]) * sum(per_point)
 
 
-def sweep_totals(config):
+def sweep_totals(config: Mapping[str, Any]) -> tuple[float, float, float]:
     """(jobs, computing seconds, bytes of the combined files) of every sweep together."""
     jobs = seconds = size = 0.0
     for name in SWEEP_MODELS:
@@ -165,7 +170,7 @@ MAX_QUIET_SWEEP_JOBS = 1000
 MAX_QUIET_SWEEP_SECONDS = 4 * 3600.0
 
 
-def _check_sweeps(config):
+def _check_sweeps(config: Mapping[str, Any]) -> None:
     """Announce a large sweep in one line (jobs, CPU time, size), before it is planned;
     refuse one whose combined files cannot fit in the free disk space."""
     jobs, seconds, size = sweep_totals(config)
@@ -184,7 +189,7 @@ def _check_sweeps(config):
 RANGE_KEYS = ("human_sperm.modulus_from_data.bending_rigidity_pn_um2",)
 
 
-def _check_ranges(config):
+def _check_ranges(config: Mapping[str, Any]) -> None:
     for key in RANGE_KEYS:
         value = config
         for part in key.split("."):
@@ -194,12 +199,12 @@ def _check_ranges(config):
             raise ValueError(f"{key}: {list(value)} is not a range (low, high) with low < high")
 
 
-def _array(what, n_doubles):
+def _array(what: str, n_doubles: float) -> Cost:
     """Memory of arrays of ``n_doubles`` doubles in all, with no work to speak of."""
     return Cost(what, 8.0 * n_doubles, 0.0)
 
 
-def check_config(config, memory=None):
+def check_config(config: Mapping[str, Any], memory: float | None = None) -> None:
     """Refuse a config with a NaN or infinite number, a range whose low end is not below
     its high end, a job that cannot fit in memory or sweeps whose files cannot fit on
     the disk; warn about a job that will take very long (:func:`oddehd.budget.check`)
@@ -220,7 +225,8 @@ def check_config(config, memory=None):
     _check_sweeps(config)
 
 
-def read_samples(sheet, schema_path, fig16=None):
+def read_samples(sheet: str | os.PathLike[str], schema_path: str | os.PathLike[str],
+                 fig16: Mapping[str, Any] | None = None) -> dict[str, dict[str, Any]]:
     """The samples sheet (tab-separated), each row validated against its JSON schema
     (defaults filled), as ``{sample: row}``; with ``fig16`` (the config's
     ``samples.fig16``), its cell, reference and frame sample checked against the rows.
@@ -255,7 +261,7 @@ def read_samples(sheet, schema_path, fig16=None):
     for i, raw in enumerate(rows, start=2):  # line numbers: the header is line 1
         if None in raw or any(v is None for v in raw.values()):
             raise ValueError(f"{sheet}: line {i}: not as many fields as the header's")
-        row = {}
+        row: dict[str, Any] = {}
         for key, text in raw.items():
             text = text.strip()
             if text == "":

@@ -13,13 +13,17 @@ import json
 import logging
 import os
 import sys
+from collections.abc import Callable, Sequence
 from pathlib import Path
+from typing import Any, NoReturn
+
+import xarray as xr
 
 from .provenance import git_commit, with_provenance
 from .stopping import Stopped, stop_on_signals, stopped_status
 
 
-def _pairs(items, what):
+def _pairs(items: Sequence[str] | None, what: str) -> dict[str, str]:
     out = {}
     for item in items or []:
         name, sep, path = item.partition("=")
@@ -29,7 +33,8 @@ def _pairs(items, what):
     return out
 
 
-def _from_cli(argv, doc):
+def _from_cli(argv: Sequence[str] | None, doc: str | None
+              ) -> tuple[dict[str, str], dict[str, str], dict[str, Any], str | None]:
     parser = argparse.ArgumentParser(description=doc)
     parser.add_argument("--input", action="append", metavar="NAME=PATH", help="input file")
     parser.add_argument("--output", action="append", metavar="NAME=PATH", help="output file")
@@ -50,7 +55,7 @@ def _from_cli(argv, doc):
 EXPECTED_ERRORS = (OSError, ValueError, MemoryError)
 
 
-def one_line(err):
+def one_line(err: BaseException) -> str:
     """An exception as one line: its message with the white space folded."""
     text = " ".join(str(err).split())
     if isinstance(err, MemoryError):
@@ -58,7 +63,7 @@ def one_line(err):
     return text or type(err).__name__
 
 
-def _use_threads(threads):
+def _use_threads(threads: int) -> None:
     """Numba's parallel loops use the job's ``threads`` (Snakemake scales them down to
     ``--cores``), not every core of the machine; results do not depend on it."""
     numba = sys.modules.get("numba")
@@ -66,7 +71,8 @@ def _use_threads(threads):
         numba.set_num_threads(max(1, min(int(threads), numba.config.NUMBA_NUM_THREADS)))
 
 
-def run(main, snakemake=None, doc=None, argv=None):
+def run(main: Callable[..., None], snakemake: Any = None, doc: str | None = None,
+        argv: Sequence[str] | None = None) -> NoReturn:
     """Call ``main(input, output, params, stamp)`` with dicts, logging to the rule's log.
 
     ``stamp(ds, title, params=params)`` returns ``ds`` with the provenance attributes
@@ -111,10 +117,10 @@ def run(main, snakemake=None, doc=None, argv=None):
     logger.info("inputs %s outputs %s params %s", inputs, outputs, params)
     commit = git_commit(Path(__file__).parent)
 
-    def stamp(ds, title, params=params):
+    def stamp(ds: xr.Dataset, title: str, params: dict[str, Any] = params) -> xr.Dataset:
         return with_provenance(ds, params, title, commit, code)
 
-    def say(signame):
+    def say(signame: str) -> None:
         _say(f"{name}: stopped by {signame}; no output written", logger, echo=log is not None)
 
     try:
@@ -126,10 +132,11 @@ def run(main, snakemake=None, doc=None, argv=None):
         _end(None, status)
     except EXPECTED_ERRORS as err:
         message = one_line(err)
-        if snakemake is not None and getattr(err, "path", None) in inputs.values():
+        path = getattr(err, "path", None)
+        if snakemake is not None and path in inputs.values():
             # Deleting the file and rerunning would not do: Snakemake does not rebuild a
             # missing intermediate whose products are up to date.
-            message += (f"; rebuild it with: snakemake --force {err.path} (and your usual "
+            message += (f"; rebuild it with: snakemake --force {path} (and your usual "
                         "options), then run snakemake again")
         _end(f"{name}: error: {message}", 1, logger, echo=log is not None)
     except Exception:
@@ -139,13 +146,14 @@ def run(main, snakemake=None, doc=None, argv=None):
     _end(None, 0)
 
 
-def _end(message, status, logger=None, echo=False):
+def _end(message: str | None, status: int, logger: logging.Logger | None = None,
+         echo: bool = False) -> NoReturn:
     """End the process at once: the outputs are written and closed (or, after an error,
     never renamed into place); what is left is the interpreter's teardown (freeing the
     module state of pandas, xarray, matplotlib), about 0.15 s of every job, a fifth of
     a small one.  ``message`` goes to the log and, with ``echo`` (the log is a file),
     to standard error as well."""
-    if message:
+    if message and logger is not None:
         _say(message, logger, echo)
     logging.shutdown()
     sys.stdout.flush()
@@ -153,7 +161,7 @@ def _end(message, status, logger=None, echo=False):
     os._exit(status)
 
 
-def _say(message, logger, echo):
+def _say(message: str, logger: logging.Logger, echo: bool) -> None:
     """``message`` to the log and, with ``echo`` (the log is a file), to standard error."""
     logger.error(message)
     for handler in logger.root.handlers:
@@ -162,7 +170,9 @@ def _say(message, logger, echo):
         print(message, file=sys.stderr, flush=True)
 
 
-def derive(source, target, compute, params, title, stamp):
+def derive(source: str | os.PathLike[str], target: str | os.PathLike[str],
+           compute: Callable[..., xr.Dataset], params: dict[str, Any], title: str,
+           stamp: Callable[[xr.Dataset, str], xr.Dataset]) -> None:
     """Read ``source``, write ``compute(dataset, **params)``, stamped, to ``target``.
 
     The source's own parameters are recorded as the ``source_parameters`` attribute.

@@ -26,7 +26,15 @@ import signal
 import sys
 import threading
 import types
-from collections.abc import Callable, Iterator, MutableSequence
+from collections.abc import Callable, Iterator
+from typing import Protocol
+
+
+class Flag(Protocol):
+    """A stop flag: ``flag[0] = 1`` (a list, or the int64 array a compiled loop polls)."""
+
+    def __setitem__(self, index: int, value: int, /) -> None: ...
+
 
 __all__ = ["Stopped", "check_stop", "signalled", "stop_on_signals", "stop_requested",
            "stopped_status", "temporary"]
@@ -34,7 +42,7 @@ __all__ = ["Stopped", "check_stop", "signalled", "stop_on_signals", "stop_reques
 #: Signals received within :func:`stop_on_signals` (the first one is reported).
 _requested: list[int] = []
 #: Flags that a request sets (:func:`signalled`).
-_flags: list[MutableSequence[int]] = []
+_flags: list[Flag] = []
 #: Temporary files being written (:func:`temporary`), removed by the watchdog.
 _temporaries: set[str] = set()
 #: How the innermost block says that it stopped (``say(signal name)``).
@@ -111,7 +119,7 @@ def temporary(path: str) -> Iterator[str]:
 
 
 @contextlib.contextmanager
-def signalled(flag: MutableSequence[int]) -> Iterator[MutableSequence[int]]:
+def signalled(flag: Flag) -> Iterator[Flag]:
     """Within the block a stop request also sets ``flag[0] = 1``: for compiled loops
     (the SDE's kernels) that poll an array instead of raising."""
     _flags.append(flag)

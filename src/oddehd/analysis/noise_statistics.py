@@ -71,7 +71,7 @@ def noise_dataset(noise: str, elasticity: Mapping[str, Any], D_r: float, D_theta
     ds["entropy_production_sim_stderr"] = ((), float(ds[f"{ep_name}_stderr_sim"]) / ep_div,
                                            {"long_name": "its standard error", "units": "1"})
     ds = ds.rename({f"{n}_stderr_sim": f"{n}_sim_stderr" for n in sim.data_vars
-                    if not n.endswith("_stderr") and f"{n}_stderr" in sim.data_vars})
+                    if not str(n).endswith("_stderr") and f"{n}_stderr" in sim.data_vars})
     simulated = [noise] + (["literal"] if noise == "multiplicative" else [])
     ds = ds.merge(_noise_sweep(simulated, normal_form, sweep, sim_kw))
     ds.attrs = {"noise": noise}

@@ -19,7 +19,12 @@ disagree when its sign came out wrong.
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
+import xarray as xr
+
+from ..filament.shape_basis import ShapeBasis
 
 __all__ = ["DIRECTIONS", "MAX_FREQUENCY_DISAGREEMENT", "spectral_frequency",
            "wave_direction", "mode_direction", "beat_diagnostics"]
@@ -32,7 +37,7 @@ MAX_FREQUENCY_DISAGREEMENT = 0.05
 PADDING = 16
 
 
-def spectral_frequency(q):
+def spectral_frequency(q: xr.DataArray) -> float:
     """The frequency of the highest peak of the periodogram of q1 (cycles per unit of
     ``time``), refined by the parabola through the peak and its neighbours in log power.
 
@@ -60,7 +65,7 @@ def spectral_frequency(q):
     return float(freq[i])
 
 
-def _phase_slope(values, s):
+def _phase_slope(values: np.ndarray, s: np.ndarray) -> float:
     """Least-squares slope of the unwrapped phase of complex ``values`` along ``s``,
     weighted by their magnitude (the wave's amplitude)."""
     phase = np.unwrap(np.angle(values))
@@ -68,7 +73,7 @@ def _phase_slope(values, s):
     return float(np.polyfit(s, phase, 1, w=w / w.max())[0])
 
 
-def wave_direction(sigma, frequency):
+def wave_direction(sigma: xr.DataArray, frequency: float) -> tuple[str, float]:
     """Direction of travel of the wave from the kymograph alone, and its wavenumber.
 
     Parameters
@@ -92,7 +97,7 @@ def wave_direction(sigma, frequency):
     return ("base_to_tip" if slope < 0 else "tip_to_base"), abs(slope)
 
 
-def mode_direction(basis):
+def mode_direction(basis: ShapeBasis | xr.Dataset) -> str:
     """The direction in which a counter-clockwise turn in (q1, q2) carries the wave:
     the phase of ``W1 - i W2`` along s (module docstring)."""
     w = basis.W.values
@@ -100,7 +105,7 @@ def mode_direction(basis):
     return "base_to_tip" if slope < 0 else "tip_to_base"
 
 
-def beat_diagnostics(sigma, basis):
+def beat_diagnostics(sigma: xr.DataArray, basis: xr.Dataset) -> dict[str, Any]:
     """Both reads of the beat frequency and of the direction of travel (module
     docstring), and whether they agree.
 

@@ -13,12 +13,15 @@ of consecutive link angles.
 from __future__ import annotations
 
 import numpy as np
+import numpy.typing as npt
+import xarray as xr
 from numpy.polynomial import legendre
 
 from .waveforms import shape_dataarray
 
 
-def project_to_plane(x, y, z, angle):
+def project_to_plane(x: npt.ArrayLike, y: npt.ArrayLike, z: npt.ArrayLike,
+                     angle: float) -> tuple[np.ndarray, np.ndarray]:
     """Planar coordinates ``(x, cos(angle) y + sin(angle) z)``.
 
     Parameters
@@ -38,7 +41,7 @@ def project_to_plane(x, y, z, angle):
     )
 
 
-def tangent_angle(x, y):
+def tangent_angle(x: npt.ArrayLike, y: npt.ArrayLike) -> tuple[np.ndarray, np.ndarray]:
     """Tangent angle at segment midpoints and the normalised arclength there.
 
     Parameters
@@ -58,7 +61,8 @@ def tangent_angle(x, y):
     return np.unwrap(np.arctan2(dy, dx), axis=1), s
 
 
-def link_angles_from_tangent(psi, s, n_links, degree=None):
+def link_angles_from_tangent(psi: npt.ArrayLike, s: npt.ArrayLike, n_links: int,
+                             degree: int | None = None) -> np.ndarray:
     """Angles of the ``n_links`` links from tangent angles sampled at ``s``.
 
     Parameters
@@ -89,7 +93,8 @@ def link_angles_from_tangent(psi, s, n_links, degree=None):
     return coef @ legendre.legvander(2 * mid - 1, degree).T
 
 
-def sigma_from_tangent(psi, s, n_links, time, degree=None):
+def sigma_from_tangent(psi: npt.ArrayLike, s: npt.ArrayLike, n_links: int, time: npt.ArrayLike,
+                       degree: int | None = None) -> xr.DataArray:
     """Relative angles of the N-link filament from tangent angles ``psi(time, s)``.
 
     Parameters
@@ -114,13 +119,15 @@ def sigma_from_tangent(psi, s, n_links, time, degree=None):
     )
 
 
-def relative_angles(x, y, n_links, time, degree=None):
+def relative_angles(x: npt.ArrayLike, y: npt.ArrayLike, n_links: int, time: npt.ArrayLike,
+                    degree: int | None = None) -> xr.DataArray:
     """Relative angles of the N-link filament fitted to planar centrelines
     ``x, y (time, point)``."""
     return sigma_from_tangent(*tangent_angle(x, y), n_links, time, degree)
 
 
-def dresdner_katz(a=0.1087, b=0.0543, k=2 * np.pi, n_frames=64, n_points=2001):
+def dresdner_katz(a: float = 0.1087, b: float = 0.0543, k: float = 2 * np.pi, n_frames: int = 64,
+                  n_points: int = 2001) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Dresdner-Katz human sperm waveform ``y = (a x + b) sin(k x - t) - b sin(-t)``.
 
     ``x`` in units of the projected flagellum length, sampled on ``n_points``
@@ -137,20 +144,21 @@ def dresdner_katz(a=0.1087, b=0.0543, k=2 * np.pi, n_frames=64, n_points=2001):
     return np.broadcast_to(x, y.shape).copy(), y, t
 
 
-def two_mode_variance(sigma):
+def two_mode_variance(sigma: xr.DataArray) -> float:
     """Fraction of the waveform variance in its two leading PCA modes (the
     ``explained_variance`` of :func:`oddehd.data.shape_basis.pca_basis`, from the
     singular values alone)."""
     return _two_mode_share(sigma.transpose("time", "s").values)
 
 
-def _two_mode_share(data):
+def _two_mode_share(data: np.ndarray) -> float:
     variance = np.linalg.svd(data - data.mean(axis=0), compute_uv=False) ** 2
     total = variance.sum()
     return float(variance[:2].sum() / total) if total > 0 else 0.0
 
 
-def best_projection_angle(x, y, z, n_links, degree=None, n_angles=180):
+def best_projection_angle(x: np.ndarray, y: np.ndarray, z: np.ndarray, n_links: int,
+                          degree: int | None = None, n_angles: int = 180) -> tuple[float, float]:
     """Projection plane (through the x axis) in which the beat is most two-dimensional.
 
     The angle in [0, pi) (the plane at ``angle + pi`` is the mirror image)
@@ -176,7 +184,8 @@ def best_projection_angle(x, y, z, n_links, degree=None, n_angles=180):
     return float(angles[best]), float(scores[best])
 
 
-def data_waveform(data, n_links, smoothing_degree=None, plane_angle=None):
+def data_waveform(data: xr.Dataset, n_links: int, smoothing_degree: int | None = None,
+                  plane_angle: float | None = None) -> xr.Dataset:
     """Relative angles of a waveform read by :func:`oddehd.data.loaders.load_waveform`.
 
     Parameters
@@ -222,7 +231,8 @@ def data_waveform(data, n_links, smoothing_degree=None, plane_angle=None):
     return ds
 
 
-def dresdner_katz_waveform(n_links, a, b, k, n_frames, n_points):
+def dresdner_katz_waveform(n_links: int, a: float, b: float, k: float, n_frames: int,
+                           n_points: int) -> xr.Dataset:
     """Relative angles of the Dresdner-Katz human sperm waveform over one period."""
     x, y, t = dresdner_katz(a, b, k, n_frames, n_points)
     return relative_angles(x, y, n_links, t).to_dataset()

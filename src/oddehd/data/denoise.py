@@ -36,8 +36,10 @@ recorded in the attributes.
 from __future__ import annotations
 
 import warnings
+from typing import Any
 
 import numpy as np
+import xarray as xr
 from scipy.interpolate import CubicSpline
 from scipy.stats import chi2
 
@@ -75,12 +77,12 @@ MAX_FAILED_FRACTION = 0.2
 ARCLENGTH_SUBDIVISIONS = 8
 
 
-def coordinates(data):
+def coordinates(data: xr.Dataset) -> list[str]:
     """Names of the centreline coordinates of ``data`` (``x``, ``y`` and ``z`` if present)."""
     return [k for k in ("x", "y", "z") if k in data]
 
 
-def _resample(points, n_out):
+def _resample(points: np.ndarray, n_out: int) -> tuple[np.ndarray, np.ndarray]:
     """Each frame's cubic spline through its (smoothed) points, sampled at
     ``n_out`` points equally spaced in arclength.  ``points`` (time, n, dim); returns
     (time, n_out, dim) and each frame's arclength."""
@@ -102,7 +104,7 @@ def _resample(points, n_out):
     return out, s[:, -1]
 
 
-def _jumps(points, ok):
+def _jumps(points: np.ndarray, ok: np.ndarray) -> np.ndarray:
     """Frames that jump away from both neighbours: the distances of the points from the
     junction (unchanged by the cell's own turning and rolling, which in a laboratory
     frame moves the points by several micrometres a frame), against the mean of the
@@ -125,7 +127,8 @@ def _jumps(points, ok):
     return failed & ok
 
 
-def denoise_centrelines(data, method="spline", path="waveform", smoothing=None):
+def denoise_centrelines(data: xr.Dataset, method: str = "spline", path: object = "waveform",
+                        smoothing: float | None = None) -> xr.Dataset:
     """Denoise a centreline record along the flagellum (module docstring).
 
     Parameters
@@ -240,7 +243,7 @@ def denoise_centrelines(data, method="spline", path="waveform", smoothing=None):
     return out
 
 
-def _pin_origin(smooth, raw):
+def _pin_origin(smooth: np.ndarray, raw: np.ndarray) -> np.ndarray:
     """A junction fixed in every frame (a head-fixed record's origin) stays where it is:
     each smoothed frame is translated back onto it (the shape does not change)."""
     if np.ptp(raw[:, 0], axis=0).max() == 0:
@@ -248,7 +251,7 @@ def _pin_origin(smooth, raw):
     return smooth
 
 
-def _replay(data, raw, lam):
+def _replay(data: xr.Dataset, raw: np.ndarray, lam: float) -> xr.Dataset:
     """The smoother of an earlier run (fixed smoothing, every frame kept); smoothing 0 is
     a record kept as it was."""
     out = data.copy()
@@ -261,7 +264,8 @@ def _replay(data, raw, lam):
     return out
 
 
-def _smooth(raw, scale, spacing_um, path):
+def _smooth(raw: np.ndarray, scale: float, spacing_um: float, path: object
+            ) -> tuple[np.ndarray, float, np.ndarray, dict[str, Any], float]:
     """The smoothing rounds: the error model, the smoothing per coordinate, outliers
     (weight 0, their frames refitted), the error re-estimated on the repaired record.
     Returns (smoothed points, lambda, point weights, the error model, the tangent
@@ -289,7 +293,7 @@ def _smooth(raw, scale, spacing_um, path):
     return smooth, lam, weights, model, error
 
 
-def _outliers(resid, weights, floor):
+def _outliers(resid: np.ndarray, weights: np.ndarray, floor: float) -> np.ndarray:
     """Points whose residual is improbable (chi-square, :data:`OUTLIER_PROBABILITY`)
     against its point's covariance over frames (the error grows towards the tip and is
     larger along the microscope's axis: neither is stationary nor isotropic), and
@@ -307,7 +311,8 @@ def _outliers(resid, weights, floor):
     return (d2 > chi2.isf(OUTLIER_PROBABILITY, dim)) & (size > floor) & (weights > 0)
 
 
-def _failed_frames(points, lengths, n_time, path):
+def _failed_frames(points: np.ndarray, lengths: np.ndarray, n_time: int,
+                   path: object) -> np.ndarray:
     """Frames whose length departs from the median by over :data:`FAILED_LENGTH`, or
     that jump (:func:`_jumps`); refused when more than :data:`MAX_FAILED_FRACTION`."""
     ok = np.abs(lengths / np.median(lengths) - 1.0) <= FAILED_LENGTH

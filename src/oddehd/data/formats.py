@@ -6,7 +6,12 @@ record as an xarray.Dataset of centrelines or tangent angles, checked by
 
 from __future__ import annotations
 
+import os
+from collections.abc import Mapping
+from typing import Any
+
 import numpy as np
+import numpy.typing as npt
 import xarray as xr
 
 from ..errors import WaveformError
@@ -17,7 +22,8 @@ from .waveform_checks import HEAD_VECTORS
 __all__ = ["NETCDF_SIGNATURES", "read_mat", "read_csv", "read_netcdf_waveform"]
 
 
-def _centreline_dataset(arrays, time, attrs):
+def _centreline_dataset(arrays: Mapping[str, np.ndarray], time: npt.ArrayLike,
+                        attrs: Mapping[str, Any]) -> xr.Dataset:
     length = {"units": "1", "long_name": "centreline coordinate"} | attrs.get("length", {})
     data = {k: (("time", "point"), np.asarray(v, float), dict(length)) for k, v in arrays.items()}
     n_points = next(iter(arrays.values())).shape[1]
@@ -30,7 +36,7 @@ def _centreline_dataset(arrays, time, attrs):
     )
 
 
-def _time_axis(n_frames, frame_rate):
+def _time_axis(n_frames: int, frame_rate: float | None) -> tuple[np.ndarray, dict[str, str]]:
     if frame_rate is None:
         return np.arange(n_frames, dtype=float), {"units": "1", "long_name": "frame index"}
     if not frame_rate > 0:
@@ -38,7 +44,8 @@ def _time_axis(n_frames, frame_rate):
     return np.arange(n_frames) / frame_rate, {"units": "s", "long_name": "time"}
 
 
-def read_mat(path, frame_rate, cell):
+def read_mat(path: str | os.PathLike[str], frame_rate: float | None,
+             cell: int | None) -> xr.Dataset:
     from scipy.io import loadmat
 
     with open(path, "rb") as file:
@@ -109,7 +116,8 @@ def read_mat(path, frame_rate, cell):
     return ds
 
 
-def _mat_field(mat, key, cell, path):
+def _mat_field(mat: Mapping[str, Any], key: str, cell: int | None,
+               path: str | os.PathLike[str]) -> np.ndarray | None:
     """An optional variable of a MATLAB file (the same cell as the centreline in a cell
     array), or None."""
     if key not in mat:
@@ -126,7 +134,7 @@ def _mat_field(mat, key, cell, path):
     return np.asarray(value)
 
 
-def read_csv(path):
+def read_csv(path: str | os.PathLike[str]) -> xr.Dataset:
     import pandas as pd
 
     try:
@@ -157,7 +165,7 @@ def read_csv(path):
 NETCDF_SIGNATURES = (b"CDF\x01", b"CDF\x02", b"CDF\x05", b"\x89HDF\r\n\x1a\n")
 
 
-def read_netcdf_waveform(path):
+def read_netcdf_waveform(path: str | os.PathLike[str]) -> xr.Dataset:
     with open(path, "rb") as f:
         head = f.read(8)
     if not head:

@@ -32,7 +32,10 @@ from __future__ import annotations
 
 import warnings
 
+from typing import Any
+
 import numpy as np
+import xarray as xr
 
 from .denoise import coordinates
 from ..errors import WaveformWarning
@@ -61,12 +64,12 @@ N_PEAKS = 6
 MIN_PEAK_RATIO = 5.0
 
 
-def _points(data):
+def _points(data: xr.Dataset) -> np.ndarray:
     return np.stack([data[k].transpose("time", "point").values for k in coordinates(data)],
                     axis=-1)
 
 
-def _proximal_axis(points, scale):
+def _proximal_axis(points: np.ndarray, scale: float) -> np.ndarray:
     """Unit chord from the junction to the point :data:`PROXIMAL_UM` along each frame."""
     seg = np.linalg.norm(np.diff(points, axis=1), axis=2)
     s = np.concatenate([np.zeros((points.shape[0], 1)), np.cumsum(seg, axis=1)], axis=1)
@@ -76,7 +79,8 @@ def _proximal_axis(points, scale):
     return chord / np.linalg.norm(chord, axis=1, keepdims=True)
 
 
-def _reference(axis, prefer=None):
+def _reference(axis: np.ndarray,
+               prefer: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
     """A laboratory direction perpendicular to each frame's axis: ``prefer`` (the z axis
     for a roll angle measured from it), else the laboratory axis furthest from the
     mean axis; and the second direction ``axis x reference``."""
@@ -88,7 +92,8 @@ def _reference(axis, prefer=None):
     return ref, np.cross(axis, ref)
 
 
-def roll_from_beat(points, axis, time):
+def roll_from_beat(points: np.ndarray, axis: np.ndarray,
+                   time: np.ndarray) -> dict[str, Any] | None:
     """The roll rate about ``axis`` from the triplet of the perpendicular displacement's
     spectrum (module docstring).
 
@@ -147,7 +152,7 @@ def roll_from_beat(points, axis, time):
             "peak_ratio": float(power[j] / floor), "reference": ref}
 
 
-def frame_evidence(data):
+def frame_evidence(data: xr.Dataset) -> dict[str, Any]:
     """Whether a centreline record is in the cell's frame, and the evidence.
 
     Returns
@@ -184,7 +189,7 @@ def frame_evidence(data):
             "kind": "lab" if lab else "body"}
 
 
-def body_frame(data, frame="auto", path="waveform"):
+def body_frame(data: xr.Dataset, frame: str = "auto", path: object = "waveform") -> xr.Dataset:
     """A centreline record in the cell's frame (module docstring).
 
     Parameters

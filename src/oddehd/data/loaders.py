@@ -29,6 +29,7 @@ returning, so that bad data fail before any computation.
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 import numpy as np
@@ -43,7 +44,7 @@ __all__ = ["check_input_file", "load_waveform", "GIVE_FRAME_RATE", "is_trajector
            "load_trajectory"]
 
 
-def check_input_file(path):
+def check_input_file(path: str | os.PathLike[str]) -> Path:
     """Raise :class:`WaveformError` unless ``path`` is a regular file, saying what it is."""
     path = Path(path)
     if path.is_file():
@@ -55,7 +56,8 @@ def check_input_file(path):
     _fail(path, "no such file")
 
 
-def load_waveform(path, frame_rate=None, cell=None):
+def load_waveform(path: str | os.PathLike[str], frame_rate: float | None = None,
+                  cell: int | None = None) -> xr.Dataset:
     """Read a waveform file (MATLAB, NetCDF or CSV, by extension) and validate it.
 
     Parameters
@@ -94,7 +96,7 @@ def load_waveform(path, frame_rate=None, cell=None):
 GIVE_FRAME_RATE = "give the frame rate (--frame-rate FPS; frame_rate= in the library)"
 
 
-def _at_frame_rate(ds, frame_rate, path):
+def _at_frame_rate(ds: xr.Dataset, frame_rate: float | None, path: object) -> xr.Dataset:
     """A time coordinate without a unit of seconds counts frames: ``frame_rate`` turns
     it into seconds.  One in seconds must agree with ``frame_rate`` (within 1 %)."""
     if frame_rate is None or "time" not in ds.coords or ds.sizes.get("time", 0) < 2:
@@ -113,7 +115,7 @@ def _at_frame_rate(ds, frame_rate, path):
     return ds.assign_coords(time=("time", seconds, {"units": "s", "long_name": "time"}))
 
 
-def is_trajectory_file(path):
+def is_trajectory_file(path: str | os.PathLike[str]) -> bool:
     """Whether ``path`` is a NetCDF file holding a ``q`` trajectory (such as the
     workflow's ``shape_basis.nc``) rather than a waveform."""
     path = Path(path)
@@ -126,7 +128,7 @@ def is_trajectory_file(path):
         return False
 
 
-def load_trajectory(path):
+def load_trajectory(path: str | os.PathLike[str]) -> xr.DataArray:
     """Read the apparent coordinates ``q`` on (``time``, ``mode``) from a NetCDF file.
 
     Parameters
@@ -147,7 +149,7 @@ def load_trajectory(path):
     path = check_input_file(path)
     ds = read_netcdf_waveform(path)
     if "q" not in ds.data_vars:
-        _fail(path, f"missing variable 'q' (found {sorted(ds.data_vars)})")
+        _fail(path, f"missing variable 'q' (found {sorted(map(str, ds.data_vars))})")
     q = ds["q"]
     if set(q.dims) != {"time", "mode"}:
         _fail(path, f"variable 'q' has dims {q.dims}, expected ('time', 'mode')")

@@ -9,7 +9,10 @@ walk along the flagellum), fitted on the modes shorter than any flagellar shape
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
+import numpy.typing as npt
 from scipy.fft import dct
 from scipy.optimize import nnls
 from scipy.stats import chi2
@@ -27,12 +30,12 @@ NOISE_SCALE_UM = 2.5
 MIN_NOISE_MODES = 6
 
 
-def dct_matrix(n):
+def dct_matrix(n: int) -> np.ndarray:
     """Orthonormal DCT-II as a matrix (``C @ x = scipy.fft.dct(x, norm="ortho")``)."""
     return dct(np.eye(n), type=2, norm="ortho", axis=0)
 
 
-def noise_spectrum(values):
+def noise_spectrum(values: npt.ArrayLike) -> np.ndarray:
     """The temporally white part of each spatial mode, per coordinate.
 
     Parameters
@@ -60,7 +63,7 @@ def noise_spectrum(values):
     return np.median(inner, axis=0) / (0.5 * chi2.median(2 * dim))
 
 
-def _step_gain(n, k_min=1):
+def _step_gain(n: int, k_min: int = 1) -> np.ndarray:
     """Spectrum of a random walk of unit steps on the DCT modes, ``1 / (4 sin^2(pi k / 2n))``,
     held at its value at ``k_min`` on the longer modes (the steps' correlation is known
     down to the shortest modes only; a finite variance beyond)."""
@@ -68,7 +71,7 @@ def _step_gain(n, k_min=1):
     return 1.0 / (4.0 * np.sin(np.pi * k / (2 * n)) ** 2)
 
 
-def tracking_noise_model(values, spacing_um):
+def tracking_noise_model(values: npt.ArrayLike, spacing_um: float) -> dict[str, Any]:
     """The tracking error's two-part spectrum, per coordinate (the same on each: a model
     that a rotation of the axes leaves as it is).
 
@@ -107,7 +110,7 @@ def tracking_noise_model(values, spacing_um):
             "n_modes": used, "first_mode": first}
 
 
-def error_spectrum(white, step, n, first_mode):
+def error_spectrum(white: float, step: float, n: int, first_mode: int) -> np.ndarray:
     """The two-part error model's variance on each of the ``n`` DCT modes: ``white`` plus
     ``step`` times the random walk's spectrum, held at mode ``first_mode`` (the longest
     mode the fit saw) on the longer ones."""

@@ -4,7 +4,9 @@ checked for what a beat needs on its way to the PCA basis (:func:`waveform_basis
 
 from __future__ import annotations
 
+import os
 import warnings
+from typing import Any
 from typing import NamedTuple
 
 import numpy as np
@@ -32,7 +34,8 @@ class PreparedRecord(NamedTuple):
     record: xr.Dataset
 
 
-def prepare_record(data, *, denoise="spline", frame="auto", path="waveform"):
+def prepare_record(data: xr.Dataset, *, denoise: str = "spline", frame: str = "auto",
+                   path: object = "waveform") -> PreparedRecord:
     """A record as read, denoised and in the cell's frame.
 
     Parameters
@@ -65,7 +68,7 @@ N_LINKS = 80
 SMOOTHING_DEGREE = 5
 
 
-def cycles_in_record(q, time):
+def cycles_in_record(q: xr.DataArray, time: np.ndarray) -> float:
     """Beat cycles a record covers in the (q1, q2) plane.
 
     For uniformly sampled time the interval from the last sample back to the first
@@ -98,9 +101,11 @@ def cycles_in_record(q, time):
     return float(turns)
 
 
-def waveform_basis(path, *, n_links=N_LINKS, frame_rate=None, cell=None,
-                   smoothing_degree=SMOOTHING_DEGREE, plane_angle=None, denoise="spline",
-                   frame="auto"):
+def waveform_basis(path: str | os.PathLike[str], *, n_links: int = N_LINKS,
+                   frame_rate: float | None = None, cell: int | None = None,
+                   smoothing_degree: int = SMOOTHING_DEGREE,
+                   plane_angle: float | None = None, denoise: str = "spline",
+                   frame: str = "auto") -> xr.Dataset:
     """PCA basis of a user's waveform file, scaled to the data's mean orbit, after the
     checks that a beat needs.
 
@@ -136,7 +141,8 @@ def waveform_basis(path, *, n_links=N_LINKS, frame_rate=None, cell=None,
     return checked_basis(record, path, n_links, smoothing_degree, plane_angle)[1]
 
 
-def checked_basis(data, path, n_links, smoothing_degree, plane_angle):
+def checked_basis(data: xr.Dataset, path: object, n_links: int, smoothing_degree: int | None,
+                  plane_angle: float | None) -> tuple[xr.Dataset, xr.Dataset]:
     """(relative angles, basis) of a record already read and prepared
     (:func:`oddehd.data.record.prepare_record`), with :func:`waveform_basis`'s checks and
     warning."""
@@ -169,7 +175,9 @@ def checked_basis(data, path, n_links, smoothing_degree, plane_angle):
     return sigma, basis
 
 
-def tracked_record(path, prepared, n_links, smoothing_degree, plane_angle, seed):
+def tracked_record(path: object, prepared: PreparedRecord, n_links: int,
+                   smoothing_degree: int | None, plane_angle: float | None,
+                   seed: int) -> tuple[xr.Dataset, xr.Dataset, dict[str, Any]]:
     """(basis, relative angles, :func:`oddehd.data.tracking.record_noise`) of a
     :class:`oddehd.data.record.PreparedRecord`."""
     from .tracking import record_noise
@@ -182,7 +190,7 @@ def tracked_record(path, prepared, n_links, smoothing_degree, plane_angle, seed)
         waveform.attrs.get("projection_angle_deg", plane_angle))
 
 
-def record_attributes(record):
+def record_attributes(record: xr.Dataset) -> dict[str, Any]:
     """The choices made on the way from the file (denoising, frame) as attributes."""
     return {k: v for k, v in record.attrs.items()
             if k.startswith(("denoise_", "frame", "tracking_noise_"))}

@@ -108,7 +108,7 @@ def basis_dataset(waveform: xr.Dataset, scale_to_data_orbit: bool = False) -> xr
     ds = basis.to_dataset()
     ds["q"] = q
     ds.attrs = {
-        "variance_two_modes": float(basis.explained_variance[:2].sum()),
+        "variance_two_modes": float(ds.explained_variance[:2].sum()),
         "phase_frequency": phase_frequency(q),
         "phase_frequency_units": "cycles per " + waveform.time.attrs.get("units", "1"),
         "mean_orbit_radius": radius,

@@ -42,7 +42,7 @@ class WhittakerSmoother:
     order : int
     """
 
-    def __init__(self, n, order=3):
+    def __init__(self, n: int, order: int = 3) -> None:
         n, order = int(n), int(order)
         if n <= order + 1:
             raise ValueError(f"a smoother of order {order} needs more than {order + 1} points, "
@@ -53,19 +53,19 @@ class WhittakerSmoother:
         mu, self.basis = np.linalg.eigh(self.penalty)
         self.eigenvalues = np.maximum(mu, 0.0)  # ``order`` zeros: polynomials pass
 
-    def gains(self, lam):
+    def gains(self, lam: float) -> np.ndarray:
         """Eigen-gains ``1 / (1 + lam mu)`` of ``S(lam)``."""
         return 1.0 / (1.0 + lam * self.eigenvalues)
 
-    def matrix(self, lam):
+    def matrix(self, lam: float) -> np.ndarray:
         """``S(lam)`` (n x n, symmetric)."""
         return (self.basis * self.gains(lam)) @ self.basis.T
 
-    def dof(self, lam):
+    def dof(self, lam: float) -> float:
         """Degrees of freedom ``tr S(lam)``."""
         return float(self.gains(lam).sum())
 
-    def weighted(self, y, weights, lam):
+    def weighted(self, y: np.ndarray, weights: np.ndarray, lam: float) -> np.ndarray:
         """The smoothed values with point weights (0 drops a point):
         ``(W + lam D^T D)^-1 W y``; ``y`` is (n, ...)."""
         w = np.asarray(weights, dtype=float)
@@ -73,7 +73,8 @@ class WhittakerSmoother:
                                (w.reshape((-1,) + (1,) * (y.ndim - 1)) * y))
 
 
-def angle_error(smoother, noise_cov, lam, spacing):
+def angle_error(smoother: WhittakerSmoother, noise_cov: np.ndarray, lam: float,
+                spacing: float) -> float:
     """The tangent angle's error after smoothing (rms, radians): one component of the
     smoothed error on a segment, ``tr(D S Sigma S D^T) / (n - 1)`` for the error's
     covariance ``Sigma`` along the points (each coordinate), over the segment's length
@@ -83,7 +84,8 @@ def angle_error(smoother, noise_cov, lam, spacing):
     return float(np.sqrt(variance / (smoother.n - 1)) / spacing)
 
 
-def tangent_risk(smoother, y, noise_cov, lam):
+def tangent_risk(smoother: WhittakerSmoother, y: np.ndarray, noise_cov: np.ndarray,
+                 lam: float) -> float:
     """Stein's unbiased estimate of the tangent's per-frame error ``E |D (S y - f)|^2``
     (``D`` the first difference) for one coordinate's points ``y`` (point, frame) under
     the error covariance ``noise_cov``: ``|D (S - I) y|^2 - tr(D (I - S) Sigma (I - S)^T
@@ -95,7 +97,8 @@ def tangent_risk(smoother, y, noise_cov, lam):
                  + np.trace(keep @ noise_cov @ keep.T))
 
 
-def choose_lambda(smoother, points, noise_cov, spacing):
+def choose_lambda(smoother: WhittakerSmoother, points: np.ndarray, noise_cov: np.ndarray,
+                  spacing: float) -> tuple[float, float]:
     """The least smoothing at which the tangent angle's error is at most
     :data:`MAX_ANGLE_ERROR` (bisection in log lambda): where the angle is linear in the
     error the beat is least biased, and the error left averages out over frames (and
@@ -105,7 +108,7 @@ def choose_lambda(smoother, points, noise_cov, spacing):
     error that stays above the target (correlated over more than the shape's scale)
     does not drive the smoothing to its limit.  One for all coordinates, so that the
     smoother commutes with rotations.  Returns lambda and the error reached."""
-    def error(v):
+    def error(v: float) -> float:
         return angle_error(smoother, noise_cov, np.exp(v), spacing)
 
     lo, hi = np.log(LAMBDA_RANGE)
@@ -122,5 +125,5 @@ def choose_lambda(smoother, points, noise_cov, spacing):
     return float(np.exp(hi)), error(hi)
 
 
-def smoother_for(n):
+def smoother_for(n: int) -> WhittakerSmoother:
     return WhittakerSmoother(n, SMOOTHER_ORDER)

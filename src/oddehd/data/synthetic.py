@@ -26,6 +26,8 @@ measured error).
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 import xarray as xr
 
@@ -45,13 +47,15 @@ __all__ = ["FINE_POINTS", "microscopy_record", "public_record_twin", "true_basis
 FINE_POINTS = 4001
 
 
-def _tangent_angle(s, q, nu, amplitude, mean_curvature):
+def _tangent_angle(s: np.ndarray, q: np.ndarray, nu: float, amplitude: float,
+                   mean_curvature: float) -> np.ndarray:
     """psi(s) for each frame: the integral of the curvature from the base (angle 0)."""
     q1, q2 = q[:, :1], q[:, 1:2]
     return mean_curvature * s + amplitude / nu * (q1 * np.sin(nu * s) + q2 * (1 - np.cos(nu * s)))
 
 
-def _centrelines(q, nu, amplitude, mean_curvature, along, frames_per_block=64):
+def _centrelines(q: np.ndarray, nu: float, amplitude: float, mean_curvature: float,
+                 along: np.ndarray, frames_per_block: int = 64) -> np.ndarray:
     """Points (time, point, xy) of each frame's centreline of unit length: the
     trapezoidal integral of the unit tangent on the fine grid, read at the arclengths
     ``along`` (one row per frame, or one row for all).  Frames are independent: done in
@@ -73,11 +77,15 @@ def _centrelines(q, nu, amplitude, mean_curvature, along, frames_per_block=64):
     return out
 
 
-def microscopy_record(*, ke=-30.0, ko=80.0, kn=30.0, kno=-15.0, noise="additive", D=1.5,
-                      D_r=None, D_theta=None, frame_rate=90.0, n_frames=279, length_um=46.0,
-                      tracking_noise_um=0.2, n_points=41, wavenumber_over_2pi=1.0,
-                      tangent_amplitude=0.8, mean_curvature=0.5, steps_per_frame=40, seed=0,
-                      errors=None, lab=None, mirror=False):
+def microscopy_record(*, ke: float = -30.0, ko: float = 80.0, kn: float = 30.0,
+                      kno: float = -15.0, noise: str = "additive", D: float = 1.5,
+                      D_r: float | None = None, D_theta: float | None = None,
+                      frame_rate: float = 90.0, n_frames: int = 279, length_um: float = 46.0,
+                      tracking_noise_um: float = 0.2, n_points: int = 41,
+                      wavenumber_over_2pi: float = 1.0, tangent_amplitude: float = 0.8,
+                      mean_curvature: float = 0.5, steps_per_frame: int = 40, seed: int = 0,
+                      errors: TrackerErrors | None = None, lab: LabMotion | None = None,
+                      mirror: bool = False) -> xr.Dataset:
     """A centreline record of a beat on the noisy limit cycle: planar in the cell's
     frame, three-dimensional seen from the laboratory.
 
@@ -141,7 +149,7 @@ def microscopy_record(*, ke=-30.0, ko=80.0, kn=30.0, kno=-15.0, noise="additive"
     along, failed = arclengths(int(n_frames), int(n_points), errors, extra)
     points = length_um * _centrelines(q, nu, tangent_amplitude * nu, mean_curvature, along)
     time = np.arange(int(n_frames)) / frame_rate
-    head = {}
+    head: dict[str, Any] = {}
     if lab is not None:
         rotation = lab_rotations(time, q, lab)
         body = np.concatenate([points, np.zeros(points.shape[:2] + (1,))], axis=2)
@@ -191,7 +199,7 @@ def microscopy_record(*, ke=-30.0, ko=80.0, kn=30.0, kno=-15.0, noise="additive"
     variables = {k: (("time", "point"), points[..., c], um) for c, k in enumerate(names)}
     variables["q_true"] = (("time", "mode"), q, {"long_name": "true shape coordinates",
                                                  "units": "1"})
-    coords = {"time": ("time", time, {"units": "s", "long_name": "time"}),
+    coords: dict[str, Any] = {"time": ("time", time, {"units": "s", "long_name": "time"}),
               "point": ("point", np.arange(int(n_points))), "mode": ("mode", [1, 2])}
     if "head_tangent" in head:
         coords["component"] = ("component", ["x", "y", "z"])
@@ -209,7 +217,8 @@ def microscopy_record(*, ke=-30.0, ko=80.0, kn=30.0, kno=-15.0, noise="additive"
     )
 
 
-def public_record_twin(seed=0, lab=None, **kwargs):
+def public_record_twin(seed: int = 0, lab: LabMotion | None = None,
+                       **kwargs: Any) -> xr.Dataset:
     """A synthetic record at the public cell's conditions: 100 points on 46 um, 90 fps,
     272 frames, and the raw record's error as measured (:mod:`oddehd.data.denoise`: a
     fourth-difference equivalent of 0.125 um, its polyline lengthened from 46 to 58.8 um;
@@ -230,12 +239,12 @@ def public_record_twin(seed=0, lab=None, **kwargs):
         correlated_um=0.15, correlation_um=1.24, tip_factor=1.3,
         depth_factor=2.0 if lab is not None else 1.0, outlier_fraction=5e-4, outlier_um=1.5,
         spacing_jitter=0.3))
-    settings = dict(frame_rate=90.0, n_frames=272, length_um=46.0, n_points=100,
+    settings: dict[str, Any] = dict(frame_rate=90.0, n_frames=272, length_um=46.0, n_points=100,
                     tracking_noise_um=0.05) | kwargs
     return microscopy_record(seed=seed, errors=errors, lab=lab, **settings)
 
 
-def true_basis(record, n_links):
+def true_basis(record: xr.Dataset, n_links: int) -> xr.Dataset:
     """The exact shape basis of the ``n_links`` filament for a :func:`microscopy_record`.
 
     The link angles are the tangent angle at the link midpoints ``m_k`` (as the

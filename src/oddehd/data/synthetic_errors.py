@@ -72,7 +72,8 @@ class LabMotion:
     head_error_deg: float = 0.0
 
 
-def arclengths(n_frames, n_points, errors, rng):
+def arclengths(n_frames: int, n_points: int, errors: TrackerErrors,
+               rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
     """Where the tracker puts its points along each frame (normalised arclength): equally
     spaced, or stretched and jittered (:class:`TrackerErrors`); the failed frames' points
     spread over the proximal 60 %."""
@@ -88,7 +89,8 @@ def arclengths(n_frames, n_points, errors, rng):
     return along, failed
 
 
-def correlated_noise(shape, along_um, correlation_um, rng):
+def correlated_noise(shape: tuple[int, ...], along_um: np.ndarray, correlation_um: float,
+                     rng: np.random.Generator) -> np.ndarray:
     """Unit-variance noise with the correlation ``exp(-|d| / ell)`` along each frame's
     arclength (an Ornstein-Uhlenbeck process along the flagellum, exact at uneven
     spacing): a spectrum flat on the long modes and falling as ``k^-2`` on the short
@@ -103,7 +105,7 @@ def correlated_noise(shape, along_um, correlation_um, rng):
     return out
 
 
-def lab_rotations(time, q, motion):
+def lab_rotations(time: np.ndarray, q: np.ndarray, motion: LabMotion) -> np.ndarray:
     """Rotation matrices (time, 3, 3) from the cell's frame to the laboratory's: the
     heading (turning about z, tilted out of the x-y plane) times the roll about the
     cell's axis (with the wobble at the beat's phase)."""
@@ -123,7 +125,7 @@ def lab_rotations(time, q, motion):
     return np.einsum("tij,tjk->tik", r_head, r_roll)
 
 
-def grown(noise, errors):
+def grown(noise: np.ndarray, errors: TrackerErrors) -> np.ndarray:
     """Error growing linearly to ``tip_factor`` at the tip, ``depth_factor`` larger on z."""
     n = noise.shape[1]
     grow = 1.0 + (errors.tip_factor - 1.0) * np.linspace(0.0, 1.0, n)

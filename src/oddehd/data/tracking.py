@@ -14,7 +14,12 @@ record's own pipeline on the record plus simulated noise of that amplitude
 
 from __future__ import annotations
 
+from collections.abc import Callable
+from typing import Any
+
 import numpy as np
+import numpy.typing as npt
+import xarray as xr
 
 from ..filament.kinematics import centreline
 from .centreline import data_waveform, relative_angles
@@ -33,11 +38,11 @@ LENGTH_UNITS = {"um": 1.0, "µm": 1.0, "micrometre": 1.0, "micrometer": 1.0,
 FOURTH_DIFFERENCE_GAIN = 70.0
 
 
-def _coordinates(data):
+def _coordinates(data: xr.Dataset) -> list[np.ndarray]:
     return [data[k].transpose("time", "point").values for k in ("x", "y", "z") if k in data]
 
 
-def length_scale_um(data, path="waveform"):
+def length_scale_um(data: xr.Dataset, path: object = "waveform") -> float:
     """Micrometres per unit of a centreline's coordinates (its ``units`` attribute).
 
     Raises
@@ -57,7 +62,8 @@ def length_scale_um(data, path="waveform"):
     return LENGTH_UNITS[units]
 
 
-def centreline_length_um(data, tracking_noise_um=0.0, path="waveform"):
+def centreline_length_um(data: xr.Dataset, tracking_noise_um: float = 0.0,
+                         path: object = "waveform") -> float:
     """The centreline's length, in um: the sum over segments of the root of each
     segment's mean square length over frames (an inextensible flagellum's segments
     keep their length), corrected for the tracking noise, which adds ``2 s^2`` per
@@ -66,12 +72,12 @@ def centreline_length_um(data, tracking_noise_um=0.0, path="waveform"):
     coords = _coordinates(data)
     scale = length_scale_um(data, path)
     bias = 2 * len(coords) * (tracking_noise_um / scale) ** 2
-    seg2 = sum(np.diff(c, axis=1) ** 2 for c in coords)
+    seg2 = np.asarray(sum(np.diff(c, axis=1) ** 2 for c in coords))
     seg2 = seg2[np.all(np.isfinite(seg2), axis=1)]  # frames dropped as failed are NaN
     return float(np.sqrt(np.maximum(seg2.mean(axis=0) - bias, 0.0)).sum()) * scale
 
 
-def tracking_noise(data, path="waveform"):
+def tracking_noise(data: xr.Dataset, path: object = "waveform") -> float:
     """Standard deviation of the tracking noise on each coordinate of each point, in um.
 
     Parameters
@@ -96,7 +102,8 @@ def tracking_noise(data, path="waveform"):
     return float(np.sqrt(np.mean(d4**2) / FOURTH_DIFFERENCE_GAIN)) * length_scale_um(data, path)
 
 
-def simulated_error(shape, spectra, rng):
+def simulated_error(shape: tuple[int, ...], spectra: npt.ArrayLike,
+                    rng: np.random.Generator) -> np.ndarray:
     """Tracking error on ``shape`` = (time, point, coordinate) points, stationary along the
     flagellum with variance ``spectra[c][k]`` on DCT mode ``k`` of coordinate ``c``
     (:func:`oddehd.data.noise_model.error_spectrum`), independent between frames."""
@@ -108,7 +115,8 @@ def simulated_error(shape, spectra, rng):
     return idct(modes, type=2, norm="ortho", axis=1)
 
 
-def measurement_noise(base, pipeline, spectra, n_draws=4, seed=0):
+def measurement_noise(base: xr.Dataset, pipeline: Callable[[xr.Dataset], np.ndarray],
+                      spectra: npt.ArrayLike, n_draws: int = 4, seed: int = 0) -> np.ndarray:
     """Covariance ``Lambda`` of the tracking error's image in (q1, q2).
 
     The record's own pipeline runs again on smooth centrelines ``base`` plus simulated
@@ -154,7 +162,7 @@ def measurement_noise(base, pipeline, spectra, n_draws=4, seed=0):
     return dq.T @ dq / dq.shape[0]
 
 
-def shapes_as_centrelines(sigma, n_points):
+def shapes_as_centrelines(sigma: xr.DataArray, n_points: int) -> xr.Dataset:
     """The relative angles ``sigma`` drawn as planar centrelines of unit length at
     ``n_points`` equally spaced points (the smooth base of a record that was not
     denoised)."""
@@ -170,8 +178,10 @@ def shapes_as_centrelines(sigma, n_points):
                       coords={"time": sigma.time})
 
 
-def record_noise(data, denoised, sigma, basis, smoothing_degree=None, seed=0, path="waveform",
-                 frame="body", plane_angle=None):
+def record_noise(data: xr.Dataset, denoised: xr.Dataset, sigma: xr.DataArray,
+                 basis: ShapeBasis | xr.Dataset, smoothing_degree: int | None = None,
+                 seed: int = 0, path: object = "waveform", frame: str = "body",
+                 plane_angle: float | None = None) -> dict[str, Any]:
     """Tracking noise of a record, its length, and the noise's image in (q1, q2).
 
     Parameters
@@ -218,14 +228,15 @@ def record_noise(data, denoised, sigma, basis, smoothing_degree=None, seed=0, pa
 
         noise_um = attrs["tracking_noise_um"]
         length = centreline_length_um(denoised, 0.0, path)
-        spectra = error_spectrum(*((attrs[f"tracking_noise_{part}_um"] / scale) ** 2
-                                   for part in ("white", "step")), data.sizes["point"],
+        white, step = ((attrs[f"tracking_noise_{part}_um"] / scale) ** 2
+                       for part in ("white", "step"))
+        spectra = error_spectrum(white, step, data.sizes["point"],
                                  attrs["tracking_noise_first_mode"])
         smoothing = attrs["denoise_lambda"]
         ok = ~np.isin(np.arange(data.sizes["time"]), attrs["denoise_failed_frames"])
         base = denoised.isel(time=ok)  # the head's orientation comes along
 
-        def pipeline(points):
+        def pipeline(points: xr.Dataset) -> np.ndarray:
             replayed = denoise_centrelines(points, "spline", path, smoothing=smoothing)
             moved = body_frame(replayed, frame, path)
             angles = data_waveform(moved, n_links, smoothing_degree, plane_angle).sigma
@@ -236,7 +247,7 @@ def record_noise(data, denoised, sigma, basis, smoothing_degree=None, seed=0, pa
         spectra = np.full(data.sizes["point"], (noise_um / length) ** 2)  # white
         base = shapes_as_centrelines(sigma, data.sizes["point"])
 
-        def pipeline(points):
+        def pipeline(points: xr.Dataset) -> np.ndarray:
             angles = relative_angles(points.x.values, points.y.values, n_links,
                                      points.time.values, smoothing_degree)
             return shape_basis.project(angles).isel(mode=[0, 1]).values

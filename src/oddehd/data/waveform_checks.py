@@ -7,6 +7,7 @@ naming the file and the variable.
 from __future__ import annotations
 
 import numpy as np
+import xarray as xr
 
 from ..errors import MissingVariableError
 from ..stochastic.trajectory import check_real, check_time
@@ -28,7 +29,7 @@ HEAD_VECTORS = ("head_tangent", "head_normal", "head_binormal")
 HEAD_VECTOR_TOLERANCE = 1e-3
 
 
-def validate_waveform(ds, path="waveform"):
+def validate_waveform(ds: xr.Dataset, path: object = "waveform") -> str:
     """Check a waveform Dataset; raise :class:`WaveformError` naming the problem.
 
     Returns
@@ -44,7 +45,7 @@ def validate_waveform(ds, path="waveform"):
     else:
         missing = "'tangent_angle', or 'x' and 'y'"
         raise MissingVariableError(f"{path}: missing variable: need {missing}; found "
-                                   f"{sorted(ds.data_vars)}")
+                                   f"{sorted(map(str, ds.data_vars))}")
     for name in names:
         if set(ds[name].dims) != set(dims):
             _fail(path, f"variable '{name}' has dims {ds[name].dims}, expected {dims}")
@@ -67,7 +68,7 @@ def validate_waveform(ds, path="waveform"):
     return kind
 
 
-def _validate_head(ds, path):
+def _validate_head(ds: xr.Dataset, path: object) -> None:
     """The head's orientation variables, where present: their dims, finite values, unit
     and orthogonal vectors (a tangent without a normal cannot give the roll)."""
     vectors = [k for k in HEAD_VECTORS if k in ds]

@@ -2,13 +2,18 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+from typing import Any
+
 import numpy as np
+import numpy.typing as npt
 import xarray as xr
 
 from ..filament.kinematics import joint_positions
 
 
-def shape_dataarray(sigma, time, n_links, attrs=None):
+def shape_dataarray(sigma: npt.ArrayLike, time: npt.ArrayLike, n_links: int,
+                    attrs: Mapping[str, Any] | None = None) -> xr.DataArray:
     """Label relative angles ``sigma[time, joint]`` as an xarray DataArray.
 
     Parameters
@@ -34,11 +39,12 @@ def shape_dataarray(sigma, time, n_links, attrs=None):
         },
         name="sigma",
         attrs={"long_name": "relative angle between neighbouring links", "units": "rad"}
-        | (attrs or {}),
+        | dict(attrs or {}),
     )
 
 
-def travelling_wave(n_links, nu, amplitude, mean=0.0, n_frames=64, omega=1.0):
+def travelling_wave(n_links: int, nu: float, amplitude: float, mean: float = 0.0,
+                    n_frames: int = 64, omega: float = 1.0) -> xr.DataArray:
     """Sampled ``sigma_alpha = C0 + C1 sin(nu s_alpha - omega t)`` over one period.
 
     Eq. F11 (sinusoid, ``C0 = 0``) and Eq. F12 (Chlamydomonas, ``C0 != 0``).

@@ -2,20 +2,26 @@
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
+import numpy.typing as npt
+from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
 __all__ = ["subplots", "loglog_above_floor"]
 
 
-def subplots(*args, figsize, layout="constrained", **kwargs):
+def subplots(*args: int, figsize: tuple[float, float], layout: Any = "constrained",
+             **kwargs: Any) -> tuple[Figure, Any]:
     """``pyplot.subplots`` without pyplot: a Figure of its own, drawn by whichever
     backend its file format needs (no process-wide backend, no figure manager)."""
     fig = Figure(figsize=figsize, layout=layout)
     return fig, fig.subplots(*args, **kwargs)
 
 
-def loglog_above_floor(ax, x, y, fmt, label, floor):
+def loglog_above_floor(ax: Axes, x: npt.ArrayLike, y: npt.ArrayLike, fmt: str, label: str,
+                       floor: float) -> None:
     """``ax.loglog(x, y, fmt)`` with the values below ``floor`` (rounding, not data)
     drawn at the floor with an open downward triangle, and the floor as a dotted line;
     the legend gets one entry "<= floor, rounding" per axes."""

@@ -4,14 +4,19 @@ Figure."""
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
+import xarray as xr
+from matplotlib.figure import Figure
 
 from .axes import subplots
 
 __all__ = ["plot_fig15", "plot_fig16"]
 
 
-def plot_fig15(ds, note="", bending_rigidity_pn_um2=None):
+def plot_fig15(ds: xr.Dataset, note: str = "",
+               bending_rigidity_pn_um2: tuple[float, float] | None = None) -> Figure:
     """Fig. 15: the odd-bending modulus of a flagellum from its record alone.
 
     (a) Im and Re kappa(nu_hat) in pN um^2 with their 95 % bands; (b) the same
@@ -51,7 +56,7 @@ def plot_fig15(ds, note="", bending_rigidity_pn_um2=None):
     ax.legend(fontsize="x-small")
     if n == 3:
         ax = axes[2]
-        low, high = sorted(bending_rigidity_pn_um2)  # the stiff end is the high one
+        low, high = sorted(bending_rigidity_pn_um2 or ())  # the stiff end is the high one
         # The peak's size (a wave travelling the other way turns it negative).
         sign = np.sign(float(ds.odd_peak_height)) or 1.0
         h = sign * float(ds.odd_peak_height)
@@ -72,7 +77,7 @@ def plot_fig15(ds, note="", bending_rigidity_pn_um2=None):
     return fig
 
 
-def plot_fig16(ds, note=""):
+def plot_fig16(ds: xr.Dataset, note: str = "") -> Figure:
     """Fig. 16: (a) Im kappa of every record with its 95 % band, (b) the odd peaks with
     their intervals against the reference's band, (c) one frame raw, denoised and as
     the reference has it, and the table below.  ``ds`` is
@@ -113,8 +118,9 @@ def plot_fig16(ds, note=""):
     ax.set_title("(b) the odd peak of each record", fontsize="small")
     ax.legend(fontsize="x-small")
     ax = fig.add_subplot(grid[0, 2])
-    styles = [dict(ls="none", marker=".", ms=3, color="0.5"), dict(color="tab:red", lw=1.2),
-              dict(color="k", ls="--", lw=1.0)]
+    styles: list[dict[str, Any]] = [dict(ls="none", marker=".", ms=3, color="0.5"),
+                                    dict(color="tab:red", lw=1.2),
+                                    dict(color="k", ls="--", lw=1.0)]
     for c, label in enumerate(ds.curve.values):
         ax.plot(ds.frame_x[c], ds.frame_y[c], label=label, **styles[c])
     ax.set_aspect("equal")

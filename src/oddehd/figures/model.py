@@ -6,6 +6,9 @@ from __future__ import annotations
 
 import matplotlib
 import numpy as np
+import xarray as xr
+from matplotlib.axes import Axes
+from matplotlib.figure import Figure
 
 from .axes import subplots
 
@@ -13,7 +16,7 @@ __all__ = ["plot_waveforms", "plot_modulus", "plot_model_figure", "plot_fig2", "
            "MAX_SWEEP_PANELS", "plot_sweep"]
 
 
-def plot_waveforms(ax, swimming):
+def plot_waveforms(ax: Axes, swimming: xr.Dataset) -> None:
     """Superposed centreline snapshots of a swimming filament (panel (a) of Figs 6-8)."""
     # The base's path is drawn dotted; for a clamped base it is a single point.
     n = swimming.sizes["snapshot_time"]
@@ -27,7 +30,7 @@ def plot_waveforms(ax, swimming):
     ax.set_ylabel("$y/\\ell$")
 
 
-def plot_modulus(ax, modulus, r):
+def plot_modulus(ax: Axes, modulus: xr.Dataset, r: float) -> None:
     """Real (blue dashed) and imaginary (red dotted) odd-bending modulus at radius ``r``."""
     m = modulus.sel(r=r)
     x = modulus.nu_hat / (2 * np.pi)
@@ -38,7 +41,7 @@ def plot_modulus(ax, modulus, r):
     ax.set_title(f"$r={r:g}$")
 
 
-def plot_model_figure(modulus, swimming, note=""):
+def plot_model_figure(modulus: xr.Dataset, swimming: xr.Dataset, note: str = "") -> Figure:
     """Figs 6-8: (a) swimming waveforms, then the modulus on each circle of ``modulus.r``.
 
     ``note`` (e.g. the data source) is written above the panels.
@@ -58,7 +61,7 @@ def plot_model_figure(modulus, swimming, note=""):
     return fig
 
 
-def plot_fig2(basis, note=""):
+def plot_fig2(basis: xr.Dataset, note: str = "") -> Figure:
     """Fig. 2 (a, b): two leading PCA modes against arclength, and every frame in (q1, q2)."""
     fig, (ax_a, ax_b) = subplots(1, 2, figsize=(7.0, 3.2), layout="constrained")
     for mode, style in ((1, "b-"), (2, "r--")):
@@ -83,7 +86,7 @@ def plot_fig2(basis, note=""):
     return fig
 
 
-def plot_fig14(sinusoidal, sperm):
+def plot_fig14(sinusoidal: xr.Dataset, sperm: xr.Dataset) -> Figure:
     """Fig. 14: the odd-bending modulus under each hydrodynamic model.
 
     (a, b) the sinusoid at r = 0 and on its limit cycle; (c) the human sperm model
@@ -115,7 +118,7 @@ def plot_fig14(sinusoidal, sperm):
 MAX_SWEEP_PANELS = 6
 
 
-def plot_sweep(sweep, title=""):
+def plot_sweep(sweep: xr.Dataset, title: str = "") -> Figure:
     """Summary of a parameter sweep: where the modulus peaks, and how high, against the
     input wavenumber.
 

@@ -5,13 +5,15 @@ takes Datasets and returns a Figure."""
 from __future__ import annotations
 
 import numpy as np
+import xarray as xr
+from matplotlib.figure import Figure
 
 from .axes import subplots
 
 __all__ = ["plot_fig5", "plot_fig9", "plot_fig10", "plot_fig13"]
 
 
-def plot_fig5(trajectory, limit_cycle_radius):
+def plot_fig5(trajectory: xr.Dataset, limit_cycle_radius: float) -> Figure:
     """Fig. 5 inset: a q1-q2 trajectory spiralling onto the limit cycle."""
     fig, ax = subplots(figsize=(3.2, 3.2), layout="constrained")
     phi = np.linspace(0.0, 2.0 * np.pi, 400)
@@ -27,7 +29,7 @@ def plot_fig5(trajectory, limit_cycle_radius):
     return fig
 
 
-def plot_fig9(noise):
+def plot_fig9(noise: xr.Dataset) -> Figure:
     """Fig. 9: (a) steady areal density along a radius ('volcano') with the SDE histogram;
     (b) the density on the (q1, q2) plane with probability-current vectors."""
     fig, (ax_a, ax_b) = subplots(1, 2, figsize=(7.6, 3.4), layout="constrained")
@@ -59,7 +61,7 @@ def plot_fig9(noise):
     return fig
 
 
-def plot_fig10(multiplicative, additive):
+def plot_fig10(multiplicative: xr.Dataset, additive: xr.Dataset) -> Figure:
     """J and entropy production against the noise strength, theory and simulation."""
     fig, axes = subplots(1, 2, figsize=(7.6, 3.2), layout="constrained")
     series = [(multiplicative, "multiplicative", "multiplicative", "tab:blue", "o"),
@@ -81,7 +83,7 @@ def plot_fig10(multiplicative, additive):
     return fig
 
 
-def plot_fig13(fit, note=""):
+def plot_fig13(fit: xr.Dataset, note: str = "") -> Figure:
     """Fig. 13: the noisy limit cycle inferred from data.
 
     (a) the data's (q1, q2) with the inferred drift (streamlines) and limit cycle;
@@ -159,10 +161,10 @@ def plot_fig13(fit, note=""):
     if "entropy_production_sfi" in fit:
         entries.append(("$\\dot e_p$ SFI (linear)", float(fit.entropy_production_sfi),
                         float(fit.entropy_production_sfi_stderr), "k"))
-    y = np.arange(len(entries))
-    ax.barh(y, [e[1] for e in entries], xerr=[e[2] for e in entries],
+    rows_y = np.arange(len(entries))
+    ax.barh(rows_y, [e[1] for e in entries], xerr=[e[2] for e in entries],
             color=[e[3] for e in entries], alpha=0.6, capsize=2)
-    ax.set_yticks(y, [e[0] for e in entries], fontsize="x-small")
+    ax.set_yticks(rows_y, [e[0] for e in entries], fontsize="x-small")
     ax.set_xscale("log")
     ax.set_xlabel(f"{units}")
     ax.set_title("(d) noise and entropy production", fontsize="small")

@@ -13,6 +13,9 @@ comes from the records' own files.
 
 from __future__ import annotations
 
+from collections.abc import Mapping, Sequence
+from typing import Any
+
 import numpy as np
 import xarray as xr
 
@@ -33,11 +36,12 @@ _PARTS = ("modulus_imag", "modulus_imag_low", "modulus_imag_high", "modulus_real
           "modulus_real_low", "modulus_real_high")
 
 
-def _value(ds, name):
+def _value(ds: xr.Dataset, name: str) -> float:
     return float(ds[name]) if name in ds else float(ds.attrs.get(name, np.nan))
 
 
-def _projected(record, names, angle):
+def _projected(record: xr.Dataset, names: Sequence[str],
+               angle: float) -> tuple[np.ndarray, np.ndarray]:
     """(x, in-plane displacement) of one frame's points, on the plane through x at
     ``angle`` degrees in (y, z) (the plane a record's modulus was computed in)."""
     x = record[names[0]].values
@@ -47,7 +51,9 @@ def _projected(record, names, angle):
     return x, record[names[1]].values
 
 
-def one_cell_dataset(moduli, records, reference, frame_sample, frame, descriptions=None):
+def one_cell_dataset(moduli: Mapping[str, xr.Dataset], records: Mapping[str, xr.Dataset],
+                     reference: str, frame_sample: str, frame: int,
+                     descriptions: Mapping[str, str] | None = None) -> xr.Dataset:
     """The data of Fig. 16.
 
     Parameters
@@ -83,9 +89,10 @@ def one_cell_dataset(moduli, records, reference, frame_sample, frame, descriptio
         if not np.array_equal(moduli[name].nu_hat.values, grid.values):
             raise ValueError(f"sample {name!r}: its nu_hat grid differs from {reference!r}'s")
     pn = {"units": "pN um2"}
-    data = {part: (("sample", "nu_hat"), np.stack([moduli[n][part].values for n in names]),
-                   pn | {"long_name": moduli[reference][part].attrs.get("long_name", part)})
-            for part in _PARTS}
+    data: dict[str, Any] = {
+        part: (("sample", "nu_hat"), np.stack([moduli[n][part].values for n in names]),
+               pn | {"long_name": moduli[reference][part].attrs.get("long_name", part)})
+        for part in _PARTS}
     for var, source, units, long_name in TABLE:
         values = np.array([_value(moduli[n], source) for n in names])
         if source.endswith("angular_frequency_per_s"):

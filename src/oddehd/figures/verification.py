@@ -7,13 +7,15 @@ from __future__ import annotations
 import matplotlib
 import matplotlib.ticker
 import numpy as np
+import xarray as xr
+from matplotlib.figure import Figure
 
 from .axes import subplots, loglog_above_floor
 
 __all__ = ["plot_fig3", "plot_fig11", "plot_fig12"]
 
 
-def plot_fig3(matrix):
+def plot_fig3(matrix: xr.Dataset) -> Figure:
     """Fig. 3 with a real K: K, its symmetric and antisymmetric parts, |2-D transform|."""
     fig, axes = subplots(1, 4, figsize=(13.0, 3.2), layout="constrained")
     lim = float(np.abs(matrix.K).max())
@@ -41,7 +43,7 @@ def plot_fig3(matrix):
     return fig
 
 
-def plot_fig11(formula):
+def plot_fig11(formula: xr.Dataset) -> Figure:
     """Swimming formula: simulated mean velocity against F_12 J as the cycle shrinks."""
     fig, (ax_a, ax_b) = subplots(1, 2, figsize=(7.6, 3.2), layout="constrained")
     r = formula.r
@@ -63,7 +65,7 @@ def plot_fig11(formula):
     return fig
 
 
-def plot_fig12(convergence):
+def plot_fig12(convergence: xr.Dataset) -> Figure:
     """Convergence of the modulus with n_links (fixed physical waveform) and phase samples.
 
     ``convergence`` maps a title to a Dataset of

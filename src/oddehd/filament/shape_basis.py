@@ -26,34 +26,40 @@ class ShapeBasis:
     W : xarray.DataArray
         The basis on (``s``, ``mode``); its columns are the modes (orthonormal from
         :func:`pca_basis`, the first two scaled by :meth:`scaled_to_mean_orbit`).
-    explained_variance : xarray.DataArray
-        The fraction of the waveform's variance in each mode, on ``mode``.
+    explained_variance : xarray.DataArray, optional
+        The fraction of the waveform's variance in each mode, on ``mode`` (a basis
+        known in advance, such as a synthetic record's, has none).
     """
 
     sigma0: xr.DataArray
     W: xr.DataArray
-    explained_variance: xr.DataArray
+    explained_variance: xr.DataArray | None = None
 
     @classmethod
     def from_dataset(cls, ds: xr.Dataset | ShapeBasis) -> ShapeBasis:
         """The basis held by a Dataset (a basis file: ``sigma0`` on ``s``, ``W`` on
-        (``s``, ``mode``), ``explained_variance`` on ``mode``); a ShapeBasis is itself."""
+        (``s``, ``mode``), optionally ``explained_variance`` on ``mode``); a ShapeBasis is
+        itself."""
         if isinstance(ds, ShapeBasis):
             return ds
         for name, dims in (("sigma0", ("s",)), ("W", ("s", "mode")),
                            ("explained_variance", ("mode",))):
             if name not in ds:
+                if name == "explained_variance":
+                    continue
                 raise ValueError(f"a shape basis needs the variable {name!r}; the dataset "
                                  f"has {sorted(map(str, ds.data_vars))}")
             if ds[name].dims != dims:
                 raise ValueError(f"the shape basis' {name} must be on {dims}, "
                                  f"got {ds[name].dims}")
-        return cls(ds.sigma0, ds.W, ds.explained_variance)
+        return cls(ds.sigma0, ds.W, ds.get("explained_variance"))
 
     def to_dataset(self) -> xr.Dataset:
-        """``sigma0``, ``W`` and ``explained_variance`` as one Dataset."""
-        return xr.Dataset({"sigma0": self.sigma0, "W": self.W,
-                           "explained_variance": self.explained_variance})
+        """``sigma0``, ``W`` and ``explained_variance`` (where known) as one Dataset."""
+        parts = {"sigma0": self.sigma0, "W": self.W}
+        if self.explained_variance is not None:
+            parts["explained_variance"] = self.explained_variance
+        return xr.Dataset(parts)
 
     @property
     def s(self) -> xr.DataArray:

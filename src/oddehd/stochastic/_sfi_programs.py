@@ -24,6 +24,8 @@ from __future__ import annotations
 import contextlib
 import functools
 import threading
+from collections.abc import Iterator
+from typing import Any
 
 #: Runner attributes that are data or per-fit state, not configuration.
 _STATE = frozenset({"_coll", "_chunk_fn", "_chunk_plans", "_prep", "_cache_meta",
@@ -33,22 +35,22 @@ _UNKNOWN = object()
 
 _lock = threading.Lock()
 _depth = 0
-_original_init = None
+_original_init: Any = None
 #: Jitted programs by runner configuration.  Each entry's closures keep their runner,
 #: hence its PSFs, alive: the PSF ids in the keys cannot be reused while it exists.
 _programs: dict = {}
 #: ids of the PSFs handed out by shared bases (kept alive by their basis).
-_shared_psfs: set = set()
+_shared_psfs: set[int] = set()
 
 
 @functools.cache
-def _shared_basis_class():
+def _shared_basis_class() -> Any:
     from SFI.statefunc.basis import Basis
 
     class SharedBasis(Basis):
         """A Basis whose ``to_psf()`` returns one PSF per argument set."""
 
-        def to_psf(self, coeff_key="coeff", drop_features=True):
+        def to_psf(self, coeff_key: str = "coeff", drop_features: bool = True) -> Any:
             psfs = self.__dict__.setdefault("_psfs", {})
             key = (coeff_key, drop_features)
             if key not in psfs:
@@ -59,15 +61,15 @@ def _shared_basis_class():
     return SharedBasis
 
 
-def shared_basis(basis):
+def shared_basis(basis: Any) -> Any:
     """``basis`` (an SFI ``Basis``) as one whose ``to_psf()`` always returns the same
     PSF, the model that :func:`shared` recognises; otherwise unchanged."""
     return _shared_basis_class()(basis.root)
 
 
-def _config_key(runner):
+def _config_key(runner: Any) -> tuple[Any, ...] | None:
     """Hashable configuration of ``runner``, or None if any of it is not understood."""
-    def part(value):
+    def part(value: Any) -> Any:
         if isinstance(value, _SCALARS):
             return value
         if isinstance(value, tuple):
@@ -80,7 +82,7 @@ def _config_key(runner):
     return None if any(p is _UNKNOWN for _, p in key) else key
 
 
-def _sharing_init(self, *args, **kwargs):
+def _sharing_init(self: Any, *args: Any, **kwargs: Any) -> None:
     _original_init(self, *args, **kwargs)
     key = _config_key(self) if isinstance(getattr(self, "_chunk_fn", None), dict) else None
     if key is not None:
@@ -88,7 +90,7 @@ def _sharing_init(self, *args, **kwargs):
 
 
 @contextlib.contextmanager
-def shared():
+def shared() -> Iterator[None]:
     """Within the block, SFI's parametric runners on shared PSFs of equal
     configuration use one set of compiled programs (re-entrant)."""
     global _depth, _original_init

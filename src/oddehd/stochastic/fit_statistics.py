@@ -6,6 +6,9 @@ attributes (:func:`oddehd.stochastic.inference.fit_normal_form`'s Dataset).
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+from typing import Any
+
 import numpy as np
 
 from .measurement_noise import increments
@@ -17,7 +20,7 @@ __all__ = ["ELASTIC", "areal_velocity", "closed_forms", "fit_variables"]
 ELASTIC = ("ke", "ko", "kn", "kno")
 
 
-def areal_velocity(x, dt, n_blocks=16):
+def areal_velocity(x: np.ndarray, dt: float, n_blocks: int = 16) -> tuple[float, float]:
     """Areal velocity ``J = <oint q1 dq2>`` per unit time of sampled data.
 
     Each step contributes the area of the circular sector between consecutive
@@ -39,7 +42,8 @@ def areal_velocity(x, dt, n_blocks=16):
     return float(area.mean()), float(blocks.std(ddof=1) / np.sqrt(n_blocks))
 
 
-def closed_forms(values, cov, noise, strengths, strength_var):
+def closed_forms(values: np.ndarray, cov: np.ndarray, noise: str, strengths: np.ndarray,
+                 strength_var: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Entropy production and areal velocity of the normal form (oddehd.stochastic.noise) at the
     inferred parameters, with standard errors by the delta method; NaN where the
     parameters have no steady limit cycle (ke >= 0 or kn <= 0)."""
@@ -51,7 +55,7 @@ def closed_forms(values, cov, noise, strengths, strength_var):
     p_cov[:4, :4] = cov
     p_cov[4:, 4:] = np.diag(strength_var)
 
-    def forms(p):
+    def forms(p: np.ndarray) -> np.ndarray:
         d = NOISE_MODEL_REGISTRY[noise].pair(p[4:])
         try:
             nlc = NoisyLimitCycle(NormalForm(*p[:4]), noise, d[0], d[1])
@@ -68,18 +72,21 @@ def closed_forms(values, cov, noise, strengths, strength_var):
     return central, np.sqrt(np.einsum("pi,pq,qi->i", grad, p_cov, grad))
 
 
-def fit_variables(elastic, elastic_err, forms, forms_err, strengths, entropy, rate_units, J,
-               J_err):
+def fit_variables(elastic: Mapping[str, np.ndarray], elastic_err: Mapping[str, np.ndarray],
+                  forms: Mapping[str, np.ndarray], forms_err: Mapping[str, np.ndarray],
+                  strengths: Mapping[str, tuple[np.ndarray, np.ndarray]],
+                  entropy: Mapping[str, float] | None, rate_units: str, J: float,
+                  J_err: float) -> dict[str, Any]:
     """The fit's variables (Dataset entries) with their CF attributes."""
 
-    def rate(long_name):
+    def rate(long_name: str) -> dict[str, str]:
         return {"long_name": long_name, "units": rate_units}
 
     names = {"ke": "even linear elasticity", "ko": "odd linear elasticity",
              "kn": "even nonlinear elasticity", "kno": "odd nonlinear elasticity",
              "D": "additive noise strength", "D_r": "amplitude (radial) noise strength",
              "D_theta": "phase noise strength"}
-    data = {}
+    data: dict[str, Any] = {}
     for name in ELASTIC:
         data[name] = (("noise", "estimator"), elastic[name], rate(names[name]))
         data[f"{name}_stderr"] = (("noise", "estimator"), elastic_err[name],

@@ -41,8 +41,12 @@ Measurement noise (tracking errors) is corrected for as
 from __future__ import annotations
 
 import warnings
+from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
+import numpy.typing as npt
+import xarray as xr
 
 from ..errors import InferenceWarning
 from .measurement_noise import (MAX_LINEAR_RATIO, MEASUREMENT_NOISE_RTOL, increments,
@@ -64,7 +68,8 @@ FITTED_NOISE_MODELS = tuple(sorted(name for name, model in NOISE_MODEL_REGISTRY.
 ESTIMATORS = tuple(ESTIMATOR_REGISTRY)
 
 
-def _elastic_from_drift(c, cov_c, noise, diff, diff_var):
+def _elastic_from_drift(c: np.ndarray, cov_c: np.ndarray, noise: str, diff: np.ndarray,
+                        diff_var: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """(values, covariance) of ke, ko, kn, kno from the Ito drift coefficients."""
     signs = np.array([-1.0, 1.0, -1.0, 1.0])
     values = signs * c
@@ -77,7 +82,9 @@ def _elastic_from_drift(c, cov_c, noise, diff, diff_var):
     return values, cov
 
 
-def _fit(x, dt, estimator, noise, bases, measurement_noise=None):
+def _fit(x: np.ndarray, dt: float, estimator: str, noise: Sequence[str], bases: Any,
+         measurement_noise: np.ndarray | None = None
+         ) -> tuple[np.ndarray, dict[str, Any], dict[str, float] | None, bool]:
     """One SFI fit of the normal-form drift, and of the diffusion of each noise model.
 
     Returns the drift coefficients, ``{noise model: (drift covariance, strengths,
@@ -134,7 +141,9 @@ def _fit(x, dt, estimator, noise, bases, measurement_noise=None):
     return c, fits, entropy, robust
 
 
-def _select_cubic(x, dt, estimator, bases, measurement_noise=None, p=0.05, max_k=10):
+def _select_cubic(x: np.ndarray, dt: float, estimator: str, bases: Any,
+                  measurement_noise: np.ndarray | None = None, p: float = 0.05,
+                  max_k: int = 10) -> np.ndarray:
     """Terms of the general cubic drift that PASTIS keeps (a boolean per term); the
     beam search stops at ``max_k`` terms (2.5 times the normal form's four)."""
     _, cubic, _ = bases
@@ -147,7 +156,8 @@ def _select_cubic(x, dt, estimator, bases, measurement_noise=None, p=0.05, max_k
     return kept
 
 
-def _estimates(x, dt, noise, estimator, bases, measurement_noise=None):
+def _estimates(x: np.ndarray, dt: float, noise: Sequence[str], estimator: Sequence[str],
+               bases: Any, measurement_noise: np.ndarray | None = None) -> dict[str, Any]:
     """Every fit of one trajectory, as the fields of :class:`NormalFormFit` they fill:
     the elastic constants, the closed forms at them and the noise strengths on (noise,
     estimator), with standard errors, SFI's entropy production (from the linear fit),
@@ -161,7 +171,7 @@ def _estimates(x, dt, noise, estimator, bases, measurement_noise=None):
     forms = {k: np.full(shape, np.nan) for k in ("entropy_production_normal_form",
                                                   "J_normal_form")}
     forms_err = {k: np.full(shape, np.nan) for k in forms}
-    strengths = {}
+    strengths: dict[str, tuple[np.ndarray, np.ndarray]] = {}
     entropy = None
     for j, est in enumerate(estimator):
         c, fits, ep, robust[j] = _fit(x, dt, est, noise, bases, measurement_noise)
@@ -191,8 +201,9 @@ def _estimates(x, dt, noise, estimator, bases, measurement_noise=None):
 
 
 @reusing_programs
-def fit_normal_form(q, noise=FITTED_NOISE_MODELS, estimator=ESTIMATORS, select_model=True,
-                    measurement_noise=None):
+def fit_normal_form(q: xr.DataArray, noise: str | Sequence[str] = FITTED_NOISE_MODELS,
+                    estimator: str | Sequence[str] = ESTIMATORS, select_model: bool = True,
+                    measurement_noise: npt.ArrayLike | None = None) -> NormalFormFit:
     """Fit the stochastic normal form to a trajectory in the (q1, q2) plane.
 
     Parameters
@@ -260,7 +271,9 @@ def fit_normal_form(q, noise=FITTED_NOISE_MODELS, estimator=ESTIMATORS, select_m
 
 
 @reusing_programs
-def fit_constants(x, dt, noise, estimator, strengths, measurement_noise=None):
+def fit_constants(x: np.ndarray, dt: float, noise: str, estimator: str,
+                  strengths: Sequence[float] | np.ndarray,
+                  measurement_noise: npt.ArrayLike | None = None) -> np.ndarray:
     """The elastic constants (ke, ko, kn, kno) of a resample, its noise held fixed.
 
     The lean form of :func:`fit_normal_form` for a bootstrap: only the drift is
@@ -296,8 +309,10 @@ def fit_constants(x, dt, noise, estimator, strengths, measurement_noise=None):
             inf = drift_fit(x, dt, estimator, normal_form, lam is not None, robust)
         else:
             points = x[np.all(np.isfinite(x), axis=1)]
-            fields = NOISE_MODEL_REGISTRY[noise].fields(points)
-            mean_d = np.einsum("tija,a->ij", fields, strengths)
+            basis = NOISE_MODEL_REGISTRY[noise].fields
+            if basis is None:
+                raise ValueError(f"noise must be among {FITTED_NOISE_MODELS}, got {noise!r}")
+            mean_d = np.einsum("tija,a->ij", basis(points), strengths)
             inf = collection(x, dt)
             inf.infer_force(normal_form, eiv=bool(robust), n_substeps=2,
                             D=mean_d / points.shape[0],

@@ -19,6 +19,7 @@ row between blocks: SFI's mask drops the increments across the joins.
 from __future__ import annotations
 
 import numpy as np
+import numpy.typing as npt
 
 from .noise_models import NOISE_MODEL_REGISTRY
 
@@ -43,13 +44,13 @@ MAX_LINEAR_RATIO = 3.0
 MEASUREMENT_NOISE_RTOL = 0.1
 
 
-def increments(x):
+def increments(x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Start and end points of the increments that do not cross a join (NaN row)."""
     ok = np.all(np.isfinite(x[:-1]), axis=1) & np.all(np.isfinite(x[1:]), axis=1)
     return x[:-1][ok], x[1:][ok]
 
 
-def measurement_bias(noise, x, bias):
+def measurement_bias(noise: str, x: np.ndarray, bias: np.ndarray) -> np.ndarray:
     """Noise strengths that a constant bias ``bias`` (d, d) of the local diffusion
     estimates adds to a least-squares fit on the basis of ``noise`` along ``x``.
 
@@ -66,12 +67,16 @@ def measurement_bias(noise, x, bias):
         One value per noise strength (the model's ``strengths``).
     """
     x = x[np.all(np.isfinite(x), axis=1)]
-    b = NOISE_MODEL_REGISTRY[noise].fields(x)
+    fields = NOISE_MODEL_REGISTRY[noise].fields
+    if fields is None:
+        raise ValueError(f"the {noise} noise model has no diffusion basis (it is not fitted)")
+    b = fields(x)
     gram = np.einsum("tija,tijb->ab", b, b)
     return np.linalg.solve(gram, np.einsum("tija,ij->a", b, bias))
 
 
-def noise_robust(x, dt, measurement_noise):
+def noise_robust(x: np.ndarray, dt: float,
+                 measurement_noise: npt.ArrayLike | None) -> tuple[bool, float]:
     """Whether measurement noise is large enough for the noise-robust drift estimators,
     and the ratio ``tr Lambda / (tr(D) dt)`` with ``D`` from second differences
     (corrected for ``Lambda``)."""
@@ -87,7 +92,7 @@ def noise_robust(x, dt, measurement_noise):
     return ratio > ROBUST_RATIO, ratio
 
 
-def recommended_estimator(samples_per_period, measurement_noise_ratio):
+def recommended_estimator(samples_per_period: float, measurement_noise_ratio: float) -> str:
     """The estimator family to trust: the parametric one for coarse sampling (fewer than
     :data:`COARSE_SAMPLES_PER_PERIOD` samples a beat, SFI's guidance) and wherever the
     measurement noise is above :data:`MAX_LINEAR_RATIO` times the process noise per step

@@ -34,7 +34,9 @@ for both (docs/errata.md: the paper's Eq. E06 has ``<f_theta^2>``).
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import numpy.typing as npt
@@ -50,7 +52,8 @@ from .normal_form import NormalForm
 NOISE_MODELS = tuple(NOISE_MODEL_REGISTRY)
 
 
-def check_noise(noise, D_r, D_theta, models=NOISE_MODELS):
+def check_noise(noise: str, D_r: float, D_theta: float,
+                models: tuple[str, ...] = NOISE_MODELS) -> None:
     """The one check of a noise model and its strengths (closed forms, simulator, fit).
 
     Raises
@@ -89,17 +92,18 @@ class NoisyLimitCycle:
     D_r: float
     D_theta: float
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         check_noise(self.noise, self.D_r, self.D_theta)
         if not self.kn > 0:
             raise ValueError(f"kn must be positive, got {self.kn!r}")
 
     @classmethod
-    def additive(cls, normal_form, D):
+    def additive(cls, normal_form: NormalForm, D: float) -> NoisyLimitCycle:
         return cls(normal_form, "additive", D, D)
 
     @classmethod
-    def multiplicative(cls, normal_form, D_r, D_theta):
+    def multiplicative(cls, normal_form: NormalForm, D_r: float,
+                       D_theta: float) -> NoisyLimitCycle:
         return cls(normal_form, "multiplicative", D_r, D_theta)
 
     ke = property(lambda self: self.normal_form.ke, doc="Even linear elasticity.")
@@ -178,20 +182,20 @@ class NoisyLimitCycle:
         return sum(c * self.moment(2 * k) for k, c in enumerate(coeffs))
 
     @property
-    def areal_velocity(self):
+    def areal_velocity(self) -> float:
         """``J = <r^2 f_theta> / 2 = ko <r^2> / 2 + kno <r^4> / 2`` (Eqs. N26, N07c)."""
         return 0.5 * self._mean_poly([0.0, self.ko, self.kno])
 
     @property
-    def J_o(self):
+    def J_o(self) -> float:
         return 0.5 * self.ko * self.moment(2)
 
     @property
-    def J_no(self):
+    def J_no(self) -> float:
         return 0.5 * self.kno * self.moment(4)
 
     @property
-    def work_rate(self):
+    def work_rate(self) -> float:
         """``-<K_hat q . dq/dt> = <r^2 f_theta^2>`` (the elastic force's power)."""
         ko, kno = self.ko, self.kno
         return self._mean_poly([0.0, ko**2, 2 * ko * kno, kno**2])
@@ -210,7 +214,8 @@ class NoisyLimitCycle:
         return -q2 * scale, q1 * scale
 
 
-def small_noise_areal_velocity(ke, ko, kn, kno, D):
+def small_noise_areal_velocity(ke: float, ko: float, kn: float, kno: float,
+                               D: float) -> tuple[float, float]:
     """Small-D asymptotics of the additive model's ``(J_o, J_no)`` (our Eqs. N16c0-N16c3).
 
     ke > 0: ``J_o ~ ko D / ke`` and ``J_no ~ 4 kno D^2 / ke^2`` (the paper's N16c2
@@ -224,7 +229,9 @@ def small_noise_areal_velocity(ke, ko, kn, kno, D):
     raise ValueError("the small-noise expansions need ke != 0")
 
 
-def literal_tensor_radial_drift(r, g_r, g_theta, D_r, D_theta):
+def literal_tensor_radial_drift(r: npt.ArrayLike, g_r: Callable[[npt.ArrayLike], Any],
+                                g_theta: Callable[[npt.ArrayLike], Any], D_r: float,
+                                D_theta: float) -> np.ndarray:
     """Extra Ito radial drift of Eq. A02's tensor read literally in Cartesian coordinates.
 
     ``dq = f dt + G(q) o dW`` with ``G = g_r sqrt(2 D_r) e_r e_r + r g_theta

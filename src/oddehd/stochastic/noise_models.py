@@ -34,8 +34,8 @@ def _multiplicative_fields(x: np.ndarray) -> np.ndarray:
     return np.stack([np.einsum("ti,tj->tij", x, x), np.einsum("ti,tj->tij", jx, jx)], -1)
 
 
-def _multiplicative_shift(strengths: Sequence[float],
-                          variances: Sequence[float]) -> tuple[float, float]:
+def _multiplicative_shift(strengths: Sequence[float] | np.ndarray,
+                          variances: Sequence[float] | np.ndarray) -> tuple[float, float]:
     """``G = [-sqrt(2 D_r) q, sqrt(2 D_theta) J q]``: its Ito correction
     ``(1/2) sum_k (dG_k) G_k = (D_r - D_theta) q`` shifts the linear even term."""
     return strengths[0] - strengths[1], variances[0] + variances[1]
@@ -69,8 +69,9 @@ class NoiseModel:
     strengths: tuple[str, ...]
     kernel_code: int
     fields: Callable[[np.ndarray], np.ndarray] | None
-    ito_shift: Callable[[Sequence[float], Sequence[float]], tuple[float, float]] | None
-    pair: Callable[[Sequence[float]], tuple[float, float]]
+    ito_shift: Callable[[Sequence[float] | np.ndarray, Sequence[float] | np.ndarray],
+                        tuple[float, float]] | None
+    pair: Callable[[Sequence[float] | np.ndarray], tuple[float, float]]
     closed_forms: AdditiveForms | MultiplicativeForms | None
 
     @property

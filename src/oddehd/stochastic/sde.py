@@ -30,7 +30,9 @@ means (independent trajectories).
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
+from typing import TYPE_CHECKING, Any
 
 import numba as nb
 import numpy as np
@@ -41,10 +43,13 @@ from .chunks import N_CHUNKS
 from .noise_models import NOISE_MODEL_REGISTRY
 from .sde_kernels import _run_chunk, _trajectory
 
+if TYPE_CHECKING:
+    from .noise import NoisyLimitCycle
+
 __all__ = ["simulate", "trajectories"]
 
 
-def _in_threads(kernel, n_tasks, *args):
+def _in_threads(kernel: Callable[..., None], n_tasks: int, *args: Any) -> None:
     """``kernel(task, *args, stop)`` for every task, on numba's number of threads.
 
     The kernels release the GIL; plain threads instead of ``parallel=True`` compile
@@ -62,7 +67,7 @@ def _in_threads(kernel, n_tasks, *args):
     blocks = np.array_split(np.arange(n_tasks), min(nb.get_num_threads(), n_tasks))
     stop = np.zeros(1, dtype=np.int64)
 
-    def run(block):
+    def run(block: np.ndarray) -> None:
         for task in block:
             if stop[0]:
                 return
@@ -79,28 +84,30 @@ def _in_threads(kernel, n_tasks, *args):
     check_stop()  # a request whose exception was lost: the tasks left are not done
 
 
-def _check_run(dt, n_traj, min_traj):
+def _check_run(dt: float, n_traj: int, min_traj: int) -> None:
     if not (dt > 0 and n_traj >= min_traj):
         raise ValueError(f"need dt > 0 and n_traj >= {min_traj}, got dt={dt!r}, "
                          f"n_traj={n_traj!r}")
 
 
-def _arguments(limit_cycle):
+def _arguments(limit_cycle: NoisyLimitCycle) -> tuple[int, float, float, float, float, float,
+                                                     float]:
     """The kernel's noise code and constants of a noisy limit cycle."""
     lc = limit_cycle
     return (NOISE_MODEL_REGISTRY[lc.noise].kernel_code, float(lc.ke), float(lc.ko),
             float(lc.kn), float(lc.kno), float(lc.D_r), float(lc.D_theta))
 
 
-def _start_radius(limit_cycle, q0):
+def _start_radius(limit_cycle: NoisyLimitCycle, q0: float | None) -> float:
     if q0 is not None:
         return float(q0)
     normal_form = limit_cycle.normal_form
     return normal_form.limit_cycle_radius if normal_form.has_limit_cycle else 0.5
 
 
-def trajectories(limit_cycle, *, n_samples, sample_interval, n_traj=1, steps_per_sample=20,
-                 t_burn=20.0, seed=0, q0=None):
+def trajectories(limit_cycle: NoisyLimitCycle, *, n_samples: int, sample_interval: float,
+                 n_traj: int = 1, steps_per_sample: int = 20, t_burn: float = 20.0,
+                 seed: int = 0, q0: float | None = None) -> xr.DataArray:
     """Sampled trajectories ``q(t)`` of the noisy limit cycle (for inference tests).
 
     The same Heun scheme and random streams as :func:`simulate`, integrated with
@@ -137,14 +144,16 @@ def trajectories(limit_cycle, *, n_samples, sample_interval, n_traj=1, steps_per
     )
 
 
-def _attrs(limit_cycle):
+def _attrs(limit_cycle: NoisyLimitCycle) -> dict[str, Any]:
     lc = limit_cycle
     return {"noise": lc.noise, "ke": lc.ke, "ko": lc.ko, "kn": lc.kn, "kno": lc.kno,
             "D_r": lc.D_r, "D_theta": lc.D_theta}
 
 
-def simulate(limit_cycle, *, n_traj=2048, t_burn=20.0, t_run=200.0,
-             dt=1e-3, seed=0, q0=None, sample_every=10, r_max=3.0, n_r=60, q_max=2.5, n_q=40):
+def simulate(limit_cycle: NoisyLimitCycle, *, n_traj: int = 2048, t_burn: float = 20.0,
+             t_run: float = 200.0, dt: float = 1e-3, seed: int = 0, q0: float | None = None,
+             sample_every: int = 10, r_max: float = 3.0, n_r: int = 60, q_max: float = 2.5,
+             n_q: int = 40) -> xr.Dataset:
     """Simulate the noisy limit cycle and estimate its steady-state statistics.
 
     Parameters
@@ -194,7 +203,7 @@ def simulate(limit_cycle, *, n_traj=2048, t_burn=20.0, t_run=200.0,
     ])
     names = ("r2", "r4", "J_from_r", "f_theta2", "r2_f_theta2", "J", "work_rate")
     weights = n_traj_chunk / n_traj
-    data = {}
+    data: dict[str, Any] = {}
     for k, name in enumerate(names):
         mean = float(weights @ chunk_values[:, k])
         err = float(np.std(chunk_values[:, k], ddof=1) / np.sqrt(N_CHUNKS))

@@ -8,6 +8,8 @@ output is :mod:`oddehd.stochastic.sde`.
 
 from __future__ import annotations
 
+from typing import Any
+
 import numba as nb
 import numpy as np
 
@@ -24,7 +26,7 @@ _GOLDEN = np.uint64(0x9E3779B97F4A7C15)
 
 
 @nb.njit(inline="always")
-def _mix(z):
+def _mix(z: np.uint64) -> np.uint64:
     """splitmix64's output function (a bijection of 64-bit integers that scrambles)."""
     z = (z ^ (z >> np.uint64(30))) * np.uint64(0xBF58476D1CE4E5B9)
     z = (z ^ (z >> np.uint64(27))) * np.uint64(0x94D049BB133111EB)
@@ -32,7 +34,7 @@ def _mix(z):
 
 
 @nb.njit(inline="always")
-def _splitmix(state):
+def _splitmix(state: np.uint64) -> tuple[np.uint64, np.uint64]:
     state = state + _GOLDEN
     return state, _mix(state)
 
@@ -40,7 +42,8 @@ def _splitmix(state):
 _ZIG_R = 3.6541528853610088  # the base layer's edge for 256 layers (Marsaglia & Tsang)
 
 
-def _ziggurat_tables(n=256, r=_ZIG_R):
+def _ziggurat_tables(n: int = 256, r: float = _ZIG_R
+                     ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """Marsaglia & Tsang's ziggurat for the standard normal with ``n`` layers of equal
     area ``v``: layer 0 is the base strip (with the tail beyond ``r``) drawn as a
     rectangle of width ``v / f(r)``; layer ``i >= 1`` is ``[0, x_i] x [f(x_i),
@@ -52,12 +55,14 @@ def _ziggurat_tables(n=256, r=_ZIG_R):
     """
     from math import erfc, pi, sqrt
 
-    f = lambda x: np.exp(-0.5 * x * x)  # noqa: E731
+    def f(x: Any) -> Any:
+        return np.exp(-0.5 * x * x)
+
     v = r * f(r) + sqrt(pi / 2) * erfc(r / sqrt(2))
-    x = [v / f(r), r]
+    edges = [v / f(r), r]
     for _ in range(2, n):
-        x.append(np.sqrt(-2.0 * np.log(f(x[-1]) + v / x[-1])))
-    x = np.array(x + [0.0])
+        edges.append(np.sqrt(-2.0 * np.log(f(edges[-1]) + v / edges[-1])))
+    x = np.array(edges + [0.0])
     scale = 2.0**52
     k = np.floor(x[1:] / x[:-1] * scale).astype(np.uint64)
     return k, x[:-1] / scale, f(x[:-1]), f(x[1:])
@@ -67,14 +72,14 @@ _ZIG_K, _ZIG_W, _ZIG_FLO, _ZIG_FHI = _ziggurat_tables()
 
 
 @nb.njit(inline="always")
-def _uniform(state):
+def _uniform(state: np.uint64) -> tuple[np.uint64, float]:
     """A uniform double in [0, 1) (53 bits)."""
     state, a = _splitmix(state)
     return state, (a >> np.uint64(11)) * (1.0 / 9007199254740992.0)
 
 
 @nb.njit(inline="always")
-def _normal(state):
+def _normal(state: np.uint64) -> tuple[np.uint64, float]:
     """A standard normal by the ziggurat (one 64-bit draw: 8 bits pick the layer, one the
     sign, 52 the abscissa); 98.5 % of draws return at the first comparison."""
     while True:
@@ -98,7 +103,7 @@ def _normal(state):
 
 
 @nb.njit(inline="always")
-def _normal_pair(state):
+def _normal_pair(state: np.uint64) -> tuple[np.uint64, float, float]:
     """Two independent standard normals."""
     state, z1 = _normal(state)
     state, z2 = _normal(state)
@@ -106,14 +111,16 @@ def _normal_pair(state):
 
 
 @nb.njit(inline="always")
-def _drift(q1, q2, ke, ko, kn, kno):
+def _drift(q1: float, q2: float, ke: float, ko: float, kn: float,
+           kno: float) -> tuple[float, float]:
     r2 = q1 * q1 + q2 * q2
     a, w = ke + kn * r2, ko + kno * r2
     return -a * q1 - w * q2, -a * q2 + w * q1
 
 
 @nb.njit(inline="always")
-def _literal_noise(q1, q2, s_r, s_t, z1, z2):
+def _literal_noise(q1: float, q2: float, s_r: float, s_t: float, z1: float,
+                   z2: float) -> tuple[float, float]:
     """G(q) z with G = s_r r e_r e_r + s_t r e_theta e_theta (s = sqrt(2 D))."""
     r = np.sqrt(q1 * q1 + q2 * q2)
     inv = 1.0 / r if r > 0.0 else 0.0  # G(0) = 0
@@ -122,7 +129,9 @@ def _literal_noise(q1, q2, s_r, s_t, z1, z2):
 
 
 @nb.njit(inline="always")
-def _step_cartesian(noise, q1, q2, ke, ko, kn, kno, s_r, s_t, w1, w2, dt):
+def _step_cartesian(noise: int, q1: float, q2: float, ke: float, ko: float, kn: float,
+                    kno: float, s_r: float, s_t: float, w1: float, w2: float,
+                    dt: float) -> tuple[float, float]:
     """One stochastic Heun step in Cartesian coordinates (Stratonovich)."""
     f1, f2 = _drift(q1, q2, ke, ko, kn, kno)
     if noise == 1:
@@ -145,7 +154,7 @@ _INV_K = 1.0 / np.arange(1, 16)
 
 
 @nb.njit(inline="always")
-def _exp_small(x):
+def _exp_small(x: float) -> float:
     """exp(x) for |x| <= EXP_SMALL: its Taylor polynomial to x^15 in Horner form,
     1 + x (1 + x/2 (1 + x/3 (...))), truncated 5e-19 relative at x = 0.5 and within
     a few ulp of np.exp (tested); unlike np.exp it vectorises over the lanes."""
@@ -156,7 +165,9 @@ def _exp_small(x):
 
 
 @nb.njit(inline="always")
-def _step_polar(u, th, r, ke, ko, kn, kno, s_r, s_t, w1, w2, dt, exact=True):
+def _step_polar(u: float, th: float, r: float, ke: float, ko: float, kn: float, kno: float,
+                s_r: float, s_t: float, w1: float, w2: float, dt: float,
+                exact: bool = True) -> tuple[float, float, float, bool]:
     """One stochastic Heun step of the multiplicative model in (u = ln r, theta), where
     its noise is additive; returns (u, theta, r) and whether the step is exact.
 
@@ -178,7 +189,7 @@ def _step_polar(u, th, r, ke, ko, kn, kno, s_r, s_t, w1, w2, dt, exact=True):
 
 
 @nb.njit(inline="always")
-def _seed_state(seed, i):
+def _seed_state(seed: int, i: int) -> np.uint64:
     """Start of trajectory ``i``'s splitmix64 stream: the seed and then the index
     scrambled (:func:`_mix`), so that streams of neighbouring seeds or indices start
     at unrelated points of the generator's cycle.  (A start linear in the seed,
@@ -188,7 +199,7 @@ def _seed_state(seed, i):
 
 
 @nb.njit(cache=True)
-def normal_draws(seed, index, n):
+def normal_draws(seed: int, index: int, n: int) -> np.ndarray:
     """``n`` standard normals from trajectory ``index``'s stream of ``seed`` (the
     generator the simulations use; for its tests)."""
     state = _seed_state(seed, index)
@@ -199,9 +210,12 @@ def normal_draws(seed, index, n):
 
 
 @nb.njit(cache=True, fastmath=True, nogil=True)
-def _run_chunk(chunk, noise, ke, ko, kn, kno, d_r, d_t, q0, n_traj, n_burn, n_steps, dt, seed,
-               sample_every, r_max, q_max, inc, mom, n_samples, hist_r, hist_q, cur1, cur2,
-               stop):
+def _run_chunk(chunk: int, noise: int, ke: float, ko: float, kn: float, kno: float,
+               d_r: float, d_t: float, q0: float, n_traj: int, n_burn: int, n_steps: int,
+               dt: float, seed: int, sample_every: int, r_max: float, q_max: float,
+               inc: np.ndarray, mom: np.ndarray, n_samples: np.ndarray, hist_r: np.ndarray,
+               hist_q: np.ndarray, cur1: np.ndarray, cur2: np.ndarray,
+               stop: np.ndarray) -> None:
     """Chunk ``chunk``'s trajectories, accumulated into row ``chunk`` of the outputs;
     returns early once ``stop[0]`` is set (checked every ``STOP_CHECK`` steps)."""
     n_chunks, n_r, n_q = inc.shape[0], hist_r.shape[1], hist_q.shape[1]
@@ -302,8 +316,9 @@ def _run_chunk(chunk, noise, ke, ko, kn, kno, d_r, d_t, q0, n_traj, n_burn, n_st
 
 
 @nb.njit(cache=True, fastmath=True, nogil=True)
-def _trajectory(i, noise, ke, ko, kn, kno, d_r, d_t, q0, n_burn, dt, seed, sample_every, out,
-                stop):
+def _trajectory(i: int, noise: int, ke: float, ko: float, kn: float, kno: float, d_r: float,
+                d_t: float, q0: float, n_burn: int, dt: float, seed: int, sample_every: int,
+                out: np.ndarray, stop: np.ndarray) -> None:
     """Trajectory ``i``, sampled into ``out[i]`` (early return once ``stop[0]`` is set)."""
     n_samples = out.shape[1]
     s_r, s_t = np.sqrt(2.0 * d_r), np.sqrt(2.0 * d_t)

@@ -10,6 +10,8 @@ masked), its drift and diffusion fits, and whatever SFI or JAX raises as one
 from __future__ import annotations
 
 import contextlib
+from collections.abc import Callable, Iterator
+from typing import Any, ParamSpec, TypeVar
 import functools
 import os
 import warnings
@@ -23,6 +25,9 @@ from . import _sfi_programs
 from .measurement_noise import increments
 from .noise_models import ESTIMATOR_REGISTRY
 
+_P = ParamSpec("_P")
+_R = TypeVar("_R")
+
 __all__ = ["NORMAL_FORM_TERMS", "COMPLEMENT_TERMS", "prefer_cpu", "import_sfi", "sfi_bases",
            "sfi_step", "collection", "entropy_production_sfi", "diffusion_fit",
            "sandwich_covariance", "drift_fit", "reusing_programs"]
@@ -34,7 +39,7 @@ COMPLEMENT_TERMS = ("1 ey", "1 ex", "x ey", "y ey", "x2 ex", "xy ex", "y2 ex", "
                     "xy ey", "y2 ey", "xy2 ex", "y3 ex", "x3 ey", "x2y ey", "xy2 ey", "y3 ey")
 
 
-def prefer_cpu():
+def prefer_cpu() -> None:
     """Ask JAX for the CPU unless ``$JAX_PLATFORMS`` says otherwise: a fit of two
     coordinates gains nothing from an accelerator, and probing for one costs seconds.
     Call it before the first fit (JAX reads the variable when it starts); the command
@@ -42,7 +47,7 @@ def prefer_cpu():
     os.environ.setdefault("JAX_PLATFORMS", "cpu")
 
 
-def import_sfi():
+def import_sfi() -> Any:
     """Import SFI (the ``inference`` extra) with double precision and JAX's persistent
     compilation cache (most of a small fit's time is XLA compilation; $ODDEHD_JAX_CACHE,
     default ~/.cache/oddehd/jax, empty to turn it off), at the first fit, not on import.
@@ -64,7 +69,7 @@ def import_sfi():
 
 
 @functools.cache
-def sfi_bases():
+def sfi_bases() -> tuple[Any, Any, dict[str, Any]]:
     """SFI bases: the normal form's four fields, the general cubic drift (normal form
     first, then a complement spanning the other cubic fields), and the diffusion
     tensors of each noise model.  Built once per process: SFI's traced programs hang
@@ -90,7 +95,7 @@ def sfi_bases():
     for term in complement:
         cubic = cubic & term
 
-    def multiplicative(X):
+    def multiplicative(X: Any) -> Any:
         jx = jnp.stack([-X[1], X[0]])
         return jnp.stack([jnp.outer(X, X), jnp.outer(jx, jx)], axis=-1)
 
@@ -102,7 +107,7 @@ def sfi_bases():
 
 
 @contextlib.contextmanager
-def sfi_step(name):
+def sfi_step(name: str) -> Iterator[None]:
     """Whatever SFI or JAX raises inside becomes an :class:`InferenceError` naming the
     step: the cause is the trajectory (or a limit of SFI's), not our code.  A safe point
     of a stop request before and after (:func:`oddehd.stopping.check_stop`: JAX can
@@ -116,7 +121,7 @@ def sfi_step(name):
                              f"{' '.join(str(err).split())})") from err
 
 
-def collection(x, dt):
+def collection(x: np.ndarray, dt: float) -> Any:
     """SFI's inference object on ``x``; NaN rows (joins between blocks) are masked."""
     SFI = import_sfi()
     valid = np.all(np.isfinite(x), axis=1)
@@ -128,7 +133,7 @@ def collection(x, dt):
     return SFI.OverdampedLangevinInference(data)
 
 
-def entropy_production_sfi(inf):
+def entropy_production_sfi(inf: Any) -> dict[str, float]:
     """SFI's entropy production of a linear fit, or NaN with an :class:`InferenceWarning`
     where SFI cannot form it (its error bar is the square root of ``2 DeltaS + (2
     N_b)^2``, complex when an ill-conditioned Gram matrix makes ``DeltaS`` very negative:
@@ -142,7 +147,8 @@ def entropy_production_sfi(inf):
         return {"Sdot_debiased": np.nan, "Sdot_error": np.nan}
 
 
-def diffusion_fit(inf, basis, linear, robust=False):
+def diffusion_fit(inf: Any, basis: Any, linear: bool,
+                  robust: bool = False) -> tuple[np.ndarray, np.ndarray]:
     """Noise strengths and their variances of one diffusion fit on ``inf`` (with the
     WeakNoise stencil, whose measurement-noise bias is known, when ``robust``)."""
     if linear:
@@ -156,7 +162,8 @@ def diffusion_fit(inf, basis, linear, robust=False):
     return d, var
 
 
-def sandwich_covariance(force, diffusion, fields, x, dt):
+def sandwich_covariance(force: Any, diffusion: Any, fields: Any, x: np.ndarray,
+                        dt: float) -> np.ndarray:
     """Covariance of linear drift coefficients under state-dependent noise.
 
     SFI's ``G^-1`` assumes the constant mean diffusion; the moments
@@ -174,7 +181,8 @@ def sandwich_covariance(force, diffusion, fields, x, dt):
     return g_inv @ h @ g_inv.T
 
 
-def drift_fit(x, dt, estimator, basis, corrected=False, robust=False):
+def drift_fit(x: np.ndarray, dt: float, estimator: str, basis: Any, corrected: bool = False,
+              robust: bool = False) -> Any:
     """SFI's inference object after its drift fit on ``basis`` with ``estimator``:
     the noise-robust variants when ``robust``; with a known measurement noise
     (``corrected``) the linear family normalises by the WeakNoise diffusion."""
@@ -190,11 +198,11 @@ def drift_fit(x, dt, estimator, basis, corrected=False, robust=False):
     return inf
 
 
-def reusing_programs(fit):
+def reusing_programs(fit: Callable[_P, _R]) -> Callable[_P, _R]:
     """``fit`` with SFI's compiled parametric programs shared between its fits and
     those of earlier calls (:mod:`oddehd.stochastic._sfi_programs`)."""
     @functools.wraps(fit)
-    def wrapper(*args, **kwargs):
+    def wrapper(*args: _P.args, **kwargs: _P.kwargs) -> _R:
         with _sfi_programs.shared():
             return fit(*args, **kwargs)
     return wrapper

@@ -7,7 +7,10 @@ its source and the reason, in one line.
 
 from __future__ import annotations
 
+from typing import NoReturn
+
 import numpy as np
+import numpy.typing as npt
 import xarray as xr
 from ..errors import WaveformError
 
@@ -24,13 +27,14 @@ UNIFORM_RTOL = 1e-6
 MAX_DROPPED = 0.2
 
 
-def fail(source, message, error=WaveformError):
+def fail(source: object, message: str,
+         error: type[Exception] = WaveformError) -> NoReturn:
     """Raise ``error`` with ``"<source>: <message>"`` on one line (the messages of the
     underlying readers can span several)."""
     raise error(" ".join(f"{source}: {message}".split()))
 
 
-def check_real(values, what, source):
+def check_real(values: npt.ArrayLike, what: str, source: object) -> np.ndarray:
     """``values`` if they are real numbers, all finite; else a :class:`WaveformError`."""
     values = np.asarray(values)
     if values.dtype.kind not in "iuf":
@@ -41,7 +45,8 @@ def check_real(values, what, source):
     return values
 
 
-def check_time(time, source, units="", uniform=False):
+def check_time(time: npt.ArrayLike, source: object, units: str = "",
+               uniform: bool = False) -> np.ndarray:
     """Check a record's time axis: finite, strictly increasing, no gap (an interval over
     :data:`MAX_GAP` times the median one: lost frames, or two records joined; the phase
     speed and the noise fit assume an unbroken record) and, with ``uniform``, a fixed
@@ -65,7 +70,7 @@ def check_time(time, source, units="", uniform=False):
     return time
 
 
-def check_trajectory(q, source="q"):
+def check_trajectory(q: xr.DataArray, source: object = "q") -> tuple[np.ndarray, float]:
     """The (q1, q2) samples and the sampling interval of a trajectory.
 
     Parameters
