@@ -72,7 +72,8 @@ def _compute(args: argparse.Namespace
             args.input, viscosity_pa_s=args.viscosity, flagellum_radius_um=args.flagellum_radius,
             flagellum_length_um=args.flagellum_length, noise=args.noise,
             estimator=args.estimator, n_bootstrap=args.n_bootstrap, kd=args.kd,
-            n_phase=args.n_phase, nu_hat_max_over_2pi=args.nu_hat_max, n_nu_hat=args.n_nu_hat,
+            n_phase=args.n_phase, nu_hat_max_over_2pi=args.nu_hat_max_over_2pi,
+            n_nu_hat=args.n_nu_hat,
             seed=args.seed, progress=_progress_bar(sys.stderr, "bootstrap replicates")
             if show else None, **reading)
         if args.bending_rigidity is not None:
@@ -88,7 +89,7 @@ def _compute(args: argparse.Namespace
     ds = modulus_from_file(
         args.input, sperm_number=args.sperm_number, drag_ratio=args.drag_ratio,
         clamped=args.clamped, kd=args.kd, n_phase=args.n_phase,
-        nu_hat_max_over_2pi=args.nu_hat_max, n_nu_hat=args.n_nu_hat,
+        nu_hat_max_over_2pi=args.nu_hat_max_over_2pi, n_nu_hat=args.n_nu_hat,
         progress=_progress_bar(sys.stderr) if show else None,
         min_phase_fraction=args.min_phase_fraction, **reading)
 

@@ -103,7 +103,8 @@ def parser() -> argparse.ArgumentParser:
                    help="damping of other modes (default %(default)s)")
     m.add_argument("--n-phase", type=int, default=modulus("n_phase"),
                    help="phase samples (default %(default)s)")
-    m.add_argument("--nu-hat-max", type=_finite, default=modulus("nu_hat_max_over_2pi"),
+    m.add_argument("--nu-hat-max-over-2pi", type=_finite,
+                   default=modulus("nu_hat_max_over_2pi"),
                    help="largest nu_hat / 2 pi (default %(default)s)")
     m.add_argument("--n-nu-hat", type=int, default=modulus("n_nu_hat"),
                    help="nu_hat samples (default %(default)s)")
@@ -159,7 +160,7 @@ def check_arguments(args: argparse.Namespace) -> None:
                    (args.kd >= 0, "--kd must be non-negative"),
                    (args.n_phase >= 1, "--n-phase must be at least 1"),
                    (args.n_nu_hat >= 3, "--n-nu-hat must be at least 3"),
-                   (args.nu_hat_max > 0, "--nu-hat-max must be positive"),
+                   (args.nu_hat_max_over_2pi > 0, "--nu-hat-max-over-2pi must be positive"),
                    (0 <= args.min_phase_fraction <= 1, "--min-phase-fraction must be in [0, 1]")]
         if args.from_data:
             checks += [(args.viscosity is not None, "--from-data needs --viscosity PA_S"),

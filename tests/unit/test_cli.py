@@ -32,7 +32,7 @@ def test_help_documents_every_option():
     out = oddehd_cli("modulus", "--help").stdout
     for option in ("--output", "--plot", "--sperm-number", "--clamped", "--n-links",
                    "--drag-ratio", "--kd", "--frame-rate", "--cell", "--smoothing-degree",
-                   "--plane-angle", "--n-phase", "--nu-hat-max", "--n-nu-hat", "--quiet"):
+                   "--plane-angle", "--n-phase", "--nu-hat-max-over-2pi", "--n-nu-hat", "--quiet"):
         assert option in out
     assert "modulus" in oddehd_cli("--help").stdout
 
@@ -294,8 +294,8 @@ def test_noise_refuses_to_overwrite_its_input_and_bad_options(tmp_path):
     assert source.read_bytes() == before and not (tmp_path / "o.nc").exists()
 
 
-@pytest.mark.parametrize("option", ["--kd", "--drag-ratio", "--sperm-number", "--nu-hat-max",
-                                    "--frame-rate", "--plane-angle"])
+@pytest.mark.parametrize("option", ["--kd", "--drag-ratio", "--sperm-number",
+                                    "--nu-hat-max-over-2pi", "--frame-rate", "--plane-angle"])
 @pytest.mark.parametrize("value", ["inf", "nan", "-inf"])
 def test_a_non_finite_option_is_refused_naming_it(tmp_path, option, value):
     proc = oddehd_cli("modulus", beat(tmp_path / "w.nc"), "-o", tmp_path / "o.nc",

@@ -67,8 +67,8 @@ def check_noise(noise: str, D_r: float, D_theta: float,
     if not (np.isfinite(D_r) and np.isfinite(D_theta) and D_r > 0 and D_theta > 0):
         raise ValueError(f"noise strengths must be positive and finite, got D_r={D_r!r}, "
                          f"D_theta={D_theta!r}")
-    if noise == "additive" and D_r != D_theta:
-        raise ValueError("additive noise has one strength: D_r must equal D_theta")
+    if len(NOISE_MODEL_REGISTRY[noise].strengths) == 1 and D_r != D_theta:
+        raise ValueError(f"{noise} noise has one strength: D_r must equal D_theta")
 
 
 @dataclass(frozen=True)
