@@ -151,9 +151,10 @@ class NoisyLimitCycle:
     def paper_normalisation_n25b(self) -> float:
         """The paper's Eq. N25b as printed (for the errata; not a normalisation), from
         the multiplicative model's ``a, b``."""
-        if not isinstance(self._forms, MultiplicativeForms):
+        forms = self._forms
+        if not isinstance(forms, MultiplicativeForms):
             raise ValueError("Eq. N25b is the multiplicative model's")
-        a, b = MultiplicativeForms().ab(self)
+        a, b = forms.ab(self)
         return float(np.sqrt(2) / np.pi * np.sqrt(b) ** (a - 1) / np.exp(gammaln(a / 2)))
 
     def peak_radius(self, measure: str = "radial") -> float:
