@@ -107,13 +107,13 @@ def _kernel(n_sample=60):
     from oddehd.analysis.models import sweep_point_dataset
 
     config = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
-    hydro = ("rft", config["hydrodynamics"]["rft"])
+    resistance = config["hydrodynamics"]["rft"]
     times = []
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         for i, nu in enumerate([1.0] + wavenumbers(n_sample)):
             start = time.process_time()
-            sweep_point_dataset(config[MODEL], nu, 40, hydro)
+            sweep_point_dataset(config[MODEL], nu, 40, "rft", resistance)
             if i:
                 times.append(time.process_time() - start)
     return float(np.mean(times))

@@ -68,10 +68,10 @@ def test_modulus_contract_and_provenance(built_workflow):
     for name in ds.data_vars:
         assert "units" in ds[name].attrs, name
     params = json.loads(ds.attrs["parameters"])
-    assert params["filament"] == {"n_links": 80, "sperm_number": 3.0, "drag_ratio": 0.5,
-                                  "hydrodynamics": {"model": "rft", "head_radius": 0.0,
-                                                    "filament_radius": 0.01,
-                                                    "points_per_link": 5, "head_points": 200}}
+    assert params["filament_settings"] == {
+        "n_links": 80, "sperm_number": 3.0, "drag_ratio": 0.5,
+        "resistance": {"model": "rft", "head_radius": 0.0, "filament_radius": 0.01,
+                       "points_per_link": 5, "head_points": 200}}
     assert params["modulus"]["n_phase"] == 64
     assert re.fullmatch(r"[0-9a-f]{64}", ds.attrs["parameters_sha256"])
     assert ds.attrs["Conventions"].startswith("CF-1.")

@@ -168,17 +168,18 @@ wildcard_constraints:
 
 def section(model):
     """Config section of a model ('human_sperm/data' -> config['human_sperm']), with
-    its hydrodynamic model's name resolved to the model's parameters."""
+    its hydrodynamic model's settings as ``resistance`` (``hydrodynamics`` stays its
+    name)."""
     sec = config[model.split("/")[0]]
-    return sec | {"hydrodynamics": HYDRO[sec["hydrodynamics"]]}
+    return sec | {"resistance": HYDRO[sec["hydrodynamics"]]}
 
 
 def filament_params(model, hydrodynamics=None):
-    """Filament parameters of a model (optionally with another hydrodynamic model),
-    passed explicitly to the scripts."""
+    """Filament settings of a model (optionally with another hydrodynamic model, by
+    name), passed explicitly to the scripts."""
     params = {key: section(model)[key] for key in FILAMENT_KEYS}
     if hydrodynamics is not None:
-        params["hydrodynamics"] = HYDRO[hydrodynamics]
+        params["resistance"] = HYDRO[hydrodynamics]
     return params
 
 
@@ -233,7 +234,8 @@ def sweep_base(model):
     base = {
         k: v
         for k, v in section(model).items()
-        if k not in ("sperm_number", "n_links", "drag_ratio", "hydrodynamics")
+        if k
+        not in ("sperm_number", "n_links", "drag_ratio", "hydrodynamics", "resistance")
     }
     base["waveform"] = {
         k: v for k, v in base["waveform"].items() if k != "wavenumber_over_2pi"

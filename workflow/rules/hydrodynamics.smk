@@ -16,7 +16,7 @@ rule hydrodynamics_moduli:
         "../envs/oddehd.yaml"
     params:
         code=code("hydrodynamics_moduli"),
-        filaments=lambda w: {
+        filament_settings=lambda w: {
             name: filament_params(w.model, name) for name in config["fig14"]["models"]
         },
         clamped=lambda w: section(w.model)["clamped"],

@@ -96,7 +96,7 @@ rule modulus:
         "../envs/oddehd.yaml"
     params:
         code=code("modulus"),
-        filament=lambda w: filament_params(w.model),
+        filament_settings=lambda w: filament_params(w.model),
         clamped=lambda w: section(w.model)["clamped"],
         elasticity=lambda w: section(w.model)["elasticity"],
         modulus=lambda w: section(w.model)["modulus"],
@@ -119,7 +119,7 @@ rule swimming:
         "../envs/oddehd.yaml"
     params:
         code=code("swimming"),
-        filament=lambda w: filament_params(w.model),
+        filament_settings=lambda w: filament_params(w.model),
         clamped=lambda w: section(w.model)["clamped"],
         elasticity=lambda w: section(w.model)["elasticity"],
         swimming=lambda w: section(w.model)["swimming"],

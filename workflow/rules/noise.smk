@@ -54,6 +54,8 @@ rule noise_fit:
 rule modulus_from_data:
     input:
         data=HUMAN_SPERM_DATA or [],
+        waveform="results/human_sperm/data/waveform.nc",
+        basis="results/human_sperm/data/shape_basis.nc",
     output:
         modulus="results/human_sperm/data/modulus_from_data.nc",
     log:

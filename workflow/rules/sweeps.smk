@@ -18,7 +18,7 @@ rule sweep_block:
         code=code("sweep_block"),
         model=lambda w: sweep_base(w.model),
         points=lambda w: sweep_block(w.model, w.b),
-        hydrodynamics=lambda w: {p[-1]: HYDRO[p[-1]] for p in sweep_block(w.model, w.b)},
+        resistances=lambda w: {p[-1]: HYDRO[p[-1]] for p in sweep_block(w.model, w.b)},
         elastic_matrix=config["sweeps"]["elastic_matrices"],
     message:
         "sweep {wildcards.model}: block {wildcards.b} of points"

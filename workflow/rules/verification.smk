@@ -30,7 +30,7 @@ rule swimming_formula:
         "../envs/oddehd.yaml"
     params:
         code=code("swimming_formula"),
-        filament=filament_params("sinusoidal"),
+        filament_settings=filament_params("sinusoidal"),
         elasticity=config["sinusoidal"]["elasticity"],
         radii=config["verification"]["swimming_formula"]["radii"],
         n_steps=config["verification"]["swimming_formula"]["n_steps"],

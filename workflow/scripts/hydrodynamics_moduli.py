@@ -11,9 +11,10 @@ from oddehd.script import run
 
 def main(input, output, params, stamp):
     basis = read_netcdf(input["basis"])
-    names = list(params["filaments"])
+    settings = params["filament_settings"]  # hydrodynamic model name -> filament settings
+    names = list(settings)
     moduli = [modulus_dataset(basis, **modulus_arguments(
-        params["filaments"][name], params["clamped"], params["elasticity"], params["modulus"]))
+        settings[name], params["clamped"], params["elasticity"], params["modulus"]))
         for name in names]
     ds = xr.concat([m.drop_vars("K") for m in moduli], dim="hydrodynamics",
                    combine_attrs="override")

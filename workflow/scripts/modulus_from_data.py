@@ -2,7 +2,7 @@
 human sperm data of Fig. 15, and each row of the samples sheet)."""
 
 from oddehd.analysis.records import modulus_from_data_file
-from oddehd.io import write_netcdf
+from oddehd.io import read_netcdf, write_netcdf
 from oddehd.script import run
 from oddehd.stochastic.sfi import prefer_cpu
 
@@ -18,7 +18,9 @@ def main(input, output, params, stamp):
         cell=data["cell"], smoothing_degree=data["smoothing_degree"],
         plane_angle=data["plane_angle"], n_phase=s["n_phase"],
         nu_hat_max_over_2pi=s["nu_hat_max_over_2pi"], n_nu_hat=s["n_nu_hat"],
-        n_draws=s["n_draws"], seed=s["seed"], denoise=data["denoise"], frame=data["frame"])
+        n_draws=s["n_draws"], seed=s["seed"], denoise=data["denoise"], frame=data["frame"],
+        # Fig. 15's record has its waveform and basis files (a sample's has not)
+        **{name: read_netcdf(input[name]) for name in ("waveform", "basis") if name in input})
     low, high = s["bending_rigidity_pn_um2"]
     ds.attrs |= {"bending_rigidity_low_pn_um2": float(low),
                  "bending_rigidity_high_pn_um2": float(high)}

@@ -32,7 +32,8 @@ if TYPE_CHECKING:
 
 
 def modulus_dataset(basis: ShapeBasis | xr.Dataset, filament: Filament, normal_form: NormalForm,
-                    radii: Sequence[float], n_phase: int, nu_hat: npt.ArrayLike,
+                    radii_over_limit_cycle: Sequence[float], n_phase: int,
+                    nu_hat: npt.ArrayLike,
                     clamped: bool = False, progress: Callable[[int, int], None] | None = None,
                     min_phase_fraction: float = MIN_PHASE_FRACTION) -> xr.Dataset:
     """Odd-bending modulus on circles of the (q1, q2) plane for one model.
@@ -44,8 +45,9 @@ def modulus_dataset(basis: ShapeBasis | xr.Dataset, filament: Filament, normal_f
     filament : oddehd.filament.hydrodynamics.Filament
     normal_form : oddehd.stochastic.normal_form.NormalForm
         With a limit cycle (``ke < 0 < kn``).
-    radii : sequence of float
-        Radii of the circles in units of the limit-cycle radius.
+    radii_over_limit_cycle : sequence of float
+        Radii of the circles in units of the limit-cycle radius (the dataset's ``r``
+        is absolute).
     n_phase : int
         Phase samples on each circle.
     nu_hat : array_like
@@ -68,7 +70,7 @@ def modulus_dataset(basis: ShapeBasis | xr.Dataset, filament: Filament, normal_f
         filament,
         ShapeBasis.from_dataset(basis),
         normal_form,
-        radii=[r_lc * float(r) for r in radii],
+        radii=[r_lc * float(r) for r in radii_over_limit_cycle],
         n_phase=int(n_phase),
         nu_hat=nu_hat,
         clamped=bool(clamped),
@@ -138,7 +140,8 @@ FIELD_VARIABLES = ("modulus_real", "modulus_imag", "K")
 
 
 def sweep_point_dataset(model: Mapping[str, Any], wavenumber_over_2pi: float, n_links: int,
-                        hydrodynamics: tuple[str, Mapping[str, Any]] = ("rft", {}),
+                        hydrodynamics: str = "rft",
+                        resistance: Mapping[str, Any] | None = None,
                         sperm_number: float = REFERENCE_SPERM_NUMBER,
                         elastic_matrix: bool = False,
                         drag_ratio: float | None = None) -> xr.Dataset:
@@ -146,7 +149,8 @@ def sweep_point_dataset(model: Mapping[str, Any], wavenumber_over_2pi: float, n_
 
     ``model`` is the config section (its own values of the swept parameters, if
     present, are replaced; ``drag_ratio`` None keeps the section's); ``hydrodynamics``
-    is ``(name, mapping)`` of the hydrodynamic model (:func:`build_filament`).  The sperm
+    is the name of the hydrodynamic model (the config's) and ``resistance`` its settings
+    (:func:`oddehd.analysis.config.build_filament`; None: the paper's RFT).  The sperm
     number is not a sweep axis of the computation: at a prescribed waveform the shape
     resistance, hence the modulus, is proportional to ``xi_perp = Sp^4`` for every
     hydrodynamic model (RFT, Stokeslets and a head: each drag is linear in the
@@ -160,11 +164,10 @@ def sweep_point_dataset(model: Mapping[str, Any], wavenumber_over_2pi: float, n_
         coordinates of :data:`SWEEP_AXES`; the elastic matrices ``K`` on
         ``(r, s, s_prime)`` only with ``elastic_matrix`` (``n_links^2`` numbers a circle).
     """
-    name, hydro = hydrodynamics
     drag_ratio = float(model["drag_ratio"] if drag_ratio is None else drag_ratio)
     point: dict[str, Any] = dict(model) | {
         "sperm_number": float(sperm_number), "n_links": int(n_links),
-        "hydrodynamics": dict(hydro), "drag_ratio": drag_ratio}
+        "resistance": dict(resistance or {}), "drag_ratio": drag_ratio}
     point["waveform"] = dict(model["waveform"]) | {
         "wavenumber_over_2pi": float(wavenumber_over_2pi)}
     basis = travelling_wave_basis(point)
@@ -180,7 +183,7 @@ def sweep_point_dataset(model: Mapping[str, Any], wavenumber_over_2pi: float, n_
              "drag_ratio": {"long_name": "drag ratio xi_par / xi_perp", "units": "1"},
              "hydrodynamics": {"long_name": "hydrodynamic model (config name)"}}
     values = {"wavenumber_over_2pi": float(wavenumber_over_2pi), "n_links": int(n_links),
-              "drag_ratio": drag_ratio, "hydrodynamics": str(name)}
+              "drag_ratio": drag_ratio, "hydrodynamics": str(hydrodynamics)}
     return ds.assign_coords({k: ((), v, attrs[k]) for k, v in values.items()})
 
 
@@ -190,7 +193,7 @@ SWEEP_AXES = ("wavenumber_over_2pi", "n_links", "drag_ratio", "hydrodynamics")
 
 def sweep_block_dataset(model: Mapping[str, Any],
                         points: Sequence[tuple[float, int, float, str]],
-                        hydrodynamics: Mapping[str, Mapping[str, Any]],
+                        resistances: Mapping[str, Mapping[str, Any]],
                         elastic_matrix: bool = False) -> xr.Dataset:
     """A block of sweep points computed in one process, on a ``point`` dimension.
 
@@ -201,8 +204,8 @@ def sweep_block_dataset(model: Mapping[str, Any],
     points : sequence of (float, int, float, str)
         ``(wavenumber_over_2pi, n_links, drag_ratio, hydrodynamics name)`` of each
         point (:data:`SWEEP_AXES`).
-    hydrodynamics : mapping
-        Hydrodynamic model name -> its parameters, for every name in ``points``.
+    resistances : mapping
+        Hydrodynamic model name -> its settings, for every name in ``points``.
     elastic_matrix : bool
         Keep the elastic matrices (:func:`sweep_point_dataset`).
 
@@ -218,7 +221,7 @@ def sweep_block_dataset(model: Mapping[str, Any],
     for nu, n, drag, name in points:
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always")
-            out.append(sweep_point_dataset(model, nu, n, (name, hydrodynamics[name]),
+            out.append(sweep_point_dataset(model, nu, n, name, resistances[name],
                                            elastic_matrix=elastic_matrix, drag_ratio=drag))
         _summarise_warnings(caught, f"sweep point nu/2pi = {nu:g}, n_links = {n}, "
                                     f"drag ratio {drag:g}, {name}")

@@ -94,7 +94,8 @@ def modulus_from_file(path: str | os.PathLike[str], *, n_links: int = N_LINKS,
                            denoise=denoise, frame=frame)
     ds = modulus_dataset(
         basis, Filament(n_links, sperm_number, drag_ratio),
-        NormalForm(ke=-1.0, ko=1.0, kn=1.0, kno=0.0, kd=kd), radii=[1.0], n_phase=n_phase,
+        NormalForm(ke=-1.0, ko=1.0, kn=1.0, kno=0.0, kd=kd), radii_over_limit_cycle=[1.0],
+        n_phase=n_phase,
         nu_hat=nu_hat_grid(nu_hat_max_over_2pi, n_nu_hat), clamped=clamped, progress=progress,
         min_phase_fraction=min_phase_fraction,
     )
@@ -113,7 +114,9 @@ def modulus_from_data_file(path: str | os.PathLike[str], *, viscosity_pa_s: floa
                            nu_hat_max_over_2pi: float = NU_HAT_MAX_OVER_2PI,
                            n_nu_hat: int = N_NU_HAT, n_draws: int = N_DRAWS, seed: int = 0,
                            progress: Callable[[int, int], None] | None = None,
-                           denoise: str = "spline", frame: str = "auto") -> xr.Dataset:
+                           denoise: str = "spline", frame: str = "auto",
+                           waveform: xr.Dataset | None = None,
+                           basis: xr.Dataset | None = None) -> xr.Dataset:
     """Odd-bending modulus in pN um^2 of a waveform file from the record alone.
 
     The normal form is fitted to the record's (q1, q2) (with the tracking noise,
@@ -139,12 +142,19 @@ def modulus_from_data_file(path: str | os.PathLike[str], *, viscosity_pa_s: floa
         Phase samples and the nu_hat grid.
     progress : callable, optional
         ``progress(done, total)`` after each bootstrap replicate.
+    waveform, basis : xarray.Dataset, optional
+        The record's relative angles and their basis, already made with these settings
+        (the workflow's ``waveform.nc`` and ``shape_basis.nc``), both or neither:
+        read instead of made again (:func:`oddehd.data.record.basis_of_files`).
 
     Returns
     -------
     xarray.Dataset
     """
     from ..data.tracking import length_scale_um
+
+    if (waveform is None) != (basis is None):
+        raise ValueError("give both the waveform and its basis, or neither")
     from .modulus_from_data import modulus_from_data
 
     data = load_waveform(path, frame_rate=frame_rate, cell=cell)
@@ -160,8 +170,9 @@ def modulus_from_data_file(path: str | os.PathLike[str], *, viscosity_pa_s: floa
         raise WaveformError(f"{path}: a tangent-angle record has no length unit: give the "
                             "flagellum length (--flagellum-length UM)")
     prepared = prepare_record(data, denoise=denoise, frame=frame, path=path)
+    files = None if waveform is None or basis is None else (waveform, basis)
     basis, waveform, tracking = tracked_record(path, prepared, n_links, smoothing_degree,
-                                               plane_angle, seed)
+                                               plane_angle, seed, files)
     if flagellum_length_um is None:
         flagellum_length_um = tracking["flagellum_length_um"]
     lam = tracking["measurement_noise"]

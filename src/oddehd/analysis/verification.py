@@ -30,7 +30,8 @@ from ..data.waveforms import travelling_wave
 ROUNDING_FLOOR = 1e-12
 
 
-def swimming_formula_dataset(basis: ShapeBasis | xr.Dataset, filament: Mapping[str, Any],
+def swimming_formula_dataset(basis: ShapeBasis | xr.Dataset,
+                             filament_settings: Mapping[str, Any],
                              elasticity: Mapping[str, Any], radii: npt.ArrayLike,
                              n_steps: int) -> xr.Dataset:
     """Swimming formula (Eqs. M05-M05d) against free swimming as the cycle shrinks.
@@ -40,7 +41,7 @@ def swimming_formula_dataset(basis: ShapeBasis | xr.Dataset, filament: Mapping[s
     ``F_12 J``, ``J = ko r^2 / 2 + kno r^4 / 2``, ``F_12`` the curvature of the
     connection at the mean shape (:func:`oddehd.filament.gauge.curvature`).
     """
-    fil = build_filament(filament, elasticity)
+    fil = build_filament(filament_settings, elasticity)
     basis = ShapeBasis.from_dataset(basis)
     f12 = curvature(fil, basis)
     ko, kno = float(elasticity["ko"]), float(elasticity.get("kno", 0.0))
@@ -101,9 +102,9 @@ def convergence_dataset(model: Mapping[str, Any], n_links_values: Sequence[int],
     def modulus(n: int, n_phase: int) -> xr.Dataset:
         sigma = travelling_wave(n, nu, kappa1 / n, mean=kappa0 / n).to_dataset()
         basis = basis_dataset(sigma, scale_to_data_orbit=True)
-        fil = dict(model) | {"n_links": n}
+        settings = filament_of(model) | {"n_links": n}
         ds = modulus_dataset(basis, **modulus_arguments(
-            filament_of(fil), model["clamped"], unit_cycle,
+            settings, model["clamped"], unit_cycle,
             {"radii": [1.0], "n_phase": n_phase, "nu_hat_max_over_2pi": nu_hat_max_over_2pi,
              "n_nu_hat": n_nu_hat}))
         return ds.isel(r=0)
@@ -170,7 +171,8 @@ def convergence_measures(convergence: xr.Dataset) -> xr.Dataset:
     )
 
 
-def elastic_matrix_dataset(basis: ShapeBasis | xr.Dataset, filament: Mapping[str, Any],
+def elastic_matrix_dataset(basis: ShapeBasis | xr.Dataset,
+                           filament_settings: Mapping[str, Any],
                            clamped: bool, elasticity: Mapping[str, Any], n_phase: int,
                            nu_hat_max_over_2pi: float, n_nu_hat: int) -> xr.Dataset:
     """Intrinsic elastic matrix on the limit cycle, its parts and 2-D transform (Fig. 3).
@@ -179,7 +181,7 @@ def elastic_matrix_dataset(basis: ShapeBasis | xr.Dataset, filament: Mapping[str
     ``|FFT2(K)|`` on (``nu_s``, ``nu_s_prime``) (fftshifted, radians per length).
     """
     ds = modulus_dataset(basis, **modulus_arguments(
-        filament, clamped, elasticity,
+        filament_settings, clamped, elasticity,
         {"radii": [1.0], "n_phase": n_phase, "nu_hat_max_over_2pi": nu_hat_max_over_2pi,
          "n_nu_hat": n_nu_hat}))
     k = ds.K.isel(r=0).values

@@ -22,7 +22,7 @@ from .shape_basis import basis_dataset
 
 __all__ = ["PreparedRecord", "prepare_record", "MIN_TWO_MODE_VARIANCE", "MIN_MOTION",
            "N_LINKS", "SMOOTHING_DEGREE", "cycles_in_record", "waveform_basis",
-           "checked_basis", "tracked_record", "record_attributes"]
+           "checked_basis", "basis_of_files", "tracked_record", "record_attributes"]
 
 
 class PreparedRecord(NamedTuple):
@@ -147,10 +147,56 @@ def checked_basis(data: xr.Dataset, path: object, n_links: int, smoothing_degree
     (:func:`oddehd.data.record.prepare_record`), with :func:`waveform_basis`'s checks and
     warning."""
     sigma = data_waveform(data, n_links, smoothing_degree, plane_angle)
-    if float(np.nanmax(np.ptp(sigma.sigma.values[np.all(np.isfinite(sigma.sigma.values), axis=1)],
-                               axis=0))) <= MIN_MOTION:
+    _check_motion(sigma, path)
+    return sigma, _beat_checked(sigma, basis_dataset(sigma, scale_to_data_orbit=True), path)
+
+
+def basis_of_files(waveform: xr.Dataset, basis: xr.Dataset, path: object, n_links: int,
+                   smoothing_degree: int | None) -> tuple[xr.Dataset, xr.Dataset]:
+    """(relative angles, basis) as :func:`checked_basis` makes them, from a waveform
+    file's relative angles and its basis file (the workflow's ``waveform.nc`` and
+    ``shape_basis.nc``) instead of made again.
+
+    A basis file with W orthonormal is scaled to the data's mean orbit here, as
+    :func:`checked_basis` scales it.  The files must be those of the record at ``path``
+    with ``n_links`` and ``smoothing_degree``, and the basis that of the waveform; what
+    does not match is named in a :class:`oddehd.errors.WaveformError`.
+    """
+    from ..filament.shape_basis import ShapeBasis
+
+    if "sigma" not in waveform or "q" not in basis:
+        raise WaveformError(f"{path}: a waveform file needs 'sigma' and a basis file 'q' "
+                            f"(have {sorted(map(str, waveform.data_vars))} and "
+                            f"{sorted(map(str, basis.data_vars))})")
+    degree = -1 if smoothing_degree is None else int(smoothing_degree)
+    wrong = [f"{what} {have} (expected {want})" for what, have, want in (
+        ("links", waveform.sizes.get("s", 0) + 1, n_links),
+        ("smoothing degree", waveform.attrs.get("smoothing_degree"), degree))
+        if have != want]
+    if not (np.array_equal(basis.s.values, waveform.s.values)
+            and np.array_equal(basis.time.values, waveform.time.values)):
+        wrong.append("a basis on another s or time than the waveform's")
+    if wrong:
+        raise WaveformError(f"{path}: the waveform and basis files are not this record's: "
+                            + "; ".join(wrong))
+    _check_motion(waveform, path)
+    if not basis.attrs.get("scaled_to_data_orbit", 0):
+        scaled, radius = ShapeBasis.from_dataset(basis).scaled_to_mean_orbit(basis.q)
+        attrs = basis.attrs | {"scaled_to_data_orbit": 1}
+        basis = scaled.to_dataset().assign(q=scaled.project(waveform.sigma))
+        basis.attrs = attrs | {"mean_orbit_radius": radius}
+    return waveform, _beat_checked(waveform, basis.copy(), path)
+
+
+def _check_motion(sigma: xr.Dataset, path: object) -> None:
+    values = sigma.sigma.values
+    if float(np.nanmax(np.ptp(values[np.all(np.isfinite(values), axis=1)],
+                              axis=0))) <= MIN_MOTION:
         raise WaveformError(f"{path}: no beat: the shape does not change in time")
-    basis = basis_dataset(sigma, scale_to_data_orbit=True)
+
+
+def _beat_checked(sigma: xr.Dataset, basis: xr.Dataset, path: object) -> xr.Dataset:
+    """``basis`` with the beat's diagnostics, after the checks and warnings a beat needs."""
     turns = cycles_in_record(basis.q, sigma.time.values)
     if turns < 1 - 1e-6:
         raise WaveformError(f"{path}: not periodic: the record covers {turns:.2f} of a beat "
@@ -166,24 +212,27 @@ def checked_basis(data: xr.Dataset, path: object, n_links: int, smoothing_degree
             f"{beat['beat_frequency_spectrum']:.4g} {units} (limit "
             f"{MAX_FREQUENCY_DISAGREEMENT:.0%}); the wave travels {beat['wave_direction']} in "
             f"the kymograph, {beat['mode_wave_direction']} by the modes (recorded as "
-            "beat_consistent = 0)", WaveformWarning, stacklevel=3)
+            "beat_consistent = 0)", WaveformWarning, stacklevel=4)
     fraction = basis.attrs["variance_two_modes"]
     if fraction < MIN_TWO_MODE_VARIANCE:
         warnings.warn(f"{path}: the two leading PCA modes hold only {fraction:.0%} of the "
                       "shape variance: the beat is not a two-mode limit cycle "
-                      "(recorded as variance_two_modes)", WaveformWarning, stacklevel=3)
-    return sigma, basis
+                      "(recorded as variance_two_modes)", WaveformWarning, stacklevel=4)
+    return basis
 
 
 def tracked_record(path: object, prepared: PreparedRecord, n_links: int,
                    smoothing_degree: int | None, plane_angle: float | None,
-                   seed: int) -> tuple[xr.Dataset, xr.Dataset, dict[str, Any]]:
+                   seed: int, files: tuple[xr.Dataset, xr.Dataset] | None = None
+                   ) -> tuple[xr.Dataset, xr.Dataset, dict[str, Any]]:
     """(basis, relative angles, :func:`oddehd.data.tracking.record_noise`) of a
-    :class:`oddehd.data.record.PreparedRecord`."""
+    :class:`oddehd.data.record.PreparedRecord`; the relative angles and basis from
+    ``files`` (waveform and basis file: :func:`basis_of_files`) where given."""
     from .tracking import record_noise
 
-    waveform, basis = checked_basis(prepared.record, path, n_links, smoothing_degree,
-                                    plane_angle)
+    waveform, basis = (
+        checked_basis(prepared.record, path, n_links, smoothing_degree, plane_angle)
+        if files is None else basis_of_files(*files, path, n_links, smoothing_degree))
     return basis, waveform, record_noise(
         prepared.data, prepared.denoised, waveform.sigma, basis, smoothing_degree, seed, path,
         prepared.record.attrs.get("frame", "body"),

@@ -32,9 +32,9 @@ def test_a_sperm_number_derived_by_the_sp4_law_equals_its_direct_computation(mod
     (2.7 / Sp_ref)^4, for RFT and for Stokeslets with a head (clamped): equal to 1e-12 of
     the modulus's scale; positions equal to rounding, excluded samples identical."""
     section = small(model)
-    reference = sweep_point_dataset(section, 1.0, 16, hydrodynamics, elastic_matrix=True)
+    reference = sweep_point_dataset(section, 1.0, 16, *hydrodynamics, elastic_matrix=True)
     derived = at_sperm_numbers(reference, [2.7])
-    direct = sweep_point_dataset(section, 1.0, 16, hydrodynamics, sperm_number=2.7,
+    direct = sweep_point_dataset(section, 1.0, 16, *hydrodynamics, sperm_number=2.7,
                                  elastic_matrix=True)
     scale = float(np.abs(direct.modulus_imag).max())
     for name in ("odd_height", "even_height"):
@@ -79,7 +79,7 @@ def test_blocks_of_any_size_give_the_same_grid(one_point_per_block):
                              "hydrodynamics": 2, "r": 3, "nu_hat": 41}
     # Each grid point is the point computed alone.
     nu, n, drag, h = POINTS[5]
-    alone = sweep_point_dataset(small("sinusoidal"), nu, n, (h, HYDRO[h]), drag_ratio=drag)
+    alone = sweep_point_dataset(small("sinusoidal"), nu, n, h, HYDRO[h], drag_ratio=drag)
     cell = a.sel(wavenumber_over_2pi=nu, n_links=n, drag_ratio=drag, hydrodynamics=h)
     for name in alone.data_vars:
         np.testing.assert_array_equal(cell[name], alone[name], err_msg=name)
@@ -159,9 +159,9 @@ def test_the_drag_ratio_axis_is_the_sections_drag_ratio():
     """A point at drag ratio 0.8 is the section with drag_ratio 0.8 (and differs from 0.5:
     the axis changes the physics); None keeps the section's."""
     section = small("sinusoidal")
-    swept = sweep_point_dataset(section, 1.5, 12, ("rft", RFT), drag_ratio=0.8)
-    direct = sweep_point_dataset(section | {"drag_ratio": 0.8}, 1.5, 12, ("rft", RFT))
-    default = sweep_point_dataset(section, 1.5, 12, ("rft", RFT))
+    swept = sweep_point_dataset(section, 1.5, 12, "rft", RFT, drag_ratio=0.8)
+    direct = sweep_point_dataset(section | {"drag_ratio": 0.8}, 1.5, 12, "rft", RFT)
+    default = sweep_point_dataset(section, 1.5, 12, "rft", RFT)
     xr.testing.assert_identical(swept, direct)
     assert float(default.drag_ratio) == section["drag_ratio"] == 0.5
     assert not np.allclose(swept.modulus_imag, default.modulus_imag, rtol=1e-3)

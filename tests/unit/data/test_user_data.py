@@ -24,7 +24,8 @@ def test_documented_user_route(tmp_path):
     basis = basis_dataset(sigma, scale_to_data_orbit=True)
     assert basis.attrs["phase_frequency"] == pytest.approx(10.0, rel=0.02)
     modulus = modulus_dataset(basis, Filament(40, sperm_number=3.0, drag_ratio=0.5),
-                              NormalForm(ke=-1, ko=1, kn=1, kno=0, kd=0.1), radii=[1.0],
+                              NormalForm(ke=-1, ko=1, kn=1, kno=0, kd=0.1),
+                              radii_over_limit_cycle=[1.0],
                               n_phase=16, nu_hat=2 * np.pi * np.linspace(-4, 4, 81))
     # A wave of 1.5 wavelengths: the non-reciprocal part peaks near nu_hat / 2 pi = 1.5.
     k = modulus.nu_hat / (2 * np.pi)
