@@ -1,6 +1,7 @@
 """Filament mechanics: the planar N-link filament, its hydrodynamics (resistive
 force theory, regularized Stokeslets, a head), the intrinsic elasticity and the
-odd-elastic modulus in a shape basis, free swimming, the gauge (swimming formula) and the solvable
+odd-elastic modulus in a shape basis, free swimming (planar, and in 3-D with an
+ellipsoidal head), the gauge (swimming formula) and the solvable
 models of Sec. IV.  Imports nothing else of oddehd.
 """
 
@@ -19,6 +20,8 @@ _MODULES = {
     ".errors": "GeometryWarning SparseCircleWarning",
     "units": "PN_UM2_PER_N_M2 drag_coefficients modulus_unit_pn_um2",
     "swimming": "CircleGait LineGait swim rotate",
+    "head": "Ellipsoid ellipsoid_drag twist_matrix HUMAN_HEAD_UM",
+    "swimming3d": "quadrature_points body_resistance rigid_velocity_3d FrameGait swim_3d",
     "gauge": "connection curvature mean_body_velocity",
     "solvable": "inverse_elasticity chain_elasticity integrate_chain filament_kernel",
 }

@@ -1,0 +1,213 @@
+"""3-D free swimming (oddehd.filament.swimming3d) and the ellipsoidal head
+(oddehd.filament.head): closed forms, the planar model, symmetries, convergence."""
+
+import numpy as np
+import pytest
+from scipy.spatial.transform import Rotation
+
+from oddehd.filament.head import Ellipsoid, ellipsoid_drag
+from oddehd.filament.hydrodynamics import Filament
+from oddehd.filament.kinematics import centreline, link_angles
+from oddehd.filament.stokeslets import spheroid_drag
+from oddehd.filament.swimming import CircleGait, swim
+from oddehd.filament.swimming3d import (FrameGait, body_resistance, rigid_velocity_3d,
+                                        swim_3d)
+
+
+def test_the_ellipsoid_has_the_sphere_and_spheroid_drags():
+    """Stokes: 6 pi mu a, 8 pi mu a^3; a prolate spheroid: Chwang & Wu's closed forms."""
+    force, torque = ellipsoid_drag([0.7, 0.7, 0.7], viscosity=2.0)
+    np.testing.assert_allclose(force, 6 * np.pi * 2.0 * 0.7, rtol=1e-13)
+    np.testing.assert_allclose(torque, 8 * np.pi * 2.0 * 0.7**3, rtol=1e-13)
+    par, perp, rot = spheroid_drag(4.0, 0.5, viscosity=1.5)
+    force, torque = ellipsoid_drag([2.0, 0.5, 0.5], viscosity=1.5)
+    np.testing.assert_allclose(force, [par, perp, perp], rtol=1e-12)
+    np.testing.assert_allclose(torque[1:], rot, rtol=1e-12)
+    with pytest.raises(ValueError, match="three positive semi-axes"):
+        ellipsoid_drag([1.0, 0.0, 1.0])
+
+
+def planar_state(n_links, seed):
+    """A planar shape and its rate as 3-D nodes and node rates (base at the origin,
+    first link along x: the planar model's body frame)."""
+    rng = np.random.default_rng(seed)
+    sigma, sigma_dot = 0.3 * rng.standard_normal(n_links - 1), rng.standard_normal(n_links - 1)
+    theta = link_angles(sigma)
+    theta_dot = np.concatenate(([0.0], np.cumsum(sigma_dot)))
+    steps = theta_dot[:, None] * np.column_stack([-np.sin(theta), np.cos(theta)]) / n_links
+    rates = np.vstack([[0.0, 0.0], np.cumsum(steps, axis=0)])
+    flat = np.zeros((n_links + 1, 1))
+    return sigma, sigma_dot, np.hstack([centreline(sigma), flat]), np.hstack([rates, flat])
+
+
+@pytest.mark.parametrize("head_radius", [0.0, 0.05])
+def test_a_planar_shape_swims_as_the_planar_filament(head_radius):
+    """The 3-D velocities of a planar shape are the planar N-link filament's
+    (x1dot, y1dot, theta1dot), to 1e-10, and have no component out of the plane."""
+    filament = Filament(24, 3.0, 0.5, head_radius=head_radius)
+    for seed in range(3):
+        sigma, sigma_dot, nodes, rates = planar_state(24, seed)
+        planar = filament.rigid_velocity(sigma, sigma_dot)
+        twist = rigid_velocity_3d(filament, nodes, rates)
+        np.testing.assert_allclose(twist[[0, 1, 5]], planar, rtol=1e-10,
+                                   atol=1e-10 * np.abs(planar).max())
+        assert np.all(np.abs(twist[[2, 3, 4]]) < 1e-12 * np.abs(planar).max())
+
+
+def test_a_planar_gait_swims_the_planar_path():
+    """One beat of a circle gait: the 3-D path and angle are the planar swim's (both
+    RK4 with 200 steps; their schemes differ, by 1e-10 of the displacement here)."""
+    filament = Filament(16, 2.5, 0.5)
+    rng = np.random.default_rng(3)
+    w2 = np.linalg.qr(rng.standard_normal((15, 2)))[0]
+    gait = CircleGait(np.full(15, 0.05), w2, 0.8, 2 * np.pi)
+
+    def nodes(t):
+        return planar_nodes(gait.shape(t))
+
+    def rates(t):
+        return planar_rates(gait.shape(t), gait.rate(t))
+
+    planar = swim(filament, gait, gait.period, 200)
+    spatial = swim_3d(filament, nodes, rates, 0.0, gait.period, 200)
+    end = spatial.isel(time=-1)
+    # The planar swim's base moves; the 3-D body origin is that base.
+    scale = np.hypot(float(planar.x[-1]), float(planar.y[-1]))
+    np.testing.assert_allclose(end.position.values[:2],
+                               [float(planar.x[-1]), float(planar.y[-1])], atol=1e-9 * scale)
+    angle = np.arctan2(end.rotation.values[1, 0], end.rotation.values[0, 0])
+    assert angle == pytest.approx(float(planar.theta[-1]), abs=1e-9)
+
+
+def planar_nodes(sigma):
+    return np.hstack([centreline(sigma), np.zeros((sigma.size + 2, 1))])
+
+
+def planar_rates(sigma, sigma_dot):
+    n = sigma.size + 1
+    theta = link_angles(sigma)
+    theta_dot = np.concatenate(([0.0], np.cumsum(sigma_dot)))
+    steps = theta_dot[:, None] * np.column_stack([-np.sin(theta), np.cos(theta)]) / n
+    return np.hstack([np.vstack([[0.0, 0.0], np.cumsum(steps, axis=0)]), np.zeros((n + 1, 1))])
+
+
+def helix(n_nodes, turns=3.0, radius=0.05, pitch=0.3):
+    """A right-handed helix along z; pitch = axial advance per turn."""
+    phi = np.linspace(0.0, 2 * np.pi * turns, n_nodes)
+    b = pitch / (2 * np.pi)
+    return np.column_stack([radius * np.cos(phi), radius * np.sin(phi), b * phi])
+
+
+def test_a_helix_has_the_rft_resistance_of_its_closed_form():
+    """Axial translation A, rotation D and their coupling B of a helix of whole turns
+    (Lighthill 1976; Purcell 1997): with pitch angle theta (tangent to axis) and arclength
+    L, A = L (xi_par cos^2 + xi_perp sin^2), D = L R^2 (xi_par sin^2 + xi_perp cos^2),
+    B = L R (xi_par - xi_perp) sin cos.  The polyline's chords converge to the helix as
+    the square of the node spacing."""
+    filament = Filament(10, 2.0, 0.6)
+    xp, xn = filament.xi_par, filament.xi_perp
+    radius, pitch, turns = 0.05, 0.3, 3.0
+    b = pitch / (2 * np.pi)
+    c = np.hypot(radius, b)
+    sin, cos, length = radius / c, b / c, 2 * np.pi * turns * c
+    exact = {(2, 2): length * (xp * cos**2 + xn * sin**2),
+             (5, 5): length * radius**2 * (xp * sin**2 + xn * cos**2),
+             (2, 5): length * radius * (xp - xn) * sin * cos}
+    errors = []
+    for n in (150, 300, 600):
+        resistance = body_resistance(filament, helix(n, turns, radius, pitch))[0]
+        errors.append(max(abs(resistance[k] / v - 1) for k, v in exact.items()))
+    assert errors[-1] < 2e-4
+    assert 3.5 < errors[0] / errors[1] < 4.5 and 3.5 < errors[1] / errors[2] < 4.5
+
+
+def random_swimmer(seed):
+    rng = np.random.default_rng(seed)
+    nodes = np.cumsum(np.vstack([[0, 0, 0], 0.05 * rng.standard_normal((20, 3))
+                                 + [0.05, 0, 0]]), axis=0)
+    rates = rng.standard_normal(nodes.shape)
+    axes = Rotation.random(random_state=seed).as_matrix()
+    head = Ellipsoid((0.04, 0.025, 0.01), (-0.04, 0.01, 0.0),
+                     tuple(map(tuple, axes)))
+    return nodes, rates, head
+
+
+def test_rotating_translating_and_mirroring_the_body_frame_moves_the_twist_with_it():
+    filament = Filament(10, 3.0, 0.5)
+    nodes, rates, head = random_swimmer(1)
+    u, w = np.split(rigid_velocity_3d(filament, nodes, rates, head), 2)
+    q = Rotation.random(random_state=7).as_matrix()
+    turned = Ellipsoid(head.semi_axes, tuple(q @ head.centre),
+                       tuple(map(tuple, np.asarray(head.axes) @ q.T)))
+    u2, w2 = np.split(rigid_velocity_3d(filament, nodes @ q.T, rates @ q.T, turned), 2)
+    np.testing.assert_allclose(u2, q @ u, atol=1e-12 * np.abs(u).max())
+    np.testing.assert_allclose(w2, q @ w, atol=1e-12 * np.abs(w).max())
+    d = np.array([0.3, -0.2, 0.1])
+    moved = Ellipsoid(head.semi_axes, tuple(np.asarray(head.centre) + d), head.axes)
+    u3, w3 = np.split(rigid_velocity_3d(filament, nodes + d, rates, moved), 2)
+    np.testing.assert_allclose(w3, w, atol=1e-12 * np.abs(w).max())
+    np.testing.assert_allclose(u3, u - np.cross(w, d), atol=1e-12 * np.abs(u).max())
+    p = np.diag([1.0, 1.0, -1.0])  # a mirror image: Omega is a pseudovector
+    mirrored = Ellipsoid(head.semi_axes, tuple(p @ head.centre),
+                         tuple(map(tuple, np.asarray(head.axes) @ p)))
+    u4, w4 = np.split(rigid_velocity_3d(filament, nodes @ p, rates @ p, mirrored), 2)
+    np.testing.assert_allclose(u4, p @ u, atol=1e-12 * np.abs(u).max())
+    np.testing.assert_allclose(w4, -p @ w, atol=1e-12 * np.abs(w).max())
+    np.testing.assert_allclose(rigid_velocity_3d(filament, nodes, -rates, head),
+                               -np.concatenate([u, w]), rtol=1e-13)  # time reversal
+
+
+def helical_wave(amplitude=0.1, wavenumber=2 * np.pi * 1.5, omega=2 * np.pi, n=60):
+    """A helical travelling wave along x (body frame) with a growing envelope."""
+    s = np.linspace(0.0, 1.0, n)
+    env = np.minimum(1.0, 4 * s)
+
+    def nodes(t):
+        phase = wavenumber * s - omega * t
+        return np.column_stack([s, amplitude * env * np.cos(phase),
+                                amplitude * env * np.sin(phase)])
+
+    def rates(t):
+        phase = wavenumber * s - omega * t
+        return np.column_stack([np.zeros(n), amplitude * env * omega * np.sin(phase),
+                                -amplitude * env * omega * np.cos(phase)])
+
+    return nodes, rates
+
+
+def test_the_path_converges_as_the_fourth_power_of_the_step():
+    filament = Filament(10, 3.0, 0.5)
+    head = Ellipsoid((0.05, 0.03, 0.012), (-0.05, 0.0, 0.0))
+    nodes, rates = helical_wave()
+    ends = {n: swim_3d(filament, nodes, rates, 0.0, 1.0, n, head).isel(time=-1)
+            for n in (10, 20, 40, 320)}
+    ref = ends[320]
+    err = [np.abs(ends[n].position - ref.position).max() + np.abs(
+        ends[n].rotation - ref.rotation).max() for n in (10, 20, 40)]
+    assert float(np.abs(ref.position).max()) > 1e-3  # it swims
+    assert 12 < float(err[0] / err[1]) < 20 and 12 < float(err[1] / err[2]) < 20
+    r = ref.rotation.values
+    np.testing.assert_allclose(r @ r.T, np.eye(3), atol=1e-14)
+
+
+def test_the_frames_rate_is_the_shapes_rate_at_nine_frames_a_beat():
+    """A beat of 10.26 Hz sampled at 90 fps (8.8 frames a beat), the public cell's: the
+    spline's rate is within 0.5 % of the exact one between frames, away from the ends."""
+    t = np.arange(272) / 90.0
+    f = 10.26
+    x = np.zeros((272, 2, 3))
+    x[:, 0, 0], x[:, 1, 1] = np.cos(2 * np.pi * f * t), np.sin(2 * np.pi * f * t)
+    gait = FrameGait(t, x)
+    inner = np.linspace(0.2, 2.8, 501)
+    rate = np.array([gait.rate(s)[0, 0] for s in inner])
+    exact = -2 * np.pi * f * np.sin(2 * np.pi * f * inner)
+    assert np.abs(rate - exact).max() < 5e-3 * 2 * np.pi * f
+    np.testing.assert_allclose(gait.shape(t[5]), x[5], atol=1e-12)
+    with pytest.raises(ValueError, match="times must increase"):
+        FrameGait(t[::-1], x)
+
+
+def test_three_d_stokeslets_are_refused_in_one_line():
+    with pytest.raises(ValueError, match="resistive force theory only"):
+        rigid_velocity_3d(Filament(10, 3.0, hydrodynamics="stokeslets", filament_radius=0.05),
+                          helix(20), np.zeros((20, 3)))
