@@ -20,8 +20,9 @@ _MODULES = {
     ".errors": "GeometryWarning SparseCircleWarning",
     "units": "PN_UM2_PER_N_M2 drag_coefficients modulus_unit_pn_um2",
     "swimming": "CircleGait LineGait swim rotate",
-    "head": "Ellipsoid ellipsoid_drag twist_matrix HUMAN_HEAD_UM",
-    "swimming3d": "quadrature_points body_resistance rigid_velocity_3d FrameGait swim_3d",
+    "head": "Ellipsoid ellipsoid_drag HUMAN_HEAD_UM",
+    "polyline": "checked_nodes quadrature_points segment_points twist_maps",
+    "swimming3d": "body_resistance rigid_velocity_3d FrameGait swim_3d",
     "gauge": "connection curvature mean_body_velocity",
     "solvable": "inverse_elasticity chain_elasticity integrate_chain filament_kernel",
 }

@@ -28,7 +28,9 @@ from dataclasses import dataclass
 import numpy as np
 import numpy.typing as npt
 
-__all__ = ["Ellipsoid", "ellipsoid_drag", "HUMAN_HEAD_UM", "twist_matrix"]
+from .polyline import twist_maps
+
+__all__ = ["Ellipsoid", "ellipsoid_drag", "HUMAN_HEAD_UM"]
 
 #: Full axes (length, width, thickness) of the human sperm head in um (module docstring).
 HUMAN_HEAD_UM = (4.5, 2.8, 1.12)
@@ -63,18 +65,6 @@ def ellipsoid_drag(semi_axes: npt.ArrayLike,
     torque = 16 * np.pi * viscosity * (sq[j] + sq[k]) / (3 * (sq[j] * alpha[j]
                                                              + sq[k] * alpha[k]))
     return force, torque
-
-
-def _cross_matrix(v: npt.ArrayLike) -> np.ndarray:
-    """``[v]x``, the matrix of ``w -> v x w``."""
-    x, y, z = np.asarray(v, dtype=float)
-    return np.array([[0.0, -z, y], [z, 0.0, -x], [-y, x, 0.0]])
-
-
-def twist_matrix(point: npt.ArrayLike) -> np.ndarray:
-    """The 3 x 6 map from a twist ``(U, Omega)`` about the origin to the velocity
-    ``U + Omega x point`` of a point."""
-    return np.hstack([np.eye(3), -_cross_matrix(point)])
 
 
 @dataclass(frozen=True)
@@ -120,5 +110,28 @@ class Ellipsoid:
         local[:3, :3] = rows.T @ np.diag(force) @ rows
         local[3:, 3:] = rows.T @ np.diag(torque) @ rows
         move = np.eye(6)
-        move[:3, :] = twist_matrix(self.centre)  # the centre's velocity, the rotation
+        move[:3, :] = twist_maps([self.centre])[0]  # the centre's velocity, the rotation
         return move.T @ local @ move
+
+    def surface(self, n_points: int) -> tuple[np.ndarray, np.ndarray]:
+        """Surface points for regularized Stokeslets and their blob parameters.
+
+        The sphere's quasi-uniform lattice (:func:`oddehd.filament.stokeslets.sphere_surface`)
+        stretched onto the ellipsoid; the blob is ``SURFACE_BLOB_PER_SPACING`` times the
+        mean spacing ``sqrt(area / n)`` (the area by Thomsen's formula, within 1.1 %).
+        """
+        from .stokeslets import SURFACE_BLOB_PER_SPACING, sphere_surface
+
+        unit, _ = sphere_surface(n_points, 1.0)
+        a = np.asarray(self.semi_axes, dtype=float)
+        p = 1.6075
+        area = 4 * np.pi * ((a[0]**p * a[1]**p + a[0]**p * a[2]**p + a[1]**p * a[2]**p)
+                            / 3) ** (1 / p)
+        eps = np.full(len(unit), SURFACE_BLOB_PER_SPACING * np.sqrt(area / len(unit)))
+        return np.asarray(self.centre) + (unit * a) @ np.asarray(self.axes, dtype=float), eps
+
+    def inside(self, points: npt.ArrayLike) -> np.ndarray:
+        """Whether each point is inside the ellipsoid."""
+        local = (np.asarray(points, dtype=float) - np.asarray(self.centre)) @ np.asarray(
+            self.axes).T
+        return np.sum((local / np.asarray(self.semi_axes)) ** 2, axis=1) < 1.0

@@ -19,7 +19,12 @@ and the head as surface points, in one solve, so that all parts interact.  With 
 point velocities ``u = T zdot`` and the point mobility ``u = S f``, the generalised
 forces are ``T^T f`` and ``M = T^T S^-1 T``.
 
-A new model is a class with the same four methods, added to the registry.
+In three dimensions (:mod:`oddehd.filament.swimming3d`) each model's ``body_resistance``
+gives, for a centreline of nodes in its body frame and a rigid head, the 6 x 6
+resistance ``A`` to the body's twist ``(U, Omega)`` and the coupling ``C`` of the node
+rates, so that the swimmer is force- and torque-free when ``A (U, Omega) = -C Xdot``.
+
+A new model is a class with the same five methods, added to the registry.
 """
 
 from __future__ import annotations
@@ -32,6 +37,7 @@ import numpy.typing as npt
 from .kinematics import centreline, coordinate_twists, link_angles
 
 if TYPE_CHECKING:  # the filament holds its model: no import at run time
+    from .head import Ellipsoid
     from .hydrodynamics import Filament
 
 __all__ = ["RFT", "Stokeslets", "RESISTANCE_MODELS"]
@@ -93,6 +99,23 @@ class RFT:
         xi, first = coordinate_twists(p)
         upper = xi @ np.einsum("bkl,bl->kb", tail[first], xi)
         return np.triu(upper) + np.triu(upper, 1).T
+
+
+    def body_resistance(self, filament: Filament, nodes: npt.ArrayLike,
+                        head: Ellipsoid | None) -> tuple[np.ndarray, np.ndarray]:
+        """3-D: ``(A, C)`` (module docstring) of a polyline, the local drag per length
+        ``xi_par t t + xi_perp (I - t t)`` integrated exactly along each segment, and the
+        head's exact resistance, without interaction."""
+        from .polyline import quadrature_points, twist_maps
+
+        points, tangents, weights, interp = quadrature_points(nodes)
+        tt = tangents[:, :, None] * tangents[:, None, :]
+        xi = filament.xi_par * tt + filament.xi_perp * (np.eye(3) - tt)
+        gxi = np.einsum("pia,pij->paj", twist_maps(points), xi * weights[:, None, None])
+        a = np.einsum("paj,pjb->ab", gxi, twist_maps(points))
+        if head is not None:
+            a = a + head.resistance(filament.viscosity)
+        return 0.5 * (a + a.T), np.einsum("paj,pn->anj", gxi, interp)
 
 
 class Stokeslets:
@@ -182,6 +205,40 @@ class Stokeslets:
         factor = cho_factor(s, overwrite_a=True, check_finite=False)  # S is ours
         m = blas.dgemm(1.0, t, cho_solve(factor, t, check_finite=False), trans_a=True)
         return 0.5 * (m + m.T)
+
+    def body_resistance(self, filament: Filament, nodes: npt.ArrayLike,
+                        head: Ellipsoid | None) -> tuple[np.ndarray, np.ndarray]:
+        """3-D: ``(A, C)`` (module docstring): ``points_per_link`` Stokeslets on each
+        segment (blob ``filament_radius``) and ``head_points`` on the head's surface, in
+        one solve, ``A = G^T S^-1 G`` and ``C = G^T S^-1 P`` with ``G`` the twists' and
+        ``P`` the node rates' point velocities (filament points inside the head are left
+        out: the head's surface carries their force)."""
+        from scipy.linalg import blas, cho_factor, cho_solve
+
+        from .polyline import checked_nodes, segment_points, twist_maps
+        from .stokeslets import LINE_BLOB_PER_RADIUS, regularized_stokeslet
+
+        x, length = checked_nodes(nodes)
+        k = filament.points_per_link
+        if length.max() / k > filament.filament_radius:
+            raise ValueError(
+                f"Stokeslets {length.max() / k:.3g} apart are too sparse for the blob of "
+                f"radius filament_radius = {filament.filament_radius}: raise points_per_link")
+        points, interp = segment_points(x, (np.arange(k) + 0.5) / k)
+        eps = np.full(len(points), LINE_BLOB_PER_RADIUS * filament.filament_radius)
+        if head is not None:
+            keep = ~head.inside(points)
+            surface, surface_eps = head.surface(filament.head_points)
+            points = np.concatenate([points[keep], surface])
+            eps = np.concatenate([eps[keep], surface_eps])
+            interp = np.vstack([interp[keep], np.zeros((len(surface), len(x)))])
+        g = twist_maps(points).reshape(-1, 6)  # (point x component, twist)
+        factor = cho_factor(regularized_stokeslet(points, eps, filament.viscosity),
+                            overwrite_a=True, check_finite=False)
+        y = cho_solve(factor, g, check_finite=False)  # S^-1 G; C = (S^-1 G)^T P (S = S^T)
+        a = blas.dgemm(1.0, g, y, trans_a=True)
+        c = np.einsum("pja,pn->anj", y.reshape(len(points), 3, 6), interp)
+        return 0.5 * (a + a.T), c
 
 
 #: The resistance models by name (``Filament(hydrodynamics=...)``, the config's

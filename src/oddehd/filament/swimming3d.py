@@ -5,17 +5,12 @@ The swimmer's centreline is given in its body frame (the frame of the head, or o
 first link of a headless filament) as nodes ``X_k(t)`` and their rates ``Xdot_k(t)``;
 in the laboratory a point is at ``x = r + R X`` and moves with
 ``R (Xdot + U + Omega x X)``, ``(U, Omega)`` the body-frame twist of the frame about
-its origin.  Resistive force theory in 3-D (the local drag
-``xi_par t t + xi_perp (I - t t)`` per length, the :class:`Filament`'s ``xi_par`` and
-``xi_perp``), integrated along each straight segment between nodes by two-point
-Gauss-Legendre quadrature (exact: the velocity is linear along a segment, the torque
-density quadratic), and a rigid head (:class:`oddehd.filament.head.Ellipsoid`, or the
-filament's spherical head) with its exact resistance, without interaction, give
-
-    A (U, Omega) = -b,   A = sum_g G_g^T Xi_g G_g + A_head,   b = sum_g G_g^T Xi_g Xdot_g,
-
-``G_g`` the twist-to-velocity map of a quadrature point.  For a planar centreline this
-is the planar N-link filament's force-free velocity
+its origin.  The filament's resistance model gives the 6 x 6 resistance ``A`` to the
+twist and the coupling ``C`` of the node rates
+(:mod:`oddehd.filament.resistance`: RFT in 3-D, exact along each straight segment, with
+a head's exact resistance; or regularized Stokeslets on the segments and the head's
+surface, in one solve); force- and torque-free, ``A (U, Omega) = -C Xdot``.  For a
+planar centreline with RFT this is the planar N-link filament's force-free velocity
 (:meth:`oddehd.filament.hydrodynamics.Filament.rigid_velocity`; a test compares them).
 
 Lengths are in units of the flagellum (the :class:`Filament`'s length 1); time in any
@@ -25,6 +20,7 @@ unit, which the velocities carry.
 from __future__ import annotations
 
 from collections.abc import Callable
+
 import numpy as np
 import numpy.typing as npt
 import xarray as xr
@@ -32,60 +28,7 @@ import xarray as xr
 from .head import Ellipsoid
 from .hydrodynamics import Filament
 
-__all__ = ["quadrature_points", "body_resistance", "rigid_velocity_3d", "FrameGait",
-           "swim_3d"]
-
-#: Two-point Gauss-Legendre nodes on a segment, as fractions of its length.
-_GAUSS = 0.5 * (1.0 + np.array([-1.0, 1.0]) / np.sqrt(3.0))
-
-
-def quadrature_points(nodes: npt.ArrayLike) -> tuple[np.ndarray, np.ndarray, np.ndarray,
-                                                     np.ndarray]:
-    """Two Gauss points on each segment of a polyline.
-
-    Parameters
-    ----------
-    nodes : array_like, shape (n_nodes, 3)
-
-    Returns
-    -------
-    points : numpy.ndarray, shape (2 (n_nodes - 1), 3)
-    tangents : numpy.ndarray, shape (2 (n_nodes - 1), 3)
-        Unit tangents of their segments.
-    weights : numpy.ndarray, shape (2 (n_nodes - 1),)
-        Half the segment length each.
-    interpolation : numpy.ndarray, shape (2 (n_nodes - 1), n_nodes)
-        Node values to point values (linear along each segment).
-    """
-    x = np.asarray(nodes, dtype=float)
-    if x.ndim != 2 or x.shape[1] != 3 or len(x) < 2:
-        raise ValueError(f"nodes must be an (n_nodes >= 2, 3) array, got shape {x.shape}")
-    seg = np.diff(x, axis=0)
-    length = np.linalg.norm(seg, axis=1)
-    if not np.all(length > 0):
-        raise ValueError("two consecutive nodes coincide: a segment has no length")
-    n = len(seg)
-    points = (x[:-1, None, :] + _GAUSS[None, :, None] * seg[:, None, :]).reshape(-1, 3)
-    tangents = np.repeat(seg / length[:, None], 2, axis=0)
-    weights = np.repeat(length / 2.0, 2)
-    interpolation = np.zeros((2 * n, n + 1))
-    rows = np.arange(2 * n)
-    first = np.repeat(np.arange(n), 2)
-    interpolation[rows, first] = 1.0 - np.tile(_GAUSS, n)
-    interpolation[rows, first + 1] = np.tile(_GAUSS, n)
-    return points, tangents, weights, interpolation
-
-
-def _twist_maps(points: np.ndarray) -> np.ndarray:
-    """(n, 3, 6): for each point the map from a twist about the origin to its velocity."""
-    g = np.zeros((len(points), 3, 6))
-    g[:, [0, 1, 2], [0, 1, 2]] = 1.0
-    x, y, z = points.T
-    # -[p]x: the velocity Omega x p
-    g[:, 0, 4], g[:, 0, 5] = z, -y
-    g[:, 1, 3], g[:, 1, 5] = -z, x
-    g[:, 2, 3], g[:, 2, 4] = y, -x
-    return g
+__all__ = ["body_resistance", "rigid_velocity_3d", "FrameGait", "swim_3d"]
 
 
 def _head_of(filament: Filament, head: Ellipsoid | None) -> Ellipsoid | None:
@@ -97,15 +40,17 @@ def _head_of(filament: Filament, head: Ellipsoid | None) -> Ellipsoid | None:
 
 
 def body_resistance(filament: Filament, nodes: npt.ArrayLike,
-                    head: Ellipsoid | None = None) -> tuple[np.ndarray, np.ndarray,
-                                                            np.ndarray]:
-    """The swimmer's 6 x 6 resistance to rigid twists and what it needs for the rates.
+                    head: Ellipsoid | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """The swimmer's 6 x 6 resistance to rigid twists and the coupling of its node rates,
+    by the filament's resistance model
+    (:meth:`oddehd.filament.resistance.RFT.body_resistance`,
+    :meth:`oddehd.filament.resistance.Stokeslets.body_resistance`).
 
     Parameters
     ----------
     filament : Filament
-        Its ``xi_par``, ``xi_perp`` and ``viscosity`` (RFT only: 3-D Stokeslets are not
-        built yet).
+        Its resistance model, ``xi_par``, ``xi_perp``, ``viscosity`` and, for Stokeslets,
+        ``filament_radius``, ``points_per_link`` (per segment) and ``head_points``.
     nodes : array_like, shape (n_nodes, 3)
         Body-frame centreline.
     head : Ellipsoid, optional
@@ -115,25 +60,9 @@ def body_resistance(filament: Filament, nodes: npt.ArrayLike,
     -------
     resistance : numpy.ndarray, shape (6, 6)
     coupling : numpy.ndarray, shape (6, n_nodes, 3)
-        ``b = coupling . Xdot`` (the force and torque the node rates need).
-    points : numpy.ndarray
-        The quadrature points (:func:`quadrature_points`).
+        The force and torque that the node rates need: ``b = coupling . Xdot``.
     """
-    if filament.hydrodynamics != "rft":
-        raise ValueError(f"3-D swimming has resistive force theory only, not "
-                         f"{filament.hydrodynamics!r}: use hydrodynamics='rft'")
-    points, tangents, weights, interp = quadrature_points(nodes)
-    tt = tangents[:, :, None] * tangents[:, None, :]
-    xi = filament.xi_par * tt + filament.xi_perp * (np.eye(3) - tt)
-    xi *= weights[:, None, None]
-    g = _twist_maps(points)
-    gxi = np.einsum("pia,pij->paj", g, xi)  # G^T Xi
-    resistance = np.einsum("paj,pjb->ab", gxi, g)
-    body = _head_of(filament, head)
-    if body is not None:
-        resistance = resistance + body.resistance(filament.viscosity)
-    coupling = np.einsum("paj,pn->anj", gxi, interp)
-    return 0.5 * (resistance + resistance.T), coupling, points
+    return filament.resistance_model.body_resistance(filament, nodes, _head_of(filament, head))
 
 
 def rigid_velocity_3d(filament: Filament, nodes: npt.ArrayLike, rates: npt.ArrayLike,
@@ -153,7 +82,7 @@ def rigid_velocity_3d(filament: Filament, nodes: npt.ArrayLike, rates: npt.Array
     numpy.ndarray, shape (6,)
         ``U`` (velocity of the body origin) and ``Omega``, in the body frame.
     """
-    resistance, coupling, _ = body_resistance(filament, nodes, head)
+    resistance, coupling = body_resistance(filament, nodes, head)
     b = np.einsum("anj,nj->a", coupling, np.asarray(rates, dtype=float))
     return -np.linalg.solve(resistance, b)
 

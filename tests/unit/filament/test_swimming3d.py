@@ -207,7 +207,63 @@ def test_the_frames_rate_is_the_shapes_rate_at_nine_frames_a_beat():
         FrameGait(t[::-1], x)
 
 
-def test_three_d_stokeslets_are_refused_in_one_line():
-    with pytest.raises(ValueError, match="resistive force theory only"):
-        rigid_velocity_3d(Filament(10, 3.0, hydrodynamics="stokeslets", filament_radius=0.05),
-                          helix(20), np.zeros((20, 3)))
+
+
+@pytest.mark.parametrize("head_radius", [0.0, 0.05])
+def test_planar_stokeslets_in_3d_are_the_planar_stokeslets(head_radius):
+    """The same points, blobs and head surface: the 3-D solve of a planar shape is the
+    planar Stokeslet filament's (which drops the z components by symmetry) to 1e-10."""
+    filament = Filament(20, 3.0, hydrodynamics="stokeslets", head_radius=head_radius,
+                        filament_radius=0.02, points_per_link=3, head_points=100)
+    sigma, sigma_dot, nodes, rates = planar_state(20, 1)
+    planar = filament.rigid_velocity(sigma, sigma_dot)
+    twist = rigid_velocity_3d(filament, nodes, rates)
+    np.testing.assert_allclose(twist[[0, 1, 5]], planar, rtol=1e-10,
+                               atol=1e-10 * np.abs(planar).max())
+    assert np.all(np.abs(twist[[2, 3, 4]]) < 1e-12 * np.abs(planar).max())
+
+
+def test_the_stokeslet_head_has_the_ellipsoids_exact_drag():
+    """Surface Stokeslets on the human head's ellipsoid (aspect 4) against its exact
+    resistance: within 3 % at 300 points, 1.5 % at 1200."""
+    from oddehd.filament.head import HUMAN_HEAD_UM
+    from oddehd.filament.polyline import twist_maps
+    from oddehd.filament.stokeslets import regularized_stokeslet
+
+    head = Ellipsoid(tuple(np.array(HUMAN_HEAD_UM) / 2))
+    exact = np.concatenate(ellipsoid_drag(head.semi_axes))
+    for n, tol in ((300, 0.03), (1200, 0.015)):
+        points, eps = head.surface(n)
+        g = twist_maps(points).reshape(-1, 6)
+        resistance = g.T @ np.linalg.solve(regularized_stokeslet(points, eps, 1.0), g)
+        assert np.abs(np.diag(resistance) / exact - 1).max() < tol, n
+
+
+def test_stokeslets_tend_to_rft_with_the_slender_body_log_correction():
+    """A non-planar travelling wave: Stokeslets against RFT with the same (spheroid)
+    calibration differ by O(1 / ln(L / a)) (Lighthill 1976): the relative difference of
+    the twist falls as the radius shrinks, and times ln(1 / a) it stays near 0.23."""
+    s = np.linspace(0.0, 1.0, 61)
+    phase = 2 * np.pi * 1.2 * s - 0.2 * np.pi
+    nodes = np.column_stack([s, 0.08 * np.sin(phase), 0.04 * np.sin(phase + 1.0)])
+    rates = np.column_stack([0 * s, -0.08 * 2 * np.pi * np.cos(phase),
+                             -0.04 * 2 * np.pi * np.cos(phase + 1.0)])
+    segment = np.linalg.norm(np.diff(nodes, axis=0), axis=1).max()
+    scaled = []
+    for a in (1e-2, 3e-3, 1e-3):
+        par, perp, _ = spheroid_drag(1.0, a)
+        rft = rigid_velocity_3d(Filament(60, 3.0, par / perp, filament_radius=a), nodes, rates)
+        stokes = rigid_velocity_3d(
+            Filament(60, 3.0, hydrodynamics="stokeslets", filament_radius=a,
+                     points_per_link=int(np.ceil(segment / a))), nodes, rates)
+        scaled.append(np.linalg.norm(stokes - rft) / np.linalg.norm(rft) * np.log(1 / a))
+    assert scaled[0] / np.log(1e2) > scaled[1] / np.log(1 / 3e-3) > scaled[2] / np.log(1e3)
+    assert 0.15 < min(scaled) and max(scaled) < 0.35 and max(scaled) / min(scaled) < 1.1
+
+
+def test_sparse_stokeslets_are_refused_in_one_line():
+    """The filament's own check passes (200 links); the centreline's long segments not."""
+    filament = Filament(200, 3.0, hydrodynamics="stokeslets", filament_radius=0.01,
+                        points_per_link=2)
+    with pytest.raises(ValueError, match="0.0[0-9]+ apart are too sparse .* points_per_link"):
+        rigid_velocity_3d(filament, helix(20), np.zeros((20, 3)))
