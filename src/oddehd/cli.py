@@ -17,6 +17,7 @@ output file is replaced atomically, and never one that is the input.
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 import warnings
 from collections.abc import Callable, Sequence
@@ -108,7 +109,7 @@ def _compute(args: argparse.Namespace
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``oddehd`` command."""
-    from .stopping import Stopped, stop_on_signals, stopped_status
+    from .stopping import CALLBACK_LIBRARIES, Stopped, stop_on_signals, stopped_status
 
     def say(signame: str) -> None:
         print(f"oddehd: stopped by {signame}", file=sys.stderr, flush=True)
@@ -120,6 +121,13 @@ def main(argv: Sequence[str] | None = None) -> int:
     except (Stopped, KeyboardInterrupt) as err:
         signame, status = stopped_status(err)
         say(signame)
+        if any(lib in sys.modules for lib in CALLBACK_LIBRARIES):
+            # JAX's threads may call into Python while the interpreter finalizes after a
+            # stop (1 of 50 stopped fits aborted: "PyThreadState_Get ... finalizing"):
+            # end here, as the watchdog does (the writers have removed their files).
+            sys.stdout.flush()
+            sys.stderr.flush()
+            os._exit(status)
         return status
 
 

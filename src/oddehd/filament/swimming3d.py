@@ -28,7 +28,7 @@ import xarray as xr
 from .head import Ellipsoid
 from .hydrodynamics import Filament
 
-__all__ = ["body_resistance", "rigid_velocity_3d", "FrameGait", "swim_3d"]
+__all__ = ["body_resistance", "rigid_velocity_3d", "PhaseGait", "integrate_path", "swim_3d"]
 
 
 def _head_of(filament: Filament, head: Ellipsoid | None) -> Ellipsoid | None:
@@ -87,69 +87,98 @@ def rigid_velocity_3d(filament: Filament, nodes: npt.ArrayLike, rates: npt.Array
     return -np.linalg.solve(resistance, b)
 
 
-class FrameGait:
-    """A body-frame centreline known at frames, as a function of time: each coordinate
-    of each node a cubic spline in time (:func:`scipy.interpolate.make_interp_spline`,
-    not-a-knot), its derivative the rate.
+class PhaseGait:
+    """A periodic body-frame beat: each node's coordinates a Fourier series in the beat's
+    phase, the phase advancing at a constant rate, ``phase(t) = phase0 + 2 pi f t``.
 
-    At 90 frames per s a beat of 10 Hz has 9 frames: the spline's rate of a harmonic
-    of the beat is then within 0.5 % of the exact one (a test measures it).
+    At 90 frames per s a beat of 10 Hz has only 9 frames, and a record's frames are
+    irregular (a frame tracked badly moves every node at once): differences or splines
+    in time give rates with spikes.  :meth:`fit` instead fits the series by least squares
+    to all the frames of many beats at their own phases, so that the shape is the
+    record's mean beat and the rate its exact derivative, ``2 pi f dX/dphase``.
 
     Parameters
     ----------
-    times : array_like, shape (n_frames,)
-        Increasing, at least 4.
-    nodes : array_like, shape (n_frames, n_nodes, 3)
+    coefficients : numpy.ndarray, shape (2 n_harmonics + 1, n_nodes, 3)
+        Mean, then cosine and sine of each harmonic.
+    frequency : float
+        Beat frequency (cycles per time unit; its sign the direction of the phase).
+    phase0 : float
+        Phase at time 0 (rad).
     """
 
-    def __init__(self, times: npt.ArrayLike, nodes: npt.ArrayLike) -> None:
-        from scipy.interpolate import make_interp_spline
+    def __init__(self, coefficients: npt.ArrayLike, frequency: float,
+                 phase0: float = 0.0) -> None:
+        c = np.asarray(coefficients, dtype=float)
+        if c.ndim != 3 or c.shape[0] % 2 != 1 or c.shape[2] != 3:
+            raise ValueError(f"coefficients must be on (2 n_harmonics + 1, node, 3), "
+                             f"got shape {c.shape}")
+        if not np.isfinite(frequency) or frequency == 0:
+            raise ValueError(f"the beat frequency must be finite and non-zero, got {frequency}")
+        self.coefficients, self.frequency, self.phase0 = c, float(frequency), float(phase0)
 
-        t = np.asarray(times, dtype=float)
-        x = np.asarray(nodes, dtype=float)
-        if x.ndim != 3 or x.shape[0] != t.size or x.shape[2] != 3 or t.size < 4:
-            raise ValueError(f"a frame gait needs nodes on (time >= 4, node, 3) matching "
-                             f"{t.size} times, got shape {x.shape}")
-        if not np.all(np.diff(t) > 0):
-            raise ValueError("the frames' times must increase")
-        self.times, self.nodes = t, x
-        self._spline = make_interp_spline(t, x, k=3, axis=0)
-        self._derivative = self._spline.derivative()
+    @property
+    def n_harmonics(self) -> int:
+        return (self.coefficients.shape[0] - 1) // 2
+
+    def _basis(self, phase: float, derivative: bool) -> np.ndarray:
+        k = np.arange(1, self.n_harmonics + 1)
+        if derivative:
+            return np.concatenate([[0.0], -k * np.sin(k * phase), k * np.cos(k * phase)])
+        return np.concatenate([[1.0], np.cos(k * phase), np.sin(k * phase)])
+
+    def phase(self, t: float) -> float:
+        """The beat's phase at time ``t`` (rad)."""
+        return self.phase0 + 2 * np.pi * self.frequency * t
 
     def shape(self, t: float) -> np.ndarray:
         """Nodes at time ``t``."""
-        return np.asarray(self._spline(t))
+        return np.tensordot(self._basis(self.phase(t), False), self.coefficients, axes=1)
 
     def rate(self, t: float) -> np.ndarray:
         """Rates of the nodes at time ``t``."""
-        return np.asarray(self._derivative(t))
+        return 2 * np.pi * self.frequency * np.tensordot(
+            self._basis(self.phase(t), True), self.coefficients, axes=1)
+
+    @classmethod
+    def fit(cls, times: npt.ArrayLike, nodes: npt.ArrayLike, phase: npt.ArrayLike,
+            n_harmonics: int) -> PhaseGait:
+        """The beat of frames ``nodes`` (time, node, 3) at ``times`` whose beat phase is
+        ``phase`` (rad, unwrapped): the frequency and phase0 by a straight line through
+        the phase, the series by least squares at each frame's own phase."""
+        t = np.asarray(times, dtype=float)
+        x = np.asarray(nodes, dtype=float)
+        ph = np.asarray(phase, dtype=float)
+        if x.ndim != 3 or x.shape[0] != t.size or ph.shape != t.shape or x.shape[2] != 3:
+            raise ValueError(f"a beat fit needs nodes on (time, node, 3) and a phase per "
+                             f"frame: {t.size} times, nodes {x.shape}, phase {ph.shape}")
+        turns = abs(ph[-1] - ph[0]) / (2 * np.pi)
+        if t.size < 2 * (2 * n_harmonics + 1) or turns < 1:
+            raise ValueError(f"{t.size} frames over {turns:.2f} beats are too few for "
+                             f"{n_harmonics} harmonics")
+        slope, phase0 = np.polyfit(t, ph, 1)
+        gait = cls(np.zeros((2 * n_harmonics + 1, x.shape[1], 3)), slope / (2 * np.pi),
+                   phase0)
+        design = np.array([gait._basis(p, False) for p in ph])
+        coef, *_ = np.linalg.lstsq(design, x.reshape(t.size, -1), rcond=None)
+        return cls(coef.reshape(-1, x.shape[1], 3), slope / (2 * np.pi), phase0)
 
 
-def swim_3d(filament: Filament, shape: Callable[[float], np.ndarray],
-            rate: Callable[[float], np.ndarray], t_start: float, t_end: float, n_steps: int,
-            head: Ellipsoid | None = None) -> xr.Dataset:
-    """The laboratory path and orientation of a free swimmer.
+def integrate_path(twist: Callable[[float], np.ndarray], t_start: float, t_end: float,
+                   n_steps: int) -> xr.Dataset:
+    """The laboratory path and orientation of a body with the body-frame twist
+    ``twist(t) = (U, Omega)``.
 
-    ``r' = R U``, ``R' = R [Omega]x`` with ``(U, Omega)`` from
-    :func:`rigid_velocity_3d` are integrated by the classical fourth-order Runge-Kutta
-    scheme on the rotation matrix, projected back onto rotations after each step
-    (:meth:`scipy.spatial.transform.Rotation.from_matrix`): the error decreases as
+    ``r' = R U``, ``R' = R [Omega]x`` are integrated by the classical fourth-order
+    Runge-Kutta scheme on the rotation matrix, projected back onto rotations after each
+    step (:meth:`scipy.spatial.transform.Rotation.from_matrix`): the error decreases as
     ``dt**4``.  The body frame starts at the laboratory's.
-
-    Parameters
-    ----------
-    filament : Filament
-    shape, rate : callable
-        Body-frame nodes and their rates at a time (:class:`FrameGait`).
-    t_start, t_end : float
-    n_steps : int
-    head : Ellipsoid, optional
 
     Returns
     -------
     xarray.Dataset
-        ``position`` (of the body origin) and ``rotation`` (the matrix ``R``) on
-        ``time``, and the body-frame ``velocity`` and ``angular_velocity``.
+        ``position`` (of the body origin) and ``rotation`` (the matrix ``R``, body axes
+        as columns) on ``time``, and the body-frame ``velocity`` and ``angular_velocity``.
     """
     from scipy.spatial.transform import Rotation
 
@@ -157,15 +186,9 @@ def swim_3d(filament: Filament, shape: Callable[[float], np.ndarray],
         raise ValueError(f"n_steps must be at least 1, got {n_steps}")
     times = np.linspace(t_start, t_end, n_steps + 1)
     dt = (t_end - t_start) / n_steps
-    cache: dict[float, np.ndarray] = {}
-
-    def twist(t: float) -> np.ndarray:
-        if t not in cache:
-            cache[t] = rigid_velocity_3d(filament, shape(t), rate(t), head)
-        return cache[t]
 
     def rhs(t: float, rot: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        u, w = np.split(twist(t), 2)
+        u, w = np.split(np.asarray(twist(t), dtype=float), 2)
         cross = np.array([[0.0, -w[2], w[1]], [w[2], 0.0, -w[0]], [-w[1], w[0], 0.0]])
         return rot @ u, rot @ cross
 
@@ -173,16 +196,15 @@ def swim_3d(filament: Filament, shape: Callable[[float], np.ndarray],
     rotation = np.empty((n_steps + 1, 3, 3))
     rotation[0] = np.eye(3)
     for k, t in enumerate(times[:-1]):
-        r, rot = position[k], rotation[k]
+        rot = rotation[k]
         v1, a1 = rhs(t, rot)
         v2, a2 = rhs(t + dt / 2, rot + dt / 2 * a1)
         v3, a3 = rhs(t + dt / 2, rot + dt / 2 * a2)
         v4, a4 = rhs(t + dt, rot + dt * a3)
-        position[k + 1] = r + dt / 6 * (v1 + 2 * v2 + 2 * v3 + v4)
+        position[k + 1] = position[k] + dt / 6 * (v1 + 2 * v2 + 2 * v3 + v4)
         rotation[k + 1] = Rotation.from_matrix(
             rot + dt / 6 * (a1 + 2 * a2 + 2 * a3 + a4)).as_matrix()
     twists = np.array([twist(float(t)) for t in times])
-    space = {"space": ("space", ["x", "y", "z"])}
     return xr.Dataset(
         {"position": (("time", "space"), position,
                       {"long_name": "laboratory position of the body origin",
@@ -195,6 +217,38 @@ def swim_3d(filament: Filament, shape: Callable[[float], np.ndarray],
          "angular_velocity": (("time", "body_axis"), twists[:, 3:],
                               {"long_name": "angular velocity, body frame",
                                "units": "rad per time unit"})},
-        coords={"time": ("time", times, {"long_name": "time"}), **space,
+        coords={"time": ("time", times, {"long_name": "time"}),
+                "space": ("space", ["x", "y", "z"]),
                 "body_axis": ("body_axis", ["x", "y", "z"])},
     )
+
+
+def swim_3d(filament: Filament, shape: Callable[[float], np.ndarray],
+            rate: Callable[[float], np.ndarray], t_start: float, t_end: float, n_steps: int,
+            head: Ellipsoid | None = None) -> xr.Dataset:
+    """The laboratory path of a free swimmer whose body-frame centreline and node rates
+    are ``shape(t)`` and ``rate(t)`` (:class:`PhaseGait`): :func:`integrate_path` of
+    :func:`rigid_velocity_3d` at each stage time.
+
+    Parameters
+    ----------
+    filament : Filament
+    shape, rate : callable
+    t_start, t_end : float
+    n_steps : int
+        RK4 steps.
+    head : Ellipsoid, optional
+
+    Returns
+    -------
+    xarray.Dataset
+        As :func:`integrate_path`.
+    """
+    cache: dict[float, np.ndarray] = {}
+
+    def twist(t: float) -> np.ndarray:
+        if t not in cache:
+            cache[t] = rigid_velocity_3d(filament, shape(t), rate(t), head)
+        return cache[t]
+
+    return integrate_path(twist, t_start, t_end, n_steps)

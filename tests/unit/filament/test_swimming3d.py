@@ -10,7 +10,7 @@ from oddehd.filament.hydrodynamics import Filament
 from oddehd.filament.kinematics import centreline, link_angles
 from oddehd.filament.stokeslets import spheroid_drag
 from oddehd.filament.swimming import CircleGait, swim
-from oddehd.filament.swimming3d import (FrameGait, body_resistance, rigid_velocity_3d,
+from oddehd.filament.swimming3d import (PhaseGait, body_resistance, rigid_velocity_3d,
                                         swim_3d)
 
 
@@ -190,23 +190,29 @@ def test_the_path_converges_as_the_fourth_power_of_the_step():
     np.testing.assert_allclose(r @ r.T, np.eye(3), atol=1e-14)
 
 
-def test_the_frames_rate_is_the_shapes_rate_at_nine_frames_a_beat():
-    """A beat of 10.26 Hz sampled at 90 fps (8.8 frames a beat), the public cell's: the
-    spline's rate is within 0.5 % of the exact one between frames, away from the ends."""
+def test_the_mean_beat_and_its_rate_are_recovered_from_irregular_frames():
+    """A beat of three harmonics, 272 frames at 90 fps (8.8 a beat, the public cell's)
+    whose phase wanders about its mean rate: fitted at each frame's own phase, the series
+    and the rate 2 pi f dX/dphase are exact to rounding; too few beats are refused."""
+    rng = np.random.default_rng(2)
+    coefficients = rng.standard_normal((7, 5, 3))
+    truth = PhaseGait(coefficients, 10.26, 0.4)
     t = np.arange(272) / 90.0
-    f = 10.26
-    x = np.zeros((272, 2, 3))
-    x[:, 0, 0], x[:, 1, 1] = np.cos(2 * np.pi * f * t), np.sin(2 * np.pi * f * t)
-    gait = FrameGait(t, x)
-    inner = np.linspace(0.2, 2.8, 501)
-    rate = np.array([gait.rate(s)[0, 0] for s in inner])
-    exact = -2 * np.pi * f * np.sin(2 * np.pi * f * inner)
-    assert np.abs(rate - exact).max() < 5e-3 * 2 * np.pi * f
-    np.testing.assert_allclose(gait.shape(t[5]), x[5], atol=1e-12)
-    with pytest.raises(ValueError, match="times must increase"):
-        FrameGait(t[::-1], x)
-
-
+    phase = truth.phase(t) + 0.3 * np.sin(2 * np.pi * 0.7 * t)  # a wandering beat
+    nodes = np.array([truth.shape((p - truth.phase0) / (2 * np.pi * truth.frequency))
+                      for p in phase])
+    fitted = PhaseGait.fit(t, nodes, phase, 3)
+    assert fitted.frequency == pytest.approx(10.26, rel=3e-3)  # the straight line
+    for s in (0.013, 0.5, 1.7):  # at equal phases, shape and rate agree
+        at = (fitted.phase(s) - truth.phase0) / (2 * np.pi * truth.frequency)
+        np.testing.assert_allclose(fitted.shape(s), truth.shape(at), atol=1e-10)
+        np.testing.assert_allclose(fitted.rate(s) / fitted.frequency,
+                                   truth.rate(at) / truth.frequency, atol=1e-9)
+    h = 1e-6
+    np.testing.assert_allclose(truth.rate(0.3), (truth.shape(0.3 + h) - truth.shape(0.3 - h))
+                               / (2 * h), rtol=1e-6)
+    with pytest.raises(ValueError, match="too few"):
+        PhaseGait.fit(t[:8], nodes[:8], phase[:8], 3)
 
 
 @pytest.mark.parametrize("head_radius", [0.0, 0.05])

@@ -1,0 +1,374 @@
+"""A cell's swimming in 3-D predicted from its beat, and measured from its path (Fig. 17).
+
+The beat comes from a record in the cell's frame (:func:`oddehd.data.frames.body_frame`:
+the junction at the origin, x along the head's axis, y and z the head's normal and
+binormal) as its mean beat over many beats: a Fourier series in the beat's phase
+(:class:`oddehd.filament.swimming3d.PhaseGait`; the phase that of the record's
+(q1, q2)), whose rate is exact.  The swimmer is force- and torque-free under one of
+:data:`SWIMMING_MODELS`: RFT alone, RFT with the ellipsoidal head, or regularized
+Stokeslets on the flagellum and the head's surface.  The twist of a periodic beat is
+periodic: it is solved at ``n_phase`` phases of the beat and interpolated by its
+Fourier series (exact for a twist with no harmonic above ``n_phase / 2``), and the path
+integrated by RK4 (:func:`oddehd.filament.swimming3d.integrate_path`).  The drag ratio
+and the Stokeslets' viscosity are the slender-body mapping of the flagellum's length and
+radius (:func:`oddehd.filament.units.drag_coefficients`); no viscosity enters the
+velocities (every drag is proportional to it).
+
+Measures, the same for the prediction and for a laboratory record's junction path:
+the net progress (the distance from the first to the last position over the time),
+the beat-averaged path speed (the path's moving mean over one beat's frames, its length
+over its time) and the roll rate about the head's axis (the slope of the roll angle:
+the body rotation about x integrated, or the record's head roll).  Bands: the measured
+ones from the spread of the values beat by beat, the predicted ones from the spread of
+the predictions of ``n_blocks`` consecutive parts of the record (each its own mean
+beat): mean +- 1.96 standard errors.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from typing import Any
+
+import numpy as np
+import xarray as xr
+
+from ..filament.head import HUMAN_HEAD_UM, Ellipsoid
+from ..filament.hydrodynamics import Filament
+from ..filament.stokeslets import spheroid_drag
+from ..filament.swimming3d import PhaseGait, integrate_path, rigid_velocity_3d
+
+__all__ = ["SWIMMING_MODELS", "HEAD_POINTS", "N_HARMONICS", "N_PHASE", "record_nodes",
+           "cell_filament", "cell_head", "path_measures", "beat_measures", "beat_phase",
+           "periodic_twist", "predicted_swimming", "measured_swimming",
+           "swimming_3d_dataset"]
+
+#: The hydrodynamic models of a 3-D swim: (resistance model, with a head).
+SWIMMING_MODELS = {"rft": ("rft", False), "rft_head": ("rft", True),
+                   "stokeslets_head": ("stokeslets", True)}
+#: Surface points of the Stokeslet head (its drag within 3 % of the exact ellipsoid's).
+HEAD_POINTS = 300
+#: Harmonics of the mean beat and phases of a beat at which the twist is solved: the
+#: swim changes by under 0.5 % from 4 to 6 harmonics and from 32 to 64 phases (a test).
+N_HARMONICS, N_PHASE = 4, 32
+#: The band's quantile of the normal distribution (95 %).
+_Z95 = 1.959963984540054
+
+
+def record_nodes(record: xr.Dataset) -> tuple[np.ndarray, np.ndarray]:
+    """Times (s) and centreline nodes (um) on (time, point, 3) of a 3-D record in the
+    cell's frame; frames dropped as failed (NaN) are interpolated in time."""
+    if not all(k in record for k in ("x", "y", "z")):
+        raise ValueError("3-D swimming needs x, y and z of the centreline")
+    nodes = np.stack([record[k].transpose("time", "point").values for k in "xyz"], axis=-1)
+    t = np.asarray(record.time.values, dtype=float)
+    bad = ~np.isfinite(nodes).all(axis=(1, 2))
+    if bad.all() or bad.sum() > len(t) // 2:
+        raise ValueError(f"{int(bad.sum())} of {len(t)} frames are missing: too few to swim")
+    if bad.any():
+        flat = nodes.reshape(len(t), -1)
+        for j in range(flat.shape[1]):
+            flat[bad, j] = np.interp(t[bad], t[~bad], flat[~bad, j])
+        nodes = flat.reshape(nodes.shape)
+    return t, nodes
+
+
+def _length_um(nodes: np.ndarray) -> float:
+    return float(np.linalg.norm(np.diff(nodes, axis=1), axis=2).sum(axis=1).mean())
+
+
+def cell_filament(model: str, nodes_um: np.ndarray, flagellum_radius_um: float,
+                  drag_ratio: float | None = None, head_points: int = HEAD_POINTS) -> Filament:
+    """The :class:`Filament` of a 3-D swim of a cell's centrelines (in units of its mean
+    length): ``model`` from :data:`SWIMMING_MODELS`; ``drag_ratio`` None is the
+    slender-body value of the length and radius (RFT); Stokeslets get points no
+    further apart than the blob radius along each segment."""
+    if model not in SWIMMING_MODELS:
+        raise ValueError(f"the swimming model must be one of {tuple(SWIMMING_MODELS)}, "
+                         f"got {model!r}")
+    length = _length_um(nodes_um)
+    radius = float(flagellum_radius_um) / length
+    n_segments = nodes_um.shape[1] - 1
+    par, perp, _ = spheroid_drag(1.0, radius)
+    resistance, _ = SWIMMING_MODELS[model]
+    if resistance == "rft":
+        return Filament(max(n_segments, 3), 1.0, par / perp if drag_ratio is None
+                        else float(drag_ratio), filament_radius=radius)
+    segment = float(np.linalg.norm(np.diff(nodes_um, axis=1), axis=2).max()) / length
+    return Filament(max(n_segments, 3), 1.0, hydrodynamics="stokeslets",
+                    filament_radius=radius,
+                    points_per_link=max(2, int(np.ceil(segment / radius))),
+                    head_points=int(head_points))
+
+
+def cell_head(length_um: float, axes_um: Sequence[float] = HUMAN_HEAD_UM,
+              scale: float = 1.0) -> Ellipsoid:
+    """The head behind the junction (along -x), in units of the flagellum length: full
+    axes ``axes_um`` times ``scale``, centred ``a1 / 1.1`` behind the junction
+    (:mod:`oddehd.filament.head`)."""
+    semi = np.asarray(axes_um, dtype=float) / 2 * float(scale) / float(length_um)
+    return Ellipsoid((float(semi[0]), float(semi[1]), float(semi[2])),
+                     (-float(semi[0]) / 1.1, 0.0, 0.0))
+
+
+def path_measures(times: np.ndarray, positions: np.ndarray,
+                  window: int) -> tuple[float, float]:
+    """(net progress, beat-averaged path speed) of a path sampled at frames."""
+    t, p = np.asarray(times, float), np.asarray(positions, float)
+    net = float(np.linalg.norm(p[-1] - p[0]) / (t[-1] - t[0]))
+    kernel = np.ones(window) / window
+    mean = np.stack([np.convolve(p[:, c], kernel, mode="valid") for c in range(3)], axis=1)
+    tm = np.convolve(t, kernel, mode="valid")
+    speed = float(np.linalg.norm(np.diff(mean, axis=0), axis=1).sum() / (tm[-1] - tm[0]))
+    return net, speed
+
+
+def beat_measures(times: np.ndarray, positions: np.ndarray, roll_angle: np.ndarray,
+                  beat_frequency_hz: float, window: int) -> dict[str, np.ndarray]:
+    """Net progress, path speed and roll rate of each whole beat (beats from the first
+    frame, at the beat frequency; positions and angles interpolated linearly between
+    frames).  ``roll_angle`` in radians, unwrapped."""
+    t = np.asarray(times, float)
+    period = 1.0 / abs(beat_frequency_hz)
+    edges = t[0] + period * np.arange(int((t[-1] - t[0]) / period) + 1)
+    at = np.stack([np.interp(edges, t, positions[:, c]) for c in range(3)], axis=1)
+    kernel = np.ones(window) / window
+    mean = np.stack([np.convolve(positions[:, c], kernel, mode="valid") for c in range(3)],
+                    axis=1)
+    tm = np.convolve(t, kernel, mode="valid")
+    arc = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(mean, axis=0), axis=1))])
+    arc_at = np.interp(edges, tm, arc, left=np.nan, right=np.nan)
+    roll_at = np.interp(edges, t, roll_angle)
+    return {"net_progress": np.linalg.norm(np.diff(at, axis=0), axis=1) / period,
+            "path_speed": np.diff(arc_at) / period,
+            "roll_rate": np.diff(roll_at) / period / (2 * np.pi)}
+
+
+def periodic_twist(filament: Filament, gait: PhaseGait, head: Ellipsoid | None,
+                   n_phase: int) -> Callable[[float], np.ndarray]:
+    """The twist of a periodic beat as a function of time: solved at ``n_phase`` phases of
+    one beat and interpolated by its Fourier series."""
+    phases = 2 * np.pi * np.arange(n_phase) / n_phase
+    times = (phases - gait.phase0) / (2 * np.pi * gait.frequency)
+    samples = np.array([rigid_velocity_3d(filament, gait.shape(s), gait.rate(s), head)
+                        for s in times])
+    spectrum = np.fft.rfft(samples, axis=0) / n_phase
+    k = np.arange(spectrum.shape[0])
+    weight = np.where((k == 0) | ((n_phase % 2 == 0) & (k == n_phase // 2)), 1.0, 2.0)
+
+    def twist(t: float) -> np.ndarray:
+        wave = np.exp(1j * k * gait.phase(t))
+        return np.real((weight * wave) @ spectrum)
+
+    return twist
+
+
+def predicted_swimming(record: xr.Dataset, phase: np.ndarray, model: str, *,
+                       flagellum_radius_um: float = 0.25,
+                       head_axes_um: Sequence[float] = HUMAN_HEAD_UM, head_scale: float = 1.0,
+                       drag_ratio: float | None = None, n_harmonics: int = N_HARMONICS,
+                       n_phase: int = N_PHASE, substeps: int = 2,
+                       head_points: int = HEAD_POINTS) -> xr.Dataset:
+    """The path of a cell from its mean beat, over the record's time.
+
+    Parameters
+    ----------
+    record : xarray.Dataset
+        A 3-D record in the cell's frame (x, y, z in um on time, point; time in s).
+    phase : numpy.ndarray
+        The beat's phase at each frame (rad, unwrapped; :func:`beat_phase`).
+    model : str
+        :data:`SWIMMING_MODELS`.
+    flagellum_radius_um, head_axes_um, head_scale, drag_ratio, head_points :
+        See :func:`cell_filament` and :func:`cell_head`.
+    n_harmonics : int
+        Harmonics of the mean beat (:meth:`PhaseGait.fit`).
+    n_phase : int
+        Phases of a beat at which the twist is solved.
+    substeps : int
+        RK4 steps per frame interval.
+
+    Returns
+    -------
+    xarray.Dataset
+        ``position`` (um, laboratory = the first frame's body frame) and ``roll_angle``
+        (rad, the body rotation about x integrated) on the frames; ``beat_frequency``.
+    """
+    t, nodes = record_nodes(record)
+    length = _length_um(nodes)
+    filament = cell_filament(model, nodes, flagellum_radius_um, drag_ratio, head_points)
+    head = cell_head(length, head_axes_um, head_scale) if SWIMMING_MODELS[model][1] else None
+    gait = PhaseGait.fit(t, nodes / length, phase, n_harmonics)
+    swim = integrate_path(periodic_twist(filament, gait, head, n_phase), float(t[0]),
+                          float(t[-1]), int(substeps) * (len(t) - 1)
+                          ).isel(time=slice(None, None, substeps))
+    omega_x = swim.angular_velocity.sel(body_axis="x").values
+    roll = np.concatenate([[0.0], np.cumsum(np.diff(t) * (omega_x[1:] + omega_x[:-1]) / 2)])
+    return xr.Dataset(
+        {"position": (("time", "space"), swim.position.values * length,
+                      {"long_name": "predicted position of the junction", "units": "um"}),
+         "roll_angle": ("time", roll, {"long_name": "predicted roll about the head axis",
+                                       "units": "rad"})},
+        coords={"time": ("time", t, {"units": "s", "long_name": "time"}),
+                "space": swim.space},
+        attrs={"flagellum_length_um": length, "drag_ratio": filament.drag_ratio,
+               "beat_frequency": gait.frequency})
+
+
+def beat_phase(record: xr.Dataset, path: object = "record") -> np.ndarray:
+    """The beat's phase at each frame of a record in the cell's frame (rad, unwrapped):
+    the angle of its (q1, q2) (:func:`oddehd.data.record.checked_basis`)."""
+    from ..data.record import N_LINKS, SMOOTHING_DEGREE, checked_basis
+
+    q = checked_basis(record, path, N_LINKS, SMOOTHING_DEGREE, None)[1].q
+    return np.unwrap(np.arctan2(q.sel(mode=2).values, q.sel(mode=1).values))
+
+
+def measured_swimming(lab: xr.Dataset) -> xr.Dataset:
+    """The junction's path and the head's roll of a laboratory-frame record.
+
+    The roll is the record's ``head_roll_angle`` (degrees, unwrapped), or, for a record
+    with head vectors, the rotation of ``head_normal`` about ``head_tangent``.
+    """
+    t = np.asarray(lab.time.values, dtype=float)
+    position = np.stack([lab[k].isel(point=0).values for k in "xyz"], axis=1)
+    if "head_roll_angle" in lab:
+        roll = np.unwrap(np.radians(lab.head_roll_angle.values))
+    elif "head_normal" in lab and "head_tangent" in lab:
+        tangent = lab.head_tangent.transpose("time", "component").values
+        normal = lab.head_normal.transpose("time", "component").values
+        steps = [np.arctan2(np.dot(np.cross(a, b), axis), np.dot(a, b))
+                 for a, b, axis in zip(normal[:-1], normal[1:], tangent[:-1])]
+        roll = np.concatenate([[0.0], np.cumsum(steps)])
+    else:
+        roll = np.full(t.size, np.nan)
+    return xr.Dataset(
+        {"position": (("time", "space"), position,
+                      {"long_name": "measured position of the junction", "units": "um"}),
+         "roll_angle": ("time", roll, {"long_name": "measured roll about the head axis",
+                                       "units": "rad"})},
+        coords={"time": ("time", t, {"units": "s", "long_name": "time"}),
+                "space": ("space", ["x", "y", "z"])})
+
+
+MEASURES = {"net_progress": ("net progress (first to last position over the time)",
+                             "um s-1"),
+            "path_speed": ("beat-averaged path speed", "um s-1"),
+            "roll_rate": ("roll rate about the head axis", "Hz")}
+
+
+def _measures(path: xr.Dataset, window: int) -> dict[str, float]:
+    t, p, roll = path.time.values, path.position.values, path.roll_angle.values
+    net, speed = path_measures(t, p, window)
+    rate = (float(np.polyfit(t, roll, 1)[0] / (2 * np.pi)) if np.isfinite(roll).all()
+            else np.nan)
+    return {"net_progress": net, "path_speed": speed, "roll_rate": rate}
+
+
+def _band(values: np.ndarray) -> float:
+    """Half-width of the 95 % band of a mean of ``values`` (NaN left out)."""
+    values = values[np.isfinite(values)]
+    return (float(_Z95 * np.std(values, ddof=1) / np.sqrt(values.size)) if values.size > 1
+            else np.nan)
+
+
+def swimming_3d_dataset(record: xr.Dataset, lab: xr.Dataset | None, *,
+                        frame_rate: float, models: Sequence[str] = tuple(SWIMMING_MODELS),
+                        head_scales: Sequence[float] = (0.8, 1.0, 1.2), n_blocks: int = 4,
+                        flagellum_radius_um: float = 0.25,
+                        head_axes_um: Sequence[float] = HUMAN_HEAD_UM,
+                        n_harmonics: int = N_HARMONICS, n_phase: int = N_PHASE,
+                        substeps: int = 2, head_points: int = HEAD_POINTS,
+                        path: object = "record") -> xr.Dataset:
+    """Fig. 17 data: the predicted swimming under each model and head size, against the
+    measured (with a laboratory record ``lab`` of the same cell and frames), and what
+    moves the prediction.
+
+    Returns
+    -------
+    xarray.Dataset
+        ``net_progress``, ``path_speed`` (um/s), ``roll_rate`` (Hz) on (``model``,
+        ``head_scale``), their beat-to-beat bands ``_low``, ``_high`` on ``model`` (from
+        ``n_blocks`` parts of the record, the human head), ``predicted_position`` on
+        (``model``, ``time``, ``space``) (the human head), the ``measured_*`` (bands beat by
+        beat) and ``sensitivity_*`` of the RFT-with-head prediction on ``change`` (the drag
+        ratio 1/2 instead of the slender-body value; every second frame only).
+    """
+    if 1.0 not in head_scales:
+        raise ValueError(f"the head scales must include 1 (the human head), got {head_scales}")
+    phase = beat_phase(record, path)
+    frequency = float(np.polyfit(record.time.values, phase, 1)[0] / (2 * np.pi))
+    window = max(1, int(round(frame_rate / abs(frequency))))
+    options: dict[str, Any] = {
+        "flagellum_radius_um": flagellum_radius_um, "head_axes_um": head_axes_um,
+        "n_harmonics": n_harmonics, "n_phase": n_phase, "substeps": substeps,
+        "head_points": head_points}
+    central = np.full((len(models), len(head_scales), len(MEASURES)), np.nan)
+    half = np.full((len(models), len(MEASURES)), np.nan)
+    paths = []
+    blocks = np.array_split(np.arange(record.sizes["time"]), n_blocks)
+    for i, model in enumerate(models):
+        has_head = SWIMMING_MODELS[model][1]
+        for j, scale in enumerate(head_scales):
+            if has_head or scale == 1.0:
+                swim = predicted_swimming(record, phase, model, head_scale=scale, **options)
+                central[i, j] = list(_measures(swim, window).values())
+                if scale == 1.0:
+                    paths.append(swim.position.values)
+        if not has_head:  # no head: the same for every size
+            central[i] = central[i, list(head_scales).index(1.0)]
+        parts = np.array([list(_measures(predicted_swimming(
+            record.isel(time=b), phase[b], model, **options), window).values())
+            for b in blocks])
+        half[i] = [_band(parts[:, m]) for m in range(len(MEASURES))]
+    ds = xr.Dataset(coords={
+        "model": ("model", list(models), {"long_name": "hydrodynamic model"}),
+        "head_scale": ("head_scale", [float(s) for s in head_scales],
+                       {"long_name": "head size / the human head's", "units": "1"}),
+        "time": ("time", record.time.values, {"units": "s", "long_name": "time"}),
+        "space": ("space", ["x", "y", "z"])})
+    at_one = list(head_scales).index(1.0)
+    for m, (name, (long, units)) in enumerate(MEASURES.items()):
+        ds[name] = (("model", "head_scale"), central[..., m],
+                    {"units": units, "long_name": f"predicted {long}"})
+        for end, sign in (("low", -1), ("high", 1)):
+            ds[f"{name}_{end}"] = ("model", central[:, at_one, m] + sign * half[:, m], {
+                "units": units, "long_name": f"predicted {long}, beat-to-beat band {end}"})
+    ds["predicted_position"] = (("model", "time", "space"), np.array(paths),
+                                {"units": "um", "long_name": "predicted junction path"})
+    if lab is not None:
+        measured = measured_swimming(lab)
+        values = _measures(measured, window)
+        beats = beat_measures(measured.time.values, measured.position.values,
+                              measured.roll_angle.values, frequency, window)
+        for name, (long, units) in MEASURES.items():
+            ds[f"measured_{name}"] = ((), values[name], {"units": units,
+                                                         "long_name": f"measured {long}"})
+            for end, sign in (("low", -1), ("high", 1)):
+                ds[f"measured_{name}_{end}"] = ((), values[name] + sign * _band(beats[name]), {
+                    "units": units, "long_name": f"measured {long}, beat-to-beat band {end}"})
+        ds["measured_position"] = (("time", "space"), measured.position.values,
+                                   {"units": "um", "long_name": "measured junction path"})
+    reference = "rft_head" if "rft_head" in models else models[0]
+    base = central[list(models).index(reference), at_one]
+    every_second = slice(None, None, 2)
+    changes = {
+        "drag ratio 1/2": predicted_swimming(record, phase, reference, drag_ratio=0.5,
+                                             **options),
+        "every second frame": predicted_swimming(record.isel(time=every_second),
+                                                 phase[every_second], reference, **options)}
+    sensitivity = np.array([
+        np.array(list(_measures(swim, window if k == 0 else max(1, round(window / 2))
+                                ).values())) / base - 1
+        for k, swim in enumerate(changes.values())])
+    ds.coords["change"] = ("change", list(changes), {"long_name": "changed assumption"})
+    for m, (name, (long, _)) in enumerate(MEASURES.items()):
+        ds[f"sensitivity_{name}"] = ("change", sensitivity[:, m], {
+            "units": "1", "long_name": f"relative change of the {reference} {long}"})
+    ds.attrs |= {"beat_frequency_hz": frequency, "frame_rate": float(frame_rate),
+                 "window_frames": window, "flagellum_radius_um": float(flagellum_radius_um),
+                 "flagellum_length_um": float(_length_um(record_nodes(record)[1])),
+                 "head_axes_um": [float(a) for a in head_axes_um], "n_blocks": int(n_blocks),
+                 "n_harmonics": int(n_harmonics), "n_phase": int(n_phase),
+                 "substeps": int(substeps), "head_points": int(head_points),
+                 "reference_model": reference}
+    return ds
