@@ -26,7 +26,7 @@ beat): mean +- 1.96 standard errors.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
@@ -35,11 +35,11 @@ import xarray as xr
 from ..filament.head import HUMAN_HEAD_UM, Ellipsoid
 from ..filament.hydrodynamics import Filament
 from ..filament.stokeslets import spheroid_drag
-from ..filament.swimming3d import PhaseGait, integrate_path, rigid_velocity_3d
+from ..filament.swimming3d import PhaseGait, integrate_path, periodic_twist
 
 __all__ = ["SWIMMING_MODELS", "HEAD_POINTS", "N_HARMONICS", "N_PHASE", "record_nodes",
            "cell_filament", "cell_head", "path_measures", "beat_measures", "beat_phase",
-           "periodic_twist", "predicted_swimming", "measured_swimming",
+           "predicted_swimming", "measured_swimming",
            "swimming_3d_dataset"]
 
 #: The hydrodynamic models of a 3-D swim: (resistance model, with a head).
@@ -141,25 +141,6 @@ def beat_measures(times: np.ndarray, positions: np.ndarray, roll_angle: np.ndarr
     return {"net_progress": np.linalg.norm(np.diff(at, axis=0), axis=1) / period,
             "path_speed": np.diff(arc_at) / period,
             "roll_rate": np.diff(roll_at) / period / (2 * np.pi)}
-
-
-def periodic_twist(filament: Filament, gait: PhaseGait, head: Ellipsoid | None,
-                   n_phase: int) -> Callable[[float], np.ndarray]:
-    """The twist of a periodic beat as a function of time: solved at ``n_phase`` phases of
-    one beat and interpolated by its Fourier series."""
-    phases = 2 * np.pi * np.arange(n_phase) / n_phase
-    times = (phases - gait.phase0) / (2 * np.pi * gait.frequency)
-    samples = np.array([rigid_velocity_3d(filament, gait.shape(s), gait.rate(s), head)
-                        for s in times])
-    spectrum = np.fft.rfft(samples, axis=0) / n_phase
-    k = np.arange(spectrum.shape[0])
-    weight = np.where((k == 0) | ((n_phase % 2 == 0) & (k == n_phase // 2)), 1.0, 2.0)
-
-    def twist(t: float) -> np.ndarray:
-        wave = np.exp(1j * k * gait.phase(t))
-        return np.real((weight * wave) @ spectrum)
-
-    return twist
 
 
 def predicted_swimming(record: xr.Dataset, phase: np.ndarray, model: str, *,

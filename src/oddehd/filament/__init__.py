@@ -22,7 +22,8 @@ _MODULES = {
     "swimming": "CircleGait LineGait swim rotate",
     "head": "Ellipsoid ellipsoid_drag HUMAN_HEAD_UM",
     "polyline": "checked_nodes quadrature_points segment_points twist_maps",
-    "swimming3d": "body_resistance rigid_velocity_3d PhaseGait integrate_path swim_3d",
+    "swimming3d": ("body_resistance rigid_velocity_3d PhaseGait PeriodicGait periodic_twist "
+                   "integrate_path swim_3d"),
     "gauge": "connection curvature mean_body_velocity",
     "solvable": "inverse_elasticity chain_elasticity integrate_chain filament_kernel",
 }

@@ -20,6 +20,7 @@ unit, which the velocities carry.
 from __future__ import annotations
 
 from collections.abc import Callable
+from typing import Protocol
 
 import numpy as np
 import numpy.typing as npt
@@ -28,7 +29,8 @@ import xarray as xr
 from .head import Ellipsoid
 from .hydrodynamics import Filament
 
-__all__ = ["body_resistance", "rigid_velocity_3d", "PhaseGait", "integrate_path", "swim_3d"]
+__all__ = ["body_resistance", "rigid_velocity_3d", "PhaseGait", "PeriodicGait",
+           "periodic_twist", "integrate_path", "swim_3d"]
 
 
 def _head_of(filament: Filament, head: Ellipsoid | None) -> Ellipsoid | None:
@@ -162,6 +164,38 @@ class PhaseGait:
         design = np.array([gait._basis(p, False) for p in ph])
         coef, *_ = np.linalg.lstsq(design, x.reshape(t.size, -1), rcond=None)
         return cls(coef.reshape(-1, x.shape[1], 3), slope / (2 * np.pi), phase0)
+
+
+class PeriodicGait(Protocol):
+    """A body-frame beat of constant frequency (:class:`PhaseGait`)."""
+
+    frequency: float
+    phase0: float
+
+    def phase(self, t: float) -> float: ...
+
+    def shape(self, t: float) -> np.ndarray: ...
+
+    def rate(self, t: float) -> np.ndarray: ...
+
+
+def periodic_twist(filament: Filament, gait: PeriodicGait, head: Ellipsoid | None,
+                   n_phase: int) -> Callable[[float], np.ndarray]:
+    """The twist of a periodic beat as a function of time: solved at ``n_phase`` phases of
+    one beat and interpolated by its Fourier series (exact for a twist without harmonics
+    above ``n_phase / 2``; the twist of a smooth beat converges spectrally)."""
+    phases = 2 * np.pi * np.arange(n_phase) / n_phase
+    times = (phases - gait.phase0) / (2 * np.pi * gait.frequency)
+    samples = np.array([rigid_velocity_3d(filament, gait.shape(s), gait.rate(s), head)
+                        for s in times])
+    spectrum = np.fft.rfft(samples, axis=0) / n_phase
+    k = np.arange(spectrum.shape[0])
+    weight = np.where((k == 0) | ((n_phase % 2 == 0) & (k == n_phase // 2)), 1.0, 2.0)
+
+    def twist(t: float) -> np.ndarray:
+        return np.real((weight * np.exp(1j * k * gait.phase(t))) @ spectrum)
+
+    return twist
 
 
 def integrate_path(twist: Callable[[float], np.ndarray], t_start: float, t_end: float,
