@@ -2,6 +2,7 @@
 
     oddehd modulus INPUT --output OUT.nc [--plot OUT.png] [options]
     oddehd noise INPUT --output OUT.nc [--noise additive|multiplicative] [--plot P.png]
+    oddehd swim INPUT --output OUT.nc [--model rft|rft_head|stokeslets_head] [--plot P.png]
 
 ``modulus`` reads a waveform (MATLAB, NetCDF or CSV: docs/waveform_formats.md),
 builds the PCA basis and the limit cycle (the data's mean orbit in the (q1, q2)
@@ -9,7 +10,9 @@ plane), and writes the odd-bending modulus on that limit cycle with provenance; 
 ``--from-data --viscosity PA_S`` the constants are fitted to the record and the
 modulus is in pN um2 with 95 % bands (docs/odd_modulus_from_data.md).
 ``noise`` fits the stochastic normal form to the data's q(t) (from a waveform, or a
-NetCDF file with q on (time, mode)) with StochasticForceInference.  Bad input exits with
+NetCDF file with q on (time, mode)) with StochasticForceInference.  ``swim`` predicts a
+3-D record's swimming from its beat (RFT, RFT with the head, Stokeslets with the head)
+and, for a laboratory-frame record, measures it (docs/swimming_3d.md).  Bad input exits with
 status 2 and one line on standard error, before anything is written; an existing
 output file is replaced atomically, and never one that is the input.
 """
@@ -24,7 +27,8 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import IO, TYPE_CHECKING
 
-from .analysis.records import modulus_from_data_file, modulus_from_file, noise_from_file
+from .analysis.records import (modulus_from_data_file, modulus_from_file, noise_from_file,
+                               swimming_from_file)
 from .cli_arguments import check_arguments, parser
 from .errors import (DenoiseWarning, GeometryWarning, InferenceWarning, SparseCircleWarning,
                      WaveformWarning, WorkWarning)
@@ -52,6 +56,18 @@ def _progress_bar(stream: IO[str], what: str = "phase samples") -> Callable[[int
 def _compute(args: argparse.Namespace
              ) -> tuple[xr.Dataset, str, Callable[[], Figure]]:
     """(dataset, title, figure function) of the command."""
+    show = not args.quiet and sys.stderr.isatty()
+    if args.command == "swim":
+        from .analysis.swimming_3d import SWIMMING_MODELS
+        from .figures.swimming_3d import plot_fig17
+
+        swim = swimming_from_file(
+            args.input, models=args.model or tuple(SWIMMING_MODELS), head_scale=args.head_size,
+            flagellum_radius_um=args.flagellum_radius, n_blocks=args.n_blocks,
+            frame_rate=args.frame_rate, cell=args.cell, denoise=args.denoise, frame=args.frame,
+            progress=_progress_bar(sys.stderr, "swims") if show else None)
+        return swim, f"3-D swimming of {args.input.name}", (
+            lambda: plot_fig17(swim, note=args.input.name))
     reading = dict(n_links=args.n_links, frame_rate=args.frame_rate, cell=args.cell,
                    smoothing_degree=args.smoothing_degree or None,
                    plane_angle=args.plane_angle, denoise=args.denoise, frame=args.frame)
@@ -66,7 +82,6 @@ def _compute(args: argparse.Namespace
             select_model=not args.no_model_selection, **reading)
         return ds, f"noisy limit cycle inferred from {args.input.name}", (
             lambda: plot_fig13(ds, note=args.input.name))
-    show = not args.quiet and sys.stderr.isatty()
     if args.from_data:
         prefer_cpu()
         ds = modulus_from_data_file(

@@ -15,7 +15,9 @@ from typing import Any, NoReturn
 import numpy as np
 
 from . import __version__
-from .analysis.records import modulus_from_data_file, modulus_from_file, noise_from_file
+from .analysis.records import (modulus_from_data_file, modulus_from_file, noise_from_file,
+                               swimming_from_file)
+from .analysis.swimming_3d import SWIMMING_MODELS
 from .atomic import check_writable
 from .budget import bootstrap_cost, check, filament_cost
 from .data.denoise import DENOISE_METHODS
@@ -37,24 +39,15 @@ def _finite(text: str) -> float:
     return value
 
 
-def _waveform_options(parser: argparse.ArgumentParser) -> None:
-    """Options of both commands: output, plot and how a waveform file is read."""
+def _record_options(parser: argparse.ArgumentParser) -> None:
+    """Options of every command: output, plot and how a record is read."""
     parser.add_argument("--output", "-o", type=Path, required=True,
                         help="NetCDF file to write; an existing file is replaced atomically "
                              "(never the input: that is an error)")
     parser.add_argument("--plot", type=Path,
                         help="also write a PNG/PDF figure (replaced likewise)")
-    parser.add_argument("--n-links", type=int, default=default_of(waveform_basis, "n_links"),
-                        help="links of the filament (default %(default)s)")
     parser.add_argument("--frame-rate", type=_finite, help="frames per second (MATLAB input)")
     parser.add_argument("--cell", type=int, help="MATLAB cell index (when several hold data)")
-    parser.add_argument("--smoothing-degree", type=int,
-                        default=default_of(waveform_basis, "smoothing_degree"),
-                        help="Legendre degree of the tangent-angle fit, 0 for none "
-                             "(default %(default)s)")
-    parser.add_argument("--plane-angle", type=_finite,
-                        help="3-D data: projection plane direction in (y, z), degrees "
-                             "(default: the most two-dimensional plane)")
     parser.add_argument("--denoise", choices=DENOISE_METHODS,
                         default=default_of(waveform_basis, "denoise"),
                         help="centrelines: smooth the tracker's points along the flagellum "
@@ -65,6 +58,20 @@ def _waveform_options(parser: argparse.ArgumentParser) -> None:
                              "brings it into the cell's (default %(default)s)")
     parser.add_argument("--quiet", action="store_true",
                         help="no progress bar (shown only on a terminal anyway)")
+
+
+def _waveform_options(parser: argparse.ArgumentParser) -> None:
+    """Options of the commands that build the PCA basis: the record's, and the basis's."""
+    _record_options(parser)
+    parser.add_argument("--n-links", type=int, default=default_of(waveform_basis, "n_links"),
+                        help="links of the filament (default %(default)s)")
+    parser.add_argument("--smoothing-degree", type=int,
+                        default=default_of(waveform_basis, "smoothing_degree"),
+                        help="Legendre degree of the tangent-angle fit, 0 for none "
+                             "(default %(default)s)")
+    parser.add_argument("--plane-angle", type=_finite,
+                        help="3-D data: projection plane direction in (y, z), degrees "
+                             "(default: the most two-dimensional plane)")
 
 
 class _Parser(argparse.ArgumentParser):
@@ -143,17 +150,40 @@ def parser() -> argparse.ArgumentParser:
                    help="SFI estimator family (default: both)")
     n.add_argument("--no-model-selection", action="store_true",
                    help="skip the PASTIS selection among general cubic drifts")
+    s = sub.add_parser("swim", help="3-D swimming of a record predicted from its beat (and "
+                                    "measured, for a laboratory-frame record)",
+                       description=(swimming_from_file.__doc__ or "").split("\n\n")[0])
+    s.add_argument("input", type=Path, help="3-D centreline record (.mat, .nc or .csv)")
+    _record_options(s)
+    s.add_argument("--model", choices=tuple(SWIMMING_MODELS), action="append",
+                   help="hydrodynamic model, repeatable (default: all: "
+                        f"{', '.join(SWIMMING_MODELS)})")
+    s.add_argument("--head-size", type=_finite, default=default_of(swimming_from_file,
+                                                                   "head_scale"),
+                   help="the head's size over the human head's 4.5 x 2.8 x 1.12 um "
+                        "(default %(default)s; the bands take 0.8 and 1.2 times it)")
+    s.add_argument("--flagellum-radius", type=_finite,
+                   default=default_of(swimming_from_file, "flagellum_radius_um"),
+                   help="flagellum radius, um (default %(default)s)")
+    s.add_argument("--n-blocks", type=int, default=default_of(swimming_from_file, "n_blocks"),
+                   help="parts of the record whose spread gives the beat-to-beat band "
+                        "(default %(default)s)")
     return parser
 
 
 def check_arguments(args: argparse.Namespace) -> None:
     """Argument errors (before any file is read)."""
-    checks = [(args.n_links >= 3, "--n-links must be at least 3"),
-              (args.smoothing_degree >= 0, "--smoothing-degree must be >= 0"),
-              (args.frame_rate is None or args.frame_rate > 0, "--frame-rate must be positive"),
+    checks = [(args.frame_rate is None or args.frame_rate > 0, "--frame-rate must be positive"),
               (args.output.suffix == ".nc", "--output must end in .nc"),
               (args.plot is None or args.plot.suffix in (".png", ".pdf"),
                "--plot must end in .png or .pdf")]
+    if args.command == "swim":
+        checks += [(args.head_size > 0, "--head-size must be positive"),
+                   (args.flagellum_radius > 0, "--flagellum-radius must be positive"),
+                   (args.n_blocks >= 2, "--n-blocks must be at least 2")]
+    else:
+        checks += [(args.n_links >= 3, "--n-links must be at least 3"),
+                   (args.smoothing_degree >= 0, "--smoothing-degree must be >= 0")]
     if args.command == "modulus":
         checks += [(args.sperm_number > 0, "--sperm-number must be positive"),
                    (args.drag_ratio > 0, "--drag-ratio must be positive"),

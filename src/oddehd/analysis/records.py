@@ -21,6 +21,7 @@ import numpy as np
 import xarray as xr
 
 from ..data.centreline import data_waveform
+from ..filament.head import HUMAN_HEAD_UM
 from ..data.loaders import GIVE_FRAME_RATE, load_waveform
 from ..errors import WaveformError
 from ..data.record import (N_LINKS, SMOOTHING_DEGREE, prepare_record, record_attributes,
@@ -34,7 +35,7 @@ from .models import modulus_dataset
 from .modulus_from_data import N_DRAWS
 
 __all__ = ["KD", "N_PHASE", "modulus_from_file",
-           "modulus_from_data_file", "noise_from_file"]
+           "modulus_from_data_file", "noise_from_file", "swimming_from_file"]
 
 # The defaults of the functions below, each written once (the command reads them from
 # the signatures; the record's own, N_LINKS and SMOOTHING_DEGREE, are in
@@ -256,4 +257,70 @@ def noise_from_file(path: str | os.PathLike[str], *,
     if tracking["tracking_noise_um"] is not None:
         ds.attrs["tracking_noise_um"] = tracking["tracking_noise_um"]
     ds.attrs |= attrs
+    return ds
+
+
+def swimming_from_file(path: str | os.PathLike[str], *,
+                       models: Sequence[str] = ("rft", "rft_head", "stokeslets_head"),
+                       head_scale: float = 1.0, flagellum_radius_um: float = 0.25,
+                       n_blocks: int = 4, frame_rate: float | None = None,
+                       cell: int | None = None, denoise: str = "spline", frame: str = "auto",
+                       progress: Callable[[int, int], None] | None = None) -> xr.Dataset:
+    """A 3-D record's swimming predicted from its beat, and measured where the record is in
+    the laboratory (:func:`oddehd.analysis.swimming_3d.swimming_3d_dataset`).
+
+    A record in the cell's frame gives the beat only (and, with head vectors in the
+    laboratory, the measured roll); a laboratory-frame record is brought into the cell's
+    frame (:func:`oddehd.data.frames.body_frame`) for the beat, and its junction's path and
+    head roll are the measured ones.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        A 3-D centreline record (:func:`oddehd.data.loaders.load_waveform`), time in s.
+    models : sequence of str
+        :data:`oddehd.analysis.swimming_3d.SWIMMING_MODELS`.
+    head_scale : float
+        The head's size over the human head's
+        (:data:`oddehd.filament.head.HUMAN_HEAD_UM`); the bands take it times 0.8 and 1.2.
+    flagellum_radius_um, n_blocks :
+        See :func:`oddehd.analysis.swimming_3d.swimming_3d_dataset`.
+    frame_rate, cell, denoise, frame :
+        As :func:`oddehd.data.record.waveform_basis`.
+    progress : callable, optional
+        ``progress(done, total)`` after each swim computed.
+
+    Returns
+    -------
+    xarray.Dataset
+    """
+    from ..data.tracking import length_scale_um
+    from .swimming_3d import swimming_3d_dataset
+
+    data = load_waveform(path, frame_rate=frame_rate, cell=cell)
+    if not all(k in data for k in ("x", "y", "z")):
+        raise WaveformError(f"{path}: 3-D swimming needs the centrelines' x, y and z")
+    if data.time.attrs.get("units") != "s":
+        raise WaveformError(f"{path}: the time is not in seconds: {GIVE_FRAME_RATE}, or a "
+                            "time coordinate in s")
+    scale = length_scale_um(data, path)
+    prepared = prepare_record(data, denoise=denoise, frame=frame, path=path)
+
+    def in_um(ds: xr.Dataset) -> xr.Dataset:
+        return ds.assign({k: ds[k] * scale for k in ("x", "y", "z")})
+
+    lab = None
+    if prepared.record.attrs.get("frame") == "lab":
+        lab = in_um(prepared.denoised)
+    frames_per_s = float(1 / np.diff(data.time.values).mean())
+    try:
+        ds = swimming_3d_dataset(in_um(prepared.record), lab, frame_rate=frames_per_s,
+                                 models=models, head_scales=(0.8, 1.0, 1.2),
+                                 n_blocks=n_blocks, flagellum_radius_um=flagellum_radius_um,
+                                 head_axes_um=[a * head_scale for a in HUMAN_HEAD_UM],
+                                 path=path, progress=progress)
+    except ValueError as err:
+        raise WaveformError(f"{path}: {err}") from err
+    ds.attrs |= record_attributes(prepared.record) | {"head_size_scale": float(head_scale),
+                                                      "source_file": str(path)}
     return ds

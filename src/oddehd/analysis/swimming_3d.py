@@ -14,11 +14,9 @@ and the Stokeslets' viscosity are the slender-body mapping of the flagellum's le
 radius (:func:`oddehd.filament.units.drag_coefficients`); no viscosity enters the
 velocities (every drag is proportional to it).
 
-Measures, the same for the prediction and for a laboratory record's junction path:
-the net progress (the distance from the first to the last position over the time),
-the beat-averaged path speed (the path's moving mean over one beat's frames, its length
-over its time) and the roll rate about the head's axis (the slope of the roll angle:
-the body rotation about x integrated, or the record's head roll).  Bands: the measured
+The measures (:mod:`oddehd.analysis.swimming_measures`) are the same for the prediction
+and for a laboratory record's junction path; the predicted roll angle is the body
+rotation about x integrated.  Bands: the measured
 ones from the spread of the values beat by beat, the predicted ones from the spread of
 the predictions of ``n_blocks`` consecutive parts of the record (each its own mean
 beat): mean +- 1.96 standard errors.
@@ -26,7 +24,7 @@ beat): mean +- 1.96 standard errors.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from typing import Any
 
 import numpy as np
@@ -34,12 +32,12 @@ import xarray as xr
 
 from ..filament.head import HUMAN_HEAD_UM, Ellipsoid
 from ..filament.hydrodynamics import Filament
-from ..filament.stokeslets import spheroid_drag
 from ..filament.swimming3d import PhaseGait, integrate_path, periodic_twist
+from .swimming_measures import (MEASURES, band_half_width, beat_measures, measured_swimming,
+                                measures)
 
 __all__ = ["SWIMMING_MODELS", "HEAD_POINTS", "N_HARMONICS", "N_PHASE", "record_nodes",
-           "cell_filament", "cell_head", "path_measures", "beat_measures", "beat_phase",
-           "predicted_swimming", "measured_swimming",
+           "cell_filament", "cell_head", "beat_phase", "predicted_swimming",
            "swimming_3d_dataset"]
 
 #: The hydrodynamic models of a 3-D swim: (resistance model, with a head).
@@ -50,8 +48,6 @@ HEAD_POINTS = 300
 #: Harmonics of the mean beat and phases of a beat at which the twist is solved: the
 #: swim changes by under 0.5 % from 4 to 6 harmonics and from 32 to 64 phases (a test).
 N_HARMONICS, N_PHASE = 4, 32
-#: The band's quantile of the normal distribution (95 %).
-_Z95 = 1.959963984540054
 
 
 def record_nodes(record: xr.Dataset) -> tuple[np.ndarray, np.ndarray]:
@@ -85,6 +81,8 @@ def cell_filament(model: str, nodes_um: np.ndarray, flagellum_radius_um: float,
     if model not in SWIMMING_MODELS:
         raise ValueError(f"the swimming model must be one of {tuple(SWIMMING_MODELS)}, "
                          f"got {model!r}")
+    from ..filament.stokeslets import spheroid_drag  # numba: imported when used
+
     length = _length_um(nodes_um)
     radius = float(flagellum_radius_um) / length
     n_segments = nodes_um.shape[1] - 1
@@ -108,39 +106,6 @@ def cell_head(length_um: float, axes_um: Sequence[float] = HUMAN_HEAD_UM,
     semi = np.asarray(axes_um, dtype=float) / 2 * float(scale) / float(length_um)
     return Ellipsoid((float(semi[0]), float(semi[1]), float(semi[2])),
                      (-float(semi[0]) / 1.1, 0.0, 0.0))
-
-
-def path_measures(times: np.ndarray, positions: np.ndarray,
-                  window: int) -> tuple[float, float]:
-    """(net progress, beat-averaged path speed) of a path sampled at frames."""
-    t, p = np.asarray(times, float), np.asarray(positions, float)
-    net = float(np.linalg.norm(p[-1] - p[0]) / (t[-1] - t[0]))
-    kernel = np.ones(window) / window
-    mean = np.stack([np.convolve(p[:, c], kernel, mode="valid") for c in range(3)], axis=1)
-    tm = np.convolve(t, kernel, mode="valid")
-    speed = float(np.linalg.norm(np.diff(mean, axis=0), axis=1).sum() / (tm[-1] - tm[0]))
-    return net, speed
-
-
-def beat_measures(times: np.ndarray, positions: np.ndarray, roll_angle: np.ndarray,
-                  beat_frequency_hz: float, window: int) -> dict[str, np.ndarray]:
-    """Net progress, path speed and roll rate of each whole beat (beats from the first
-    frame, at the beat frequency; positions and angles interpolated linearly between
-    frames).  ``roll_angle`` in radians, unwrapped."""
-    t = np.asarray(times, float)
-    period = 1.0 / abs(beat_frequency_hz)
-    edges = t[0] + period * np.arange(int((t[-1] - t[0]) / period) + 1)
-    at = np.stack([np.interp(edges, t, positions[:, c]) for c in range(3)], axis=1)
-    kernel = np.ones(window) / window
-    mean = np.stack([np.convolve(positions[:, c], kernel, mode="valid") for c in range(3)],
-                    axis=1)
-    tm = np.convolve(t, kernel, mode="valid")
-    arc = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(mean, axis=0), axis=1))])
-    arc_at = np.interp(edges, tm, arc, left=np.nan, right=np.nan)
-    roll_at = np.interp(edges, t, roll_angle)
-    return {"net_progress": np.linalg.norm(np.diff(at, axis=0), axis=1) / period,
-            "path_speed": np.diff(arc_at) / period,
-            "roll_rate": np.diff(roll_at) / period / (2 * np.pi)}
 
 
 def predicted_swimming(record: xr.Dataset, phase: np.ndarray, model: str, *,
@@ -204,54 +169,6 @@ def beat_phase(record: xr.Dataset, path: object = "record") -> np.ndarray:
     return np.unwrap(np.arctan2(q.sel(mode=2).values, q.sel(mode=1).values))
 
 
-def measured_swimming(lab: xr.Dataset) -> xr.Dataset:
-    """The junction's path and the head's roll of a laboratory-frame record.
-
-    The roll is the record's ``head_roll_angle`` (degrees, unwrapped), or, for a record
-    with head vectors, the rotation of ``head_normal`` about ``head_tangent``.
-    """
-    t = np.asarray(lab.time.values, dtype=float)
-    position = np.stack([lab[k].isel(point=0).values for k in "xyz"], axis=1)
-    if "head_roll_angle" in lab:
-        roll = np.unwrap(np.radians(lab.head_roll_angle.values))
-    elif "head_normal" in lab and "head_tangent" in lab:
-        tangent = lab.head_tangent.transpose("time", "component").values
-        normal = lab.head_normal.transpose("time", "component").values
-        steps = [np.arctan2(np.dot(np.cross(a, b), axis), np.dot(a, b))
-                 for a, b, axis in zip(normal[:-1], normal[1:], tangent[:-1])]
-        roll = np.concatenate([[0.0], np.cumsum(steps)])
-    else:
-        roll = np.full(t.size, np.nan)
-    return xr.Dataset(
-        {"position": (("time", "space"), position,
-                      {"long_name": "measured position of the junction", "units": "um"}),
-         "roll_angle": ("time", roll, {"long_name": "measured roll about the head axis",
-                                       "units": "rad"})},
-        coords={"time": ("time", t, {"units": "s", "long_name": "time"}),
-                "space": ("space", ["x", "y", "z"])})
-
-
-MEASURES = {"net_progress": ("net progress (first to last position over the time)",
-                             "um s-1"),
-            "path_speed": ("beat-averaged path speed", "um s-1"),
-            "roll_rate": ("roll rate about the head axis", "Hz")}
-
-
-def _measures(path: xr.Dataset, window: int) -> dict[str, float]:
-    t, p, roll = path.time.values, path.position.values, path.roll_angle.values
-    net, speed = path_measures(t, p, window)
-    rate = (float(np.polyfit(t, roll, 1)[0] / (2 * np.pi)) if np.isfinite(roll).all()
-            else np.nan)
-    return {"net_progress": net, "path_speed": speed, "roll_rate": rate}
-
-
-def _band(values: np.ndarray) -> float:
-    """Half-width of the 95 % band of a mean of ``values`` (NaN left out)."""
-    values = values[np.isfinite(values)]
-    return (float(_Z95 * np.std(values, ddof=1) / np.sqrt(values.size)) if values.size > 1
-            else np.nan)
-
-
 def swimming_3d_dataset(record: xr.Dataset, lab: xr.Dataset | None, *,
                         frame_rate: float, models: Sequence[str] = tuple(SWIMMING_MODELS),
                         head_scales: Sequence[float] = (0.8, 1.0, 1.2), n_blocks: int = 4,
@@ -259,10 +176,11 @@ def swimming_3d_dataset(record: xr.Dataset, lab: xr.Dataset | None, *,
                         head_axes_um: Sequence[float] = HUMAN_HEAD_UM,
                         n_harmonics: int = N_HARMONICS, n_phase: int = N_PHASE,
                         substeps: int = 2, head_points: int = HEAD_POINTS,
-                        path: object = "record") -> xr.Dataset:
+                        path: object = "record",
+                        progress: Callable[[int, int], None] | None = None) -> xr.Dataset:
     """Fig. 17 data: the predicted swimming under each model and head size, against the
     measured (with a laboratory record ``lab`` of the same cell and frames), and what
-    moves the prediction.
+    moves the prediction.  ``progress(done, total)`` after each swim computed.
 
     Returns
     -------
@@ -283,6 +201,16 @@ def swimming_3d_dataset(record: xr.Dataset, lab: xr.Dataset | None, *,
         "flagellum_radius_um": flagellum_radius_um, "head_axes_um": head_axes_um,
         "n_harmonics": n_harmonics, "n_phase": n_phase, "substeps": substeps,
         "head_points": head_points}
+    runs = sum((len(head_scales) if SWIMMING_MODELS[m][1] else 1) + n_blocks for m in models)
+    done = [0]
+
+    def run(rec: xr.Dataset, ph: np.ndarray, model: str, **kw: Any) -> xr.Dataset:
+        swim = predicted_swimming(rec, ph, model, **(options | kw))
+        done[0] += 1
+        if progress is not None:
+            progress(done[0], runs + 2)
+        return swim
+
     central = np.full((len(models), len(head_scales), len(MEASURES)), np.nan)
     half = np.full((len(models), len(MEASURES)), np.nan)
     paths = []
@@ -291,16 +219,15 @@ def swimming_3d_dataset(record: xr.Dataset, lab: xr.Dataset | None, *,
         has_head = SWIMMING_MODELS[model][1]
         for j, scale in enumerate(head_scales):
             if has_head or scale == 1.0:
-                swim = predicted_swimming(record, phase, model, head_scale=scale, **options)
-                central[i, j] = list(_measures(swim, window).values())
+                swim = run(record, phase, model, head_scale=scale)
+                central[i, j] = list(measures(swim, window).values())
                 if scale == 1.0:
                     paths.append(swim.position.values)
         if not has_head:  # no head: the same for every size
             central[i] = central[i, list(head_scales).index(1.0)]
-        parts = np.array([list(_measures(predicted_swimming(
-            record.isel(time=b), phase[b], model, **options), window).values())
-            for b in blocks])
-        half[i] = [_band(parts[:, m]) for m in range(len(MEASURES))]
+        parts = np.array([list(measures(run(record.isel(time=b), phase[b], model),
+                                        window).values()) for b in blocks])
+        half[i] = [band_half_width(parts[:, m]) for m in range(len(MEASURES))]
     ds = xr.Dataset(coords={
         "model": ("model", list(models), {"long_name": "hydrodynamic model"}),
         "head_scale": ("head_scale", [float(s) for s in head_scales],
@@ -318,14 +245,15 @@ def swimming_3d_dataset(record: xr.Dataset, lab: xr.Dataset | None, *,
                                 {"units": "um", "long_name": "predicted junction path"})
     if lab is not None:
         measured = measured_swimming(lab)
-        values = _measures(measured, window)
+        values = measures(measured, window)
         beats = beat_measures(measured.time.values, measured.position.values,
                               measured.roll_angle.values, frequency, window)
         for name, (long, units) in MEASURES.items():
             ds[f"measured_{name}"] = ((), values[name], {"units": units,
                                                          "long_name": f"measured {long}"})
             for end, sign in (("low", -1), ("high", 1)):
-                ds[f"measured_{name}_{end}"] = ((), values[name] + sign * _band(beats[name]), {
+                edge = values[name] + sign * band_half_width(beats[name])
+                ds[f"measured_{name}_{end}"] = ((), edge, {
                     "units": units, "long_name": f"measured {long}, beat-to-beat band {end}"})
         ds["measured_position"] = (("time", "space"), measured.position.values,
                                    {"units": "um", "long_name": "measured junction path"})
@@ -333,12 +261,11 @@ def swimming_3d_dataset(record: xr.Dataset, lab: xr.Dataset | None, *,
     base = central[list(models).index(reference), at_one]
     every_second = slice(None, None, 2)
     changes = {
-        "drag ratio 1/2": predicted_swimming(record, phase, reference, drag_ratio=0.5,
-                                             **options),
-        "every second frame": predicted_swimming(record.isel(time=every_second),
-                                                 phase[every_second], reference, **options)}
+        "drag ratio 1/2": run(record, phase, reference, drag_ratio=0.5),
+        "every second frame": run(record.isel(time=every_second), phase[every_second],
+                                  reference)}
     sensitivity = np.array([
-        np.array(list(_measures(swim, window if k == 0 else max(1, round(window / 2))
+        np.array(list(measures(swim, window if k == 0 else max(1, round(window / 2))
                                 ).values())) / base - 1
         for k, swim in enumerate(changes.values())])
     ds.coords["change"] = ("change", list(changes), {"long_name": "changed assumption"})

@@ -13,6 +13,7 @@ _MODULES = {
     "verification": "plot_fig3 plot_fig11 plot_fig12",
     "noise": "plot_fig5 plot_fig9 plot_fig10 plot_fig13",
     "from_data": "plot_fig15 plot_fig16",
+    "swimming_3d": "plot_fig17 aligned",
     "one_cell": "one_cell_dataset TABLE",
 }
 __all__, __getattr__, __dir__ = lazy_exports(__name__, _MODULES)
