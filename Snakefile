@@ -17,6 +17,7 @@ include: "workflow/rules/verification.smk"
 include: "workflow/rules/sweeps.smk"
 include: "workflow/rules/hydrodynamics.smk"
 include: "workflow/rules/samples.smk"
+include: "workflow/rules/swimming.smk"
 include: "workflow/rules/figures.smk"
 
 

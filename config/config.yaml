@@ -104,6 +104,20 @@ human_sperm:
     block_beats: 2.0
     seed: 20261217
     bending_rigidity_pn_um2: [1000.0, 10000.0]  # literature range (docs)
+  # Fig. 17 (beyond the paper): the cell's swimming in 3-D predicted from its beat (this
+  # record, in the cell's frame) and measured from its laboratory-frame record
+  # (docs/swimming_3d.md).
+  swimming_3d:
+    lab_path: data/human_sperm/lab_frame_raw.mat  # null: the prediction only
+    lab_sha256: 7cdfd3de9fd292a5ced6a73f32e5f916cfc5183a360352d5ca15d8379cda5124
+    models: [rft, rft_head, stokeslets_head]
+    head_axes_um: [4.5, 2.8, 1.12]  # the upstream reconstruction's human head
+    head_scales: [0.8, 1.0, 1.2]
+    n_blocks: 4
+    n_harmonics: 4
+    n_phase: 32
+    substeps: 2
+    head_points: 150
   elasticity: {ke: -1.0, ko: 1.0, kn: 1.0, kno: 0.0, kd: 0.1}
   modulus:
     radii: [1.0]

@@ -46,30 +46,32 @@ def code(script):
     return code_digests(SCRIPTS / f"{script}.py", memo=CODE_MEMO)
 
 
-def checked_data(section, name):
-    """``section['data_path']`` after checking that it is a file and its SHA-256 against
-    ``data_sha256`` (null skips the checksum).  Always, before any job: in a built
+def checked_data(section, name, key="data"):
+    """``section['<key>_path']`` after checking that it is a file and its SHA-256 against
+    ``<key>_sha256`` (null skips the checksum).  Always, before any job: in a built
     directory Snakemake would not look at the input of up-to-date jobs."""
-    path, expected = section["data_path"], section["data_sha256"]
+    path, expected = section[f"{key}_path"], section[f"{key}_sha256"]
     if path and not Path(path).is_file():
         what = "a directory" if Path(path).is_dir() else "not a regular file"
         problem = what if Path(path).exists() else "no such file"
         raise WorkflowError(
-            f"{name}.data_path: {path}: {problem} (set {name}.data_path to the data file, "
-            "or to null to leave the data figures out)"
+            f"{name}.{key}_path: {path}: {problem} (set {name}.{key}_path to the data "
+            "file, or to null to leave it out)"
         )
     if path and expected:
         actual = hashlib.sha256(Path(path).read_bytes()).hexdigest()
         if actual != expected.lower():
             raise WorkflowError(
-                f"{path}: SHA-256 {actual} does not match {name}.data_sha256 = {expected}; "
+                f"{path}: SHA-256 {actual} does not match {name}.{key}_sha256 = {expected}; "
                 "the file is not the one the config names (restore it, or set "
-                f"{name}.data_sha256 to the new file's checksum, or to null)"
+                f"{name}.{key}_sha256 to the new file's checksum, or to null)"
             )
     return path
 
 
 HUMAN_SPERM_DATA = checked_data(config["human_sperm"], "human_sperm")
+SWIMMING_3D = config["human_sperm"]["swimming_3d"]
+SWIMMING_3D_LAB = checked_data(SWIMMING_3D, "human_sperm.swimming_3d", "lab")
 
 # The samples sheet: each row checked (schema, file, SHA-256) before any job runs.
 try:
@@ -156,6 +158,9 @@ FIGURE_FILES = {
     ),
     "sweeps": figure_files("sweep_sinusoidal"),
     "fig16": figure_files("fig16_one_cell") if FIG16_SAMPLES else [],
+    "fig17": (
+        figure_files("fig17_swimming_3d") if "data" in HUMAN_SPERM_SOURCES else []
+    ),
 }
 FIGURES = [path for paths in FIGURE_FILES.values() for path in paths]
 
@@ -336,6 +341,7 @@ RESULT_FILES = {
         for path in [f"results/sweeps/{model}.nc", *sweep_block_files(model)]
     ],
 }
+RESULT_FILES["fig17"] = ["results/human_sperm/data/swimming_3d.nc"] if DATA else []
 RESULT_FILES["fig10"] = RESULT_FILES["fig9"]
 # Every row of the samples sheet, not only Fig. 16's cell.
 RESULTS = sorted(

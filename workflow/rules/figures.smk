@@ -163,6 +163,33 @@ rule plot_fig16:
         "../scripts/plot_fig16.py"
 
 
+rule plot_fig17:
+    input:
+        swimming="results/human_sperm/data/swimming_3d.nc",
+    output:
+        pdf="figures/fig17_swimming_3d.pdf",
+        png=report(
+            "figures/fig17_swimming_3d.png",
+            caption="../report/fig17_swimming_3d.rst",
+            category="Figures",
+        ),
+    log:
+        "logs/figures/fig17_swimming_3d.log",
+    benchmark:
+        "logs/benchmarks/figures/fig17_swimming_3d.tsv"
+    localrule: True  # on a cluster, on the submitting node: a few seconds
+    conda:
+        "../envs/oddehd.yaml"
+    params:
+        code=code("plot_fig17"),
+        dpi=config["plotting"]["dpi"],
+        note=PUBLIC_DATA_NOTE,
+    message:
+        "Fig. 17: the human sperm cell's swimming in 3-D, predicted and measured"
+    script:
+        "../scripts/plot_fig17.py"
+
+
 rule plot_fig14:
     input:
         sinusoidal="results/hydrodynamics/sinusoidal.nc",

@@ -19,7 +19,7 @@ and for a laboratory record's junction path; the predicted roll angle is the bod
 rotation about x integrated.  Bands: the measured
 ones from the spread of the values beat by beat, the predicted ones from the spread of
 the predictions of ``n_blocks`` consecutive parts of the record (each its own mean
-beat): mean +- 1.96 standard errors.
+beat): the mean +- Student's t times the standard error, 95 %.
 """
 
 from __future__ import annotations

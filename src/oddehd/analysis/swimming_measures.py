@@ -9,11 +9,11 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-__all__ = ["MEASURES", "path_measures", "beat_measures", "measured_swimming", "measures",
+__all__ = ["BAND_LEVEL", "MEASURES", "path_measures", "beat_measures", "measured_swimming", "measures",
            "band_half_width"]
 
-#: The band's quantile of the normal distribution (95 %).
-_Z95 = 1.959963984540054
+#: The bands' level.
+BAND_LEVEL = 0.95
 
 def path_measures(times: np.ndarray, positions: np.ndarray,
                   window: int) -> tuple[float, float]:
@@ -92,7 +92,13 @@ def measures(path: xr.Dataset, window: int) -> dict[str, float]:
 
 
 def band_half_width(values: np.ndarray) -> float:
-    """Half-width of the 95 % band of a mean of ``values`` (NaN left out)."""
+    """Half-width of the 95 % band of a mean of ``values`` (NaN left out): Student's t
+    with ``n - 1`` degrees of freedom times the standard error (a few blocks of a record
+    are few samples: t = 3.18 for four)."""
+    from scipy.stats import t as student
+
     values = values[np.isfinite(values)]
-    return (float(_Z95 * np.std(values, ddof=1) / np.sqrt(values.size)) if values.size > 1
-            else np.nan)
+    if values.size < 2:
+        return np.nan
+    quantile = float(student.ppf(0.5 + BAND_LEVEL / 2, values.size - 1))
+    return quantile * float(np.std(values, ddof=1)) / np.sqrt(values.size)

@@ -45,7 +45,7 @@ def plot_fig17(ds: xr.Dataset, note: str = "") -> Figure:
             ax.plot(path[:, 0], path[:, c], color=_COLOURS.get(m), lw=0.9, label=m)
         ax.set_xlabel("along the net displacement (µm)")
         ax.set_ylabel(f"across, {label} (µm)")
-        ax.set_aspect("equal", adjustable="datalim")
+        ax.set_aspect("equal", adjustable="box")
     axes[0].set_title("(a) junction paths", fontsize="small")
     axes[1].set_title("(b) the other projection", fontsize="small")
     axes[0].legend(fontsize="x-small")
