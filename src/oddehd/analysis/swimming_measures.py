@@ -9,8 +9,8 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-__all__ = ["BAND_LEVEL", "MEASURES", "path_measures", "beat_measures", "measured_swimming", "measures",
-           "band_half_width"]
+__all__ = ["BAND_LEVEL", "MEASURES", "path_measures", "beat_measures", "measured_swimming",
+           "measures", "band_half_width"]
 
 #: The bands' level.
 BAND_LEVEL = 0.95
