@@ -7,6 +7,7 @@
 3. SDE trajectory-steps per second (bench_sde);
 4. a fit of the stochastic normal form to 10^5 samples (bench_inference);
 5. the Stokeslet shape mobility against one Cholesky solve of its mobility (bench_stokeslets);
+5a. a 3-D Stokeslet step of the cell against one Cholesky of its mobility (bench_swimming_3d);
 5b. ``oddehd modulus --from-data`` on the CC0 record, default bootstrap
    (bench_modulus_from_data; goal < 60 s warm);
 6. `snakemake reproduce_all --cores 2` in a fresh clone of this repository and a fresh
@@ -42,6 +43,7 @@ import bench_mobility  # noqa: E402
 import bench_modulus_from_data  # noqa: E402
 import bench_sde  # noqa: E402
 import bench_stokeslets  # noqa: E402
+import bench_swimming_3d  # noqa: E402
 
 from oddehd.filament.elasticity import intrinsic_elasticity  # noqa: E402
 from oddehd.filament.hydrodynamics import Filament  # noqa: E402
@@ -136,6 +138,8 @@ def main():
     bench_inference.main()
     print("\n== regularized Stokeslets ==")
     bench_stokeslets.main()
+    print("\n== 3-D swimming ==")
+    bench_swimming_3d.main()
     print("\n== odd-bending modulus from data ==")
     bench_modulus_from_data.main()
     rows = [("SDE, dynamics only, steps/s (multiplicative / literal / additive)",

@@ -23,6 +23,7 @@ human_sperm:
     select_model: false
     simulation: {n_traj: 64, n_periods: 10, steps_per_period: 40}
   modulus_from_data: {n_phase: 8, n_nu_hat: 41, n_draws: 40, n_bootstrap: 2}
+  swimming_3d: {models: [rft, stokeslets_head], head_scales: [1.0], n_blocks: 2, n_phase: 8, head_points: 40}
 noise:
   sweep: [0.3]
   simulation: {n_traj: 512, t_burn: 1.0, t_run: 5.0, dt: 0.01}

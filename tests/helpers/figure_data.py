@@ -126,6 +126,12 @@ FIGURES = {
         "odd_peak_height_low": Stat(0.02), "odd_peak_height_high": Stat(0.02),
         "flagellum_length": EXACT, "beat_frequency": EXACT, "tracking_noise": EXACT,
         "frame_x": Exact("frame"), "frame_y": Exact("frame")}, {"nu_hat": slice(None, None, 4)})],
+    # Linear algebra and RK4 on a beat fitted by least squares: deterministic.
+    "fig17_swimming_3d": [("human_sperm/data/swimming_3d.nc", {
+        **{f"{p}{n}{e}": EXACT for p in ("", "measured_")
+           for n in ("net_progress", "path_speed", "roll_rate") for e in ("", "_low", "_high")},
+        "predicted_position": Exact("position"), "measured_position": Exact("position")},
+        {"time": slice(None, None, 8)})],
     "fig14_hydrodynamics": [(f"hydrodynamics/{m}.nc", {
         **_MODULUS, "odd_height": MODULUS, "odd_position": EXACT},
         {"nu_hat": slice(None, None, 2)})

@@ -21,7 +21,7 @@ FIGURES = ["fig5_limit_cycle", "fig6_sinusoidal", "fig7_chlamydomonas", "fig8_hu
            "fig9_noise", "fig10_noise_moments", "fig3_elastic_matrix", "fig11_swimming_formula",
            "fig12_convergence", "fig8_human_sperm_data", "fig2_human_sperm_pca",
            "fig13_noise_from_data", "fig14_hydrodynamics", "fig15_odd_modulus_from_data",
-           "fig16_one_cell"]
+           "fig16_one_cell", "fig17_swimming_3d"]
 
 
 def open_result(workdir, name):
@@ -155,7 +155,7 @@ def test_changing_sperm_number_reruns_only_the_sinusoid(built_workflow, tmp_path
 #: Every plotting job of the default workflow (and the target rule).
 PLOTS = {"plot_fig2": 1, "plot_fig5": 1, "plot_model_figure": 4, "plot_noise": 1,
          "plot_verification": 1, "plot_sweep": 1, "plot_fig13": 1, "plot_fig14": 1,
-         "plot_fig15": 1, "plot_fig16": 1, "reproduce_all": 1}
+         "plot_fig15": 1, "plot_fig16": 1, "plot_fig17": 1, "reproduce_all": 1}
 
 
 def edit_module(workdir, module, text):
@@ -175,7 +175,7 @@ HYDRODYNAMIC_RULES = {"modulus", "swimming", "convergence", "elastic_matrix", "s
                       "hydrodynamics_moduli", "sweep_block", "sweep_combine", "plot_model_figure",
                       "plot_verification", "plot_fig14", "plot_sweep", "modulus_from_data",
                       "plot_fig15", "sample_modulus", "sample_modulus_of_fig15", "one_cell",
-                      "plot_fig16", "reproduce_all"}
+                      "plot_fig16", "swimming_3d", "plot_fig17", "reproduce_all"}
 
 
 def test_a_library_change_reruns_exactly_the_jobs_that_run_it(built_workflow, tmp_path):
@@ -225,6 +225,28 @@ def test_a_library_change_reruns_exactly_the_jobs_that_run_it(built_workflow, tm
     not_filament = {"limit_cycle_trajectory", "plot_fig5", "noise_statistics", "plot_noise"}
     assert planned_jobs(workdir) == {rule: n for rule, n in everything.items()
                                      if rule not in not_filament}
+
+
+def test_fig17_swimming_3d_of_the_public_cell(built_workflow):
+    """The public cell's 3-D swim (docs/swimming_3d.md): the measured net progress, path
+    speed and roll of its laboratory record as measured upstream (21.6-21.7 um/s,
+    34.8-35.9 um/s, -7.0 to -7.1 Hz), each band holding its value; every model predicts
+    the roll's sign and, within 10 %, its rate (the beat turns the cell); the head slows
+    the cell's wobble (path speed) under both hydrodynamic models."""
+    ds = open_result(built_workflow, "human_sperm/data/swimming_3d.nc")
+    assert 21.0 < float(ds.measured_net_progress) < 22.5
+    assert 34.0 < float(ds.measured_path_speed) < 37.0
+    assert -7.2 < float(ds.measured_roll_rate) < -6.9
+    for name in ("net_progress", "path_speed", "roll_rate"):
+        low, high = sorted(float(ds[f"measured_{name}_{e}"]) for e in ("low", "high"))
+        assert low < float(ds[f"measured_{name}"]) < high
+        assert ds[name].attrs["units"] == ds[f"measured_{name}"].attrs["units"]
+    roll = ds.roll_rate.sel(head_scale=1.0)
+    assert np.all(np.abs(roll / float(ds.measured_roll_rate) - 1) < 0.1)
+    speed = ds.path_speed.sel(head_scale=1.0)
+    assert float(speed.sel(model="rft_head")) < float(speed.sel(model="rft"))
+    assert ds.predicted_position.dims == ("model", "time", "space")
+    assert ds.predicted_position.attrs["units"] == "um"
 
 
 def test_fig16_one_cell_four_records(built_workflow):
@@ -304,6 +326,8 @@ def test_figure_targets_build_only_what_they_need(tmp_path):
     (lambda c: c["human_sperm"]["modulus_from_data"].update(n_bootstrap=10**7),
      "human_sperm.modulus_from_data.n_bootstrap = 10000000 (n_draws = 400, n_nu_hat = 321) "
      "needs about 48.4 GiB of memory"),
+    (lambda c: c["human_sperm"]["swimming_3d"].update(head_scales=[0.8, 1.2]),
+     "head_scales"),
     (lambda c: c["human_sperm"]["modulus_from_data"].update(
         bending_rigidity_pn_um2=[1e4, 1e3]),
      "human_sperm.modulus_from_data.bending_rigidity_pn_um2: [10000.0, 1000.0] is not a "

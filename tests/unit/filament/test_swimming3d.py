@@ -273,3 +273,33 @@ def test_sparse_stokeslets_are_refused_in_one_line():
                         points_per_link=2)
     with pytest.raises(ValueError, match="0.0[0-9]+ apart are too sparse .* points_per_link"):
         rigid_velocity_3d(filament, helix(20), np.zeros((20, 3)))
+
+
+def test_a_helix_turning_against_a_head_swims_as_the_propulsion_matrix_says():
+    """A helical wave: a rigid helix rotating at omega about its axis in the frame of a
+    spherical head on that axis (a bacterium's propulsion; Purcell 1997, Lighthill 1976).
+    The axial closed form, ``(A + A_h) U + B Omega_h = 0`` and
+    ``B U + D Omega_h + D_h Omega = 0`` with ``Omega_h = Omega + omega``, leaves out the
+    transverse couplings of a finite helix, which fall like 1 / turns: the full 3-D solve
+    agrees within 1e-3 at 16 turns, the difference falling as the helix lengthens."""
+    filament = Filament(10, 2.0, 0.6)
+    xp, xn, mu = filament.xi_par, filament.xi_perp, filament.viscosity
+    radius, pitch, omega, a = 0.05, 0.3, 2 * np.pi, 0.2
+    head = Ellipsoid.sphere(a, (0.0, 0.0, -a - 0.02))
+    b = pitch / (2 * np.pi)
+    c = np.hypot(radius, b)
+    sin, cos = radius / c, b / c
+    differences = []
+    for turns in (4, 8, 16):
+        nodes = helix(200 * turns + 1, turns, radius, pitch)
+        rates = omega * np.column_stack([-nodes[:, 1], nodes[:, 0], np.zeros(len(nodes))])
+        twist = rigid_velocity_3d(filament, nodes, rates, head)
+        length = 2 * np.pi * turns * c
+        big_a = length * (xp * cos**2 + xn * sin**2) + 6 * np.pi * mu * a
+        big_b = length * radius * (xp - xn) * sin * cos
+        big_d = length * radius**2 * (xp * sin**2 + xn * cos**2)
+        u, spin = np.linalg.solve([[big_a, big_b], [big_b, big_d + 8 * np.pi * mu * a**3]],
+                                  [-big_b * omega, -big_d * omega])
+        differences.append(max(abs(twist[2] / u - 1), abs(twist[5] / spin - 1)))
+    assert differences[-1] < 1e-3
+    assert differences[0] > differences[1] > differences[2]
