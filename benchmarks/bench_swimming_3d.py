@@ -16,6 +16,8 @@ import time
 import numpy as np
 from scipy.linalg import cho_factor
 
+from bench_stokeslets import median_time
+
 from oddehd.analysis.swimming_3d import (beat_phase, cell_filament, cell_head,
                                          predicted_swimming, record_nodes)
 from oddehd.data.loaders import load_waveform
@@ -25,15 +27,6 @@ from oddehd.filament.stokeslets import LINE_BLOB_PER_RADIUS, regularized_stokesl
 from oddehd.filament.swimming3d import rigid_velocity_3d
 
 RECORD = "data/human_sperm/head_fixed_frame_smoothed.mat"
-
-
-def median_time(fn, repeat=15):
-    times = []
-    for _ in range(repeat):
-        start = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - start)
-    return float(np.median(times))
 
 
 def main():

@@ -32,21 +32,26 @@ def planar_state(n_links, seed):
     first link along x: the planar model's body frame)."""
     rng = np.random.default_rng(seed)
     sigma, sigma_dot = 0.3 * rng.standard_normal(n_links - 1), rng.standard_normal(n_links - 1)
-    theta = link_angles(sigma)
-    theta_dot = np.concatenate(([0.0], np.cumsum(sigma_dot)))
-    steps = theta_dot[:, None] * np.column_stack([-np.sin(theta), np.cos(theta)]) / n_links
-    rates = np.vstack([[0.0, 0.0], np.cumsum(steps, axis=0)])
-    flat = np.zeros((n_links + 1, 1))
-    return sigma, sigma_dot, np.hstack([centreline(sigma), flat]), np.hstack([rates, flat])
+    return sigma, sigma_dot, planar_nodes(sigma), planar_rates(sigma, sigma_dot)
 
 
-@pytest.mark.parametrize("head_radius", [0.0, 0.05])
-def test_a_planar_shape_swims_as_the_planar_filament(head_radius):
+PLANAR_MODELS = {"rft": {}, "rft_head": {"head_radius": 0.05},
+                 "stokeslets": {"hydrodynamics": "stokeslets", "filament_radius": 0.02,
+                                "points_per_link": 3},
+                 "stokeslets_head": {"hydrodynamics": "stokeslets", "filament_radius": 0.02,
+                                     "points_per_link": 3, "head_radius": 0.05,
+                                     "head_points": 100}}
+
+
+@pytest.mark.parametrize("model", PLANAR_MODELS)
+def test_a_planar_shape_swims_as_the_planar_filament(model):
     """The 3-D velocities of a planar shape are the planar N-link filament's
-    (x1dot, y1dot, theta1dot), to 1e-10, and have no component out of the plane."""
-    filament = Filament(24, 3.0, 0.5, head_radius=head_radius)
-    for seed in range(3):
-        sigma, sigma_dot, nodes, rates = planar_state(24, seed)
+    (x1dot, y1dot, theta1dot), to 1e-10, and have no component out of the plane: RFT
+    with and without the spherical head, and Stokeslets (the same points, blobs and head
+    surface; the planar model drops the z components by symmetry)."""
+    filament = Filament(20, 3.0, 0.5, **PLANAR_MODELS[model])
+    for seed in range(2):
+        sigma, sigma_dot, nodes, rates = planar_state(20, seed)
         planar = filament.rigid_velocity(sigma, sigma_dot)
         twist = rigid_velocity_3d(filament, nodes, rates)
         np.testing.assert_allclose(twist[[0, 1, 5]], planar, rtol=1e-10,
@@ -213,20 +218,6 @@ def test_the_mean_beat_and_its_rate_are_recovered_from_irregular_frames():
                                / (2 * h), rtol=1e-6)
     with pytest.raises(ValueError, match="too few"):
         PhaseGait.fit(t[:8], nodes[:8], phase[:8], 3)
-
-
-@pytest.mark.parametrize("head_radius", [0.0, 0.05])
-def test_planar_stokeslets_in_3d_are_the_planar_stokeslets(head_radius):
-    """The same points, blobs and head surface: the 3-D solve of a planar shape is the
-    planar Stokeslet filament's (which drops the z components by symmetry) to 1e-10."""
-    filament = Filament(20, 3.0, hydrodynamics="stokeslets", head_radius=head_radius,
-                        filament_radius=0.02, points_per_link=3, head_points=100)
-    sigma, sigma_dot, nodes, rates = planar_state(20, 1)
-    planar = filament.rigid_velocity(sigma, sigma_dot)
-    twist = rigid_velocity_3d(filament, nodes, rates)
-    np.testing.assert_allclose(twist[[0, 1, 5]], planar, rtol=1e-10,
-                               atol=1e-10 * np.abs(planar).max())
-    assert np.all(np.abs(twist[[2, 3, 4]]) < 1e-12 * np.abs(planar).max())
 
 
 def test_the_stokeslet_head_has_the_ellipsoids_exact_drag():
