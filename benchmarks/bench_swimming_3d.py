@@ -4,10 +4,10 @@ factorisation of its point-mobility matrix.
     python benchmarks/bench_swimming_3d.py
 
 The cell's centreline (100 points on 46 um, a frame of the shipped record) with
-Stokeslets every blob radius along it (0.25 um: 2 per segment, 198 points) and the
-human head of 300 surface points: one force- and torque-free solve
-(``rigid_velocity_3d``: assembly, factorisation, the twist) against ``cho_factor`` of
-the same 1494 x 1494 matrix, medians measured alternately in one process.  Goal: <= 3x.
+Stokeslets no further apart than the blob radius along it (0.25 um: 3 per segment, 296
+outside the head) and the human head of 300 surface points: one force- and torque-free
+solve (``rigid_velocity_3d``: assembly, factorisation, the twist) against ``cho_factor``
+of the same 1788 x 1788 matrix, medians measured alternately in one process.  Goal: <= 3x.
 Also: RFT with the head, and one whole Fig. 17 swim of the cell per model.
 """
 
