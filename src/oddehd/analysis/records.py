@@ -269,10 +269,10 @@ def swimming_from_file(path: str | os.PathLike[str], *,
     """A 3-D record's swimming predicted from its beat, and measured where the record is in
     the laboratory.
 
-    :func:`oddehd.analysis.swimming_3d.swimming_3d_dataset` of the record.  A record in the cell's frame gives the beat, and the prediction only; a
-    laboratory-frame record is brought into the cell's frame
-    (:func:`oddehd.data.frames.body_frame`) for the beat, and its junction's path and head
-    roll are the measured ones.
+    :func:`oddehd.analysis.swimming_3d.swimming_3d_dataset` of the record.  A record in
+    the cell's frame gives the beat, and the prediction only; a laboratory-frame record
+    is brought into the cell's frame (:func:`oddehd.data.frames.body_frame`) for the
+    beat, and its junction's path and head roll are the measured ones.
 
     Parameters
     ----------
