@@ -111,11 +111,13 @@ class RFT:
         points, tangents, weights, interp = quadrature_points(nodes)
         tt = tangents[:, :, None] * tangents[:, None, :]
         xi = filament.xi_par * tt + filament.xi_perp * (np.eye(3) - tt)
-        gxi = np.einsum("pia,pij->paj", twist_maps(points), xi * weights[:, None, None])
-        a = np.einsum("paj,pjb->ab", gxi, twist_maps(points))
+        g = twist_maps(points)
+        gxi = np.swapaxes(g, 1, 2) @ (xi * weights[:, None, None])  # G^T Xi, (p, 6, 3)
+        a = gxi.reshape(-1, 6, 3).transpose(1, 0, 2).reshape(6, -1) @ g.reshape(-1, 6)
         if head is not None:
             a = a + head.resistance(filament.viscosity)
-        return 0.5 * (a + a.T), np.einsum("paj,pn->anj", gxi, interp)
+        c = np.tensordot(gxi, interp, axes=([0], [0]))  # (6, 3, n_nodes)
+        return 0.5 * (a + a.T), c.transpose(0, 2, 1)
 
 
 class Stokeslets:
