@@ -81,12 +81,13 @@ def cell_filament(model: str, nodes_um: np.ndarray, flagellum_radius_um: float,
     if model not in SWIMMING_MODELS:
         raise ValueError(f"the swimming model must be one of {tuple(SWIMMING_MODELS)}, "
                          f"got {model!r}")
-    from ..filament.stokeslets import spheroid_drag  # numba: imported when used
+    from ..filament.units import drag_coefficients
 
     length = _length_um(nodes_um)
     radius = float(flagellum_radius_um) / length
     n_segments = nodes_um.shape[1] - 1
-    par, perp, _ = spheroid_drag(1.0, radius)
+    # The project's slender-body mapping; the viscosity cancels from the ratio.
+    perp, par = drag_coefficients(1.0, length, float(flagellum_radius_um))
     resistance, _ = SWIMMING_MODELS[model]
     if resistance == "rft":
         return Filament(max(n_segments, 3), 1.0, par / perp if drag_ratio is None
