@@ -3,6 +3,8 @@
     python docs/studies/odd_modulus_coverage.py fine 20      # >= 64 frames/beat, 100 beats, 0.1 um
     python docs/studies/odd_modulus_coverage.py data 20      # 90 fps, 279 frames, 0.2 um
     python docs/studies/odd_modulus_coverage.py twin 20      # the public raw lab record's twin
+    python docs/studies/odd_modulus_coverage.py cell 10      # the same, with the cell's own beat
+    python docs/studies/odd_modulus_coverage.py cell_csaps 10   # ... smoothed as its authors did
 
 Each seed: a record (:func:`oddehd.data.synthetic.microscopy_record`) written as
 NetCDF, the pipeline of ``oddehd modulus --from-data`` (reader -> denoising -> the
@@ -13,10 +15,16 @@ bands), and the exact modulus (:func:`oddehd.analysis.modulus_from_data.true_mod
 frames, its tracking error, a few outliers, uneven spacing; swimming, turning and
 rolling at -7.09 Hz, the roll angle recorded with 15 degrees of error; the constants
 and noise strengths fitted to the public cell), at 40 links and 20 bootstrap
-replicates to keep a seed near 15 s.  Prints one row per seed and
+replicates to keep a seed near 15 s.  ``cell`` is the twin of the raw head-fixed record
+with that record's own beat (:meth:`oddehd.data.synthetic.TangentShape.of_basis` of its
+basis, not one travelling wave) at 80 links, as the samples sheet runs it, without a
+bootstrap; ``cell_csaps`` the same records smoothed by the authors' recipe
+(:func:`oddehd.data.denoise.csaps_centrelines`) before the pipeline, which then keeps
+them as they are.  Prints one row per seed and
 the summary (the table in docs/odd_modulus_from_data.md).
 """
 
+import functools
 import sys
 import tempfile
 import warnings
@@ -25,7 +33,11 @@ from pathlib import Path
 import numpy as np
 
 from oddehd.analysis.records import modulus_from_data_file
-from oddehd.data.synthetic import LabMotion, microscopy_record, public_record_twin
+from oddehd.data.denoise import csaps_centrelines
+from oddehd.data.record import prepare_record, tracked_record
+from oddehd.data.loaders import load_waveform
+from oddehd.data.shape_basis import basis_dataset
+from oddehd.data.synthetic import LabMotion, TangentShape, microscopy_record, public_record_twin
 from oddehd.analysis.peaks import modulus_extremum
 from oddehd.analysis.modulus_from_data import true_modulus
 
@@ -38,6 +50,18 @@ CONDITIONS = {
                  constants=dict(ke=-27.45, ko=84.67, kn=33.80, kno=-22.01, D_r=5.69,
                                 D_theta=10.88)),
 }
+CONDITIONS["cell"] = CONDITIONS["twin"] | dict(n_bootstrap=0, n_links=80)
+CONDITIONS["cell_csaps"] = CONDITIONS["cell"]
+CELL_RECORD = Path(__file__).parents[2] / "data" / "human_sperm" / "head_fixed_frame_raw.mat"
+
+
+@functools.lru_cache
+def cell_shape(path=CELL_RECORD):
+    """The beat of a record (its tangent angle's mean and two leading modes, scaled to
+    its orbit) as the pipeline reads it at 80 links."""
+    prepared = prepare_record(load_waveform(path, frame_rate=90.0), path=path)
+    _, waveform, _ = tracked_record(path, prepared, 80, 5, None, 0)
+    return TangentShape.of_basis(basis_dataset(waveform, scale_to_data_orbit=True))
 VISCOSITY, RADIUS, N_LINKS = 0.7e-3, 0.25, 80
 
 
@@ -47,6 +71,8 @@ def record_of(condition, seed):
     if condition == "twin":
         return public_record_twin(seed, lab=LabMotion(head_error_deg=15.0), noise=c["noise"],
                                   **c["constants"])
+    if condition.startswith("cell"):
+        return public_record_twin(seed, noise=c["noise"], shape=cell_shape(), **c["constants"])
     return microscopy_record(frame_rate=c["frame_rate"], n_frames=c["n_frames"],
                              tracking_noise_um=c["tracking_noise_um"], noise=c["noise"],
                              seed=seed)
@@ -60,7 +86,8 @@ def trial(condition, seed, folder=None):
     n_links = c.get("n_links", N_LINKS)
     with tempfile.TemporaryDirectory(dir=folder) as tmp:
         path = Path(tmp) / "record.nc"
-        record.drop_vars("q_true").to_netcdf(path)
+        written = record.drop_vars(["q_true", "shape_mean", "shape_modes"], errors="ignore")
+        (csaps_centrelines(written) if condition == "cell_csaps" else written).to_netcdf(path)
         ds = modulus_from_data_file(path, viscosity_pa_s=VISCOSITY, flagellum_radius_um=RADIUS,
                                     noise=c["noise"], estimator=c["estimator"],
                                     n_bootstrap=c["n_bootstrap"], n_links=n_links, seed=seed)

@@ -13,7 +13,7 @@ _MODULES = {
     "loaders": "load_waveform load_trajectory",
     "waveform_checks": "validate_waveform HEAD_VECTORS",
     ".errors": "WaveformError MissingVariableError FrameError WaveformWarning DenoiseWarning",
-    "denoise": "denoise_centrelines DENOISE_METHODS",
+    "denoise": "denoise_centrelines csaps_centrelines DENOISE_METHODS",
     "smoother": "WhittakerSmoother",
     "noise_model": "noise_spectrum tracking_noise_model error_spectrum",
     "frames": "body_frame frame_evidence roll_from_beat FRAMES",
@@ -23,7 +23,7 @@ _MODULES = {
                    "dresdner_katz data_waveform dresdner_katz_waveform"),
     "waveforms": "travelling_wave shape_dataarray",
     "shape_basis": "pca_basis phase_frequency basis_dataset",
-    "synthetic": "microscopy_record public_record_twin true_basis",
+    "synthetic": "microscopy_record public_record_twin true_basis TangentShape",
     "synthetic_errors": "TrackerErrors LabMotion",
     "tracking": ("LENGTH_UNITS length_scale_um centreline_length_um tracking_noise "
                  "simulated_error measurement_noise shapes_as_centrelines record_noise"),

@@ -49,7 +49,8 @@ from .smoother import MAX_ANGLE_ERROR, SMOOTHER_ORDER, choose_lambda, smoother_f
 
 __all__ = ["DENOISE_METHODS", "OUTLIER_PROBABILITY", "OUTLIER_FLOOR", "SMOOTH_RECORD",
            "OUTLIER_ROUNDS", "FAILED_LENGTH", "JUMP_SIGMAS", "MAX_FAILED_FRACTION",
-           "ARCLENGTH_SUBDIVISIONS", "coordinates", "denoise_centrelines"]
+           "ARCLENGTH_SUBDIVISIONS", "UPSTREAM_CSAPS_P", "coordinates", "denoise_centrelines",
+           "csaps_centrelines"]
 
 
 #: Ways of denoising a centreline record.
@@ -80,6 +81,50 @@ ARCLENGTH_SUBDIVISIONS = 8
 def coordinates(data: xr.Dataset) -> list[str]:
     """Names of the centreline coordinates of ``data`` (``x``, ``y`` and ``z`` if present)."""
     return [k for k in ("x", "y", "z") if k in data]
+
+
+#: The public cell's authors' smoothing parameters (MATLAB's ``csaps`` ``p``) for x, y, z
+#: (upstream ``Smooth_Spline_Data.m``).
+UPSTREAM_CSAPS_P = (0.1, 0.1, 0.01)
+
+
+def csaps_centrelines(data: xr.Dataset, p: tuple[float, ...] = UPSTREAM_CSAPS_P) -> xr.Dataset:
+    """The public cell's authors' smoothing, to compare with :func:`denoise_centrelines`.
+
+    Upstream (``Smooth_Spline_Data.m``), each frame's coordinates are smoothed by MATLAB's
+    cubic smoothing spline ``csaps(s, x, p)`` against the raw polyline's arclength ``s``
+    (um) and read at as many points equally spaced in ``s``.  ``csaps`` minimises
+    ``p sum (x - f)^2 + (1 - p) int f''^2``: scipy's ``make_smoothing_spline`` with
+    ``lam = (1 - p) / p``.  Applied to ``lab_frame_raw.mat`` it gives
+    ``lab_frame_smoothed.mat`` to 1e-10 um (tested).  Its natural end conditions force the
+    curvature to zero at both ends; docs/raw_records.md measures what that does to the
+    odd modulus.
+
+    Parameters
+    ----------
+    data : xarray.Dataset
+        ``x, y[, z]`` on (``time``, ``point``) in um, without NaN.
+    p : tuple of float
+        ``csaps``'s ``p`` for x, y, z in turn (a 2-D record takes the first two).
+
+    Returns
+    -------
+    xarray.Dataset
+        ``data`` with its coordinates smoothed.
+    """
+    from scipy.interpolate import make_smoothing_spline
+
+    names = coordinates(data)
+    points = np.stack([data[c].values for c in names], axis=-1)
+    s = np.concatenate([np.zeros((points.shape[0], 1)), np.cumsum(
+        np.linalg.norm(np.diff(points, axis=1), axis=2), axis=1)], axis=1)
+    out = np.empty_like(points)
+    for t, (frame, along) in enumerate(zip(points, s)):
+        at = np.linspace(0.0, along[-1], len(along))
+        for k, pk in enumerate(p[:len(names)]):
+            out[t, :, k] = make_smoothing_spline(along, frame[:, k], lam=(1 - pk) / pk)(at)
+    return data.assign({c: (data[c].dims, out[..., k], data[c].attrs)
+                        for k, c in enumerate(names)})
 
 
 def _resample(points: np.ndarray, n_out: int) -> tuple[np.ndarray, np.ndarray]:

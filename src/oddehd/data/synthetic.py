@@ -26,7 +26,7 @@ measured error).
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 import xarray as xr
@@ -39,23 +39,59 @@ from .synthetic_errors import (LabMotion, TrackerErrors, arclengths, correlated_
 from .waveforms import shape_dataarray
 
 # TrackerErrors and LabMotion are microscopy_record's arguments: importable from here too.
-__all__ = ["FINE_POINTS", "microscopy_record", "public_record_twin", "true_basis",
-           "TrackerErrors", "LabMotion"]
+__all__ = ["FINE_POINTS", "TangentShape", "microscopy_record", "public_record_twin",
+           "true_basis", "TrackerErrors", "LabMotion"]
 
 
 #: Points of the fine grid on which each centreline is integrated.
 FINE_POINTS = 4001
 
 
+class TangentShape(NamedTuple):
+    """A beat's tangent angle ``psi(s) = mean(s) + q1 modes[0](s) + q2 modes[1](s)`` on a
+    grid of ``s`` in [0, 1] (``psi(0) = 0``), read between the grid's points by a cubic
+    spline: the twin of a cell whose beat is not one travelling wave
+    (:meth:`of_basis`)."""
+
+    s: np.ndarray
+    mean: np.ndarray
+    modes: np.ndarray  # (2, len(s))
+
+    def __call__(self, s: np.ndarray, q: np.ndarray) -> np.ndarray:
+        """psi on ``s`` for each row of ``q`` (frame, 2)."""
+        from scipy.interpolate import CubicSpline
+
+        parts = CubicSpline(self.s, np.vstack([self.mean, self.modes]), axis=1)(s)
+        return parts[0] + q[:, :1] * parts[1] + q[:, 1:2] * parts[2]
+
+    @classmethod
+    def of_basis(cls, basis: xr.Dataset) -> TangentShape:
+        """The tangent angle of a record's shape basis (``sigma0``, the two leading
+        columns of ``W`` on the relative angles of the links,
+        :func:`oddehd.data.shape_basis.basis_dataset`): the link angles (the first
+        link's 0) at the links' midpoints, the base's angle 0 by a half link of the
+        first relative angle's curvature."""
+        parts = np.vstack([basis.sigma0.values, basis.W.values[:, :2].T])
+        n_links = parts.shape[1] + 1
+        links = np.concatenate([np.zeros((3, 1)), np.cumsum(parts, axis=1)], axis=1)
+        s = np.concatenate([[0.0], (np.arange(n_links) + 0.5) / n_links])
+        psi = np.concatenate([-0.5 * parts[:, :1], links], axis=1)
+        psi = psi - psi[:, :1]
+        return cls(s, psi[0], psi[1:])
+
+
 def _tangent_angle(s: np.ndarray, q: np.ndarray, nu: float, amplitude: float,
-                   mean_curvature: float) -> np.ndarray:
+                   mean_curvature: float, shape: TangentShape | None = None) -> np.ndarray:
     """psi(s) for each frame: the integral of the curvature from the base (angle 0)."""
+    if shape is not None:
+        return shape(s, q)
     q1, q2 = q[:, :1], q[:, 1:2]
     return mean_curvature * s + amplitude / nu * (q1 * np.sin(nu * s) + q2 * (1 - np.cos(nu * s)))
 
 
 def _centrelines(q: np.ndarray, nu: float, amplitude: float, mean_curvature: float,
-                 along: np.ndarray, frames_per_block: int = 64) -> np.ndarray:
+                 along: np.ndarray, frames_per_block: int = 64,
+                 shape: TangentShape | None = None) -> np.ndarray:
     """Points (time, point, xy) of each frame's centreline of unit length: the
     trapezoidal integral of the unit tangent on the fine grid, read at the arclengths
     ``along`` (one row per frame, or one row for all).  Frames are independent: done in
@@ -68,7 +104,7 @@ def _centrelines(q: np.ndarray, nu: float, amplitude: float, mean_curvature: flo
     out = np.empty((q.shape[0], n_points, 2))
     for start in range(0, q.shape[0], frames_per_block):
         block = slice(start, start + frames_per_block)
-        psi = _tangent_angle(s, q[block], nu, amplitude, mean_curvature)
+        psi = _tangent_angle(s, q[block], nu, amplitude, mean_curvature, shape)
         for k, f in enumerate((np.cos, np.sin)):
             v = f(psi)
             c = np.concatenate([np.zeros((v.shape[0], 1)),
@@ -85,7 +121,7 @@ def microscopy_record(*, ke: float = -30.0, ko: float = 80.0, kn: float = 30.0,
                       wavenumber_over_2pi: float = 1.0, tangent_amplitude: float = 0.8,
                       mean_curvature: float = 0.5, steps_per_frame: int = 40, seed: int = 0,
                       errors: TrackerErrors | None = None, lab: LabMotion | None = None,
-                      mirror: bool = False) -> xr.Dataset:
+                      mirror: bool = False, shape: TangentShape | None = None) -> xr.Dataset:
     """A centreline record of a beat on the noisy limit cycle: planar in the cell's
     frame, three-dimensional seen from the laboratory.
 
@@ -124,6 +160,11 @@ def microscopy_record(*, ke: float = -30.0, ko: float = 80.0, kn: float = 30.0,
         the junction at the origin, the flagellum along x).
     mirror : bool
         The image mirrored (``y -> -y``), as by a microscope's mirror.
+    shape : TangentShape, optional
+        The beat's tangent angle instead of the travelling wave of
+        ``wavenumber_over_2pi``, ``tangent_amplitude`` and ``mean_curvature`` (a cell's
+        own, :meth:`TangentShape.of_basis`); kept in the record (``shape_mean``,
+        ``shape_modes`` on ``shape_s``) for :func:`true_basis`.
 
     Returns
     -------
@@ -147,7 +188,8 @@ def microscopy_record(*, ke: float = -30.0, ko: float = 80.0, kn: float = 30.0,
     nu = 2 * np.pi * wavenumber_over_2pi
     extra = np.random.default_rng([int(seed), 2])  # the other errors' own stream
     along, failed = arclengths(int(n_frames), int(n_points), errors, extra)
-    points = length_um * _centrelines(q, nu, tangent_amplitude * nu, mean_curvature, along)
+    points = length_um * _centrelines(q, nu, tangent_amplitude * nu, mean_curvature, along,
+                                      shape=shape)
     time = np.arange(int(n_frames)) / frame_rate
     head: dict[str, Any] = {}
     if lab is not None:
@@ -196,13 +238,18 @@ def microscopy_record(*, ke: float = -30.0, ko: float = 80.0, kn: float = 30.0,
         points[..., 1] *= -1
     um = {"units": "um", "long_name": "centreline coordinate"}
     names = ("x", "y", "z")[:points.shape[2]]
-    variables = {k: (("time", "point"), points[..., c], um) for c, k in enumerate(names)}
+    variables: dict[str, Any] = {k: (("time", "point"), points[..., c], um)
+                                 for c, k in enumerate(names)}
     variables["q_true"] = (("time", "mode"), q, {"long_name": "true shape coordinates",
                                                  "units": "1"})
     coords: dict[str, Any] = {"time": ("time", time, {"units": "s", "long_name": "time"}),
               "point": ("point", np.arange(int(n_points))), "mode": ("mode", [1, 2])}
     if "head_tangent" in head:
         coords["component"] = ("component", ["x", "y", "z"])
+    if shape is not None:
+        variables["shape_mean"] = (("shape_s",), shape.mean, {"units": "rad"})
+        variables["shape_modes"] = (("mode", "shape_s"), shape.modes, {"units": "rad"})
+        coords["shape_s"] = ("shape_s", shape.s, {"units": "1"})
     return xr.Dataset(
         variables | head, coords=coords,
         attrs={"ke": ke, "ko": ko, "kn": kn, "kno": kno, "noise": noise, "D": D, "D_r": d_r,
@@ -262,8 +309,10 @@ def true_basis(record: xr.Dataset, n_links: int) -> xr.Dataset:
     nu = 2 * np.pi * a["wavenumber_over_2pi"]
     amplitude = a["tangent_amplitude"] * nu
     mid = (np.arange(n_links) + 0.5) / n_links
+    tangent = (TangentShape(record.shape_s.values, record.shape_mean.values,
+                            record.shape_modes.values) if "shape_modes" in record else None)
     psi = _tangent_angle(mid, np.array([[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]]), nu, amplitude,
-                         a["mean_curvature"])
+                         a["mean_curvature"], tangent)
     sigma = np.diff(psi, axis=1)
     sigma0, plane = sigma[0], (sigma[1:] - sigma[0]).T  # (joint, 2)
     u, _, _ = np.linalg.svd(plane, full_matrices=True)

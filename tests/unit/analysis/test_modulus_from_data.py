@@ -351,6 +351,20 @@ def test_the_bands_cover_the_truth_at_the_public_records_conditions(tmp_path):
 
 
 @pytest.mark.validation
+def test_the_authors_smoothing_reads_the_cells_twin_high(tmp_path):
+    """docs/raw_records.md, section 4: the twin of the raw head-fixed record with that
+    record's own beat.  The pipeline reads its odd peak within 12 % of the truth (4
+    seeds; +7 % over 10), the authors' smoothing (csaps) of the same records more than
+    15 % above the pipeline (+26 % over 10): the size of the gap between the public
+    cell's raw and smoothed records (+31 % head-fixed, +22 % laboratory)."""
+    study = _study()
+    ours, theirs = ([_covered(*study.trial(condition, seed, tmp_path)[:2])[1]
+                     for seed in range(4)] for condition in ("cell", "cell_csaps"))
+    assert abs(np.mean(ours) - 1) < 0.12, ours
+    assert np.mean(theirs) / np.mean(ours) > 1.15, (ours, theirs)
+
+
+@pytest.mark.validation
 def test_the_noise_fit_of_a_record_at_the_datas_point_density(tmp_path):
     """Issue 32's synthetic microscopy at the public record's point density (100 points
     on 46 um; 625 fps, 10 s, 0.1 um of white tracking noise, additive D = 1.5 s^-1):

@@ -60,3 +60,17 @@ def test_the_samples_sheet_pins_the_shipped_records():
     for row in rows.values():
         name = row["file"].split("/")[-1]
         assert row["file"].startswith("data/human_sperm/") and row["sha256"] == sums[name]
+
+
+def test_the_authors_smoothing_recipe_makes_the_shipped_smoothed_lab_record():
+    """Upstream's Smooth_Spline_Data.m (csaps, p = 0.1, 0.1, 0.01, against the raw
+    arclength) turns lab_frame_raw.mat into lab_frame_smoothed.mat: the recipe that
+    docs/raw_records.md applies to the cell's twin to measure its bias."""
+    from oddehd.data.denoise import csaps_centrelines
+
+    raw, smoothed = (load_waveform(FOLDER / f"lab_frame_{kind}.mat", frame_rate=90.0)
+                     for kind in ("raw", "smoothed"))
+    remade = csaps_centrelines(raw)
+    assert max(float(abs(remade[c] - smoothed[c]).max()) for c in "xyz") < 1e-8  # um
+    # Its points are equally spaced in the raw arclength, not in their own.
+    assert float(abs(csaps_centrelines(raw, (0.5, 0.5, 0.5)).x - smoothed.x).max()) > 0.1

@@ -116,3 +116,22 @@ def test_the_true_basis_spans_the_shapes_of_the_record():
     w = basis.W.values
     assert np.allclose(w[:, 2:].T @ w[:, 2:], np.eye(w.shape[1] - 2), atol=1e-12)
     assert np.abs(w[:, :2].T @ w[:, 2:]).max() < 1e-12
+
+
+def test_a_twin_with_a_cells_own_shape_has_that_shape_as_its_true_basis():
+    """TangentShape.of_basis: the twin's link angles interpolate the basis's at the links'
+    midpoints, so its exact basis is the one it was made from."""
+    from oddehd.data.synthetic import TangentShape
+
+    source = basis_dataset(data_waveform(record(0.0), 40, 5), scale_to_data_orbit=True)
+    rec = microscopy_record(tracking_noise_um=0.0, n_frames=32, seed=2,
+                            shape=TangentShape.of_basis(source))
+    basis = true_basis(rec, 40)
+    assert np.allclose(basis.sigma0, source.sigma0, rtol=0, atol=1e-12)
+    assert np.allclose(basis.W.values[:, :2], source.W.values[:, :2], rtol=0, atol=1e-12)
+    # The record's own relative angles are those shapes, to the accuracy of 41 points
+    # and the degree-5 smoothing (2.5e-3 here): the centrelines are integrated from the
+    # interpolated angle.
+    sigma = data_waveform(rec.drop_vars(["q_true", "shape_mean", "shape_modes"]), 40, 5)
+    model = basis.sigma0.values + rec.q_true.values @ basis.W.values[:, :2].T
+    assert np.abs(sigma.sigma.values - model).max() < 5e-3 * np.abs(model).max()
