@@ -20,7 +20,12 @@ directions).  A beat ``w(s, t)`` in the cell's frame, rolled by ``phi(t) = Omega
 appears as ``c = e^{i Omega t} w``: its mean shape at the frequency ``Omega / 2 pi``
 and the beat's two circular components at ``(Omega +- omega) / 2 pi``.  The spectrum
 of ``c`` (summed over the flagellum) has that symmetric triplet; its middle peak is
-the roll rate (refined by a parabola).  In the public lab-frame record the peaks are
+the roll rate (refined by a parabola).  Lines at ``+-f`` with the strongest among them
+are a beat that does not roll (its mean shape may not show), and a reading is kept only
+if the beat it implies (half the triplet's span) is a line of the squared distance
+from the axis, ``|c|^2``, which the roll does not change.  The lines are found in
+Hann-windowed spectra, so that a strong line's sidelobes do not pass for lines of their
+own.  In the public lab-frame record the peaks are
 at 3.15, -7.09 and -17.34 Hz: a roll of -7.09 Hz (the head's own spin angle gives
 -7.093 Hz) and a beat of 10.25 Hz.  The roll so found has a constant rate: the head's
 wobble about it (19 degrees rms in the public record) stays in the beat.  Without a
@@ -42,7 +47,7 @@ from ..errors import WaveformWarning
 from ..errors import FrameError
 
 __all__ = ["FRAMES", "PROXIMAL_UM", "JUNCTION_TRAVEL_UM", "AXIS_TURN_DEG", "ROLL_TURNS",
-           "frame_evidence", "roll_from_beat", "body_frame"]
+           "PEAK_SEPARATION", "frame_evidence", "roll_from_beat", "body_frame"]
 
 #: How a record's frame is taken: detected, or given.
 FRAMES = ("auto", "body", "lab")
@@ -60,6 +65,10 @@ ROLL_TURNS = 0.25
 PADDING = 8
 #: Peaks of that spectrum searched for the triplet.
 N_PEAKS = 6
+#: A peak counts only if it is the largest within this many resolution widths
+#: (1 / duration) on either side: the Hann window's main lobe is 2 widths wide on each
+#: side, and its sidelobes (down 31 dB and falling) are not lines of their own.
+PEAK_SEPARATION = 2.0
 #: The triplet's middle peak must stand this far above the spectrum's median.
 MIN_PEAK_RATIO = 5.0
 
@@ -92,6 +101,17 @@ def _reference(axis: np.ndarray,
     return ref, np.cross(axis, ref)
 
 
+def _lines(freq: np.ndarray, power: np.ndarray, resolution: float) -> list[int]:
+    """The :data:`N_PEAKS` strongest local maxima of ``power``, each the largest within
+    :data:`PEAK_SEPARATION` resolution widths."""
+    inner = np.flatnonzero((power[1:-1] > power[:-2]) & (power[1:-1] >= power[2:])) + 1
+    lines: list[int] = []
+    for i in inner[np.argsort(power[inner])[::-1]]:  # the strongest first
+        if all(abs(freq[i] - freq[k]) > PEAK_SEPARATION * resolution for k in lines):
+            lines.append(int(i))
+    return lines[:N_PEAKS]
+
+
 def roll_from_beat(points: np.ndarray, axis: np.ndarray,
                    time: np.ndarray) -> dict[str, Any] | None:
     """The roll rate about ``axis`` from the triplet of the perpendicular displacement's
@@ -110,32 +130,63 @@ def roll_from_beat(points: np.ndarray, axis: np.ndarray,
     -------
     dict or None
         ``rate_hz`` (the roll: the angle of the pattern about the axis grows at
-        ``2 pi rate_hz``), ``beat_hz`` (half the triplet's span), ``peak_ratio`` (the
-        middle peak over the spectrum's median), ``reference`` (the laboratory direction
-        the angle is measured from); None without a triplet.
+        ``2 pi rate_hz``; 0 for lines at +-f, one of them the strongest: a beat that
+        does not roll), ``beat_hz`` (half the triplet's span), ``peak_ratio`` (the middle
+        peak over the spectrum's median), ``reference`` (the laboratory direction the
+        angle is measured from); None without a triplet or such a pair, or where the
+        beat it implies is not a line of the squared distance from the axis.
     """
     ok = np.all(np.isfinite(points), axis=(1, 2))
     ref, second = _reference(np.where(ok[:, None], axis, np.nan))
     rel = np.nan_to_num(points - points[:, :1])
     c = np.einsum("tpi,ti->tp", rel, np.nan_to_num(ref)) + 1j * np.einsum(
         "tpi,ti->tp", rel, np.nan_to_num(second))
+    distance = np.where(ok[:, None], np.abs(c) ** 2, 0.0)
+    distance = np.where(ok[:, None], distance - distance[ok].mean(axis=0), 0.0)
     n = c.shape[0] * PADDING
-    power = np.sum(np.abs(np.fft.fft(c, n=n, axis=0)) ** 2, axis=1)
+    hann = np.hanning(c.shape[0])[:, None]
+    # The lines are found in Hann-windowed spectra: in the plain one a strong line's
+    # sidelobes (13-24 dB down, 1.4-4.5 widths out) passed for a triplet about it (a
+    # chiral beat in the cell's frame read as a roll at the beat frequency).  The roll's
+    # rate is then read off the plain spectrum, which weighs every frame alike.
+    plain, power, invariant = (np.sum(np.abs(np.fft.fft(x, n=n, axis=0)) ** 2, axis=1)
+                               for x in (c, hann * c, hann * distance))
     dt = float(np.median(np.diff(time)))
     freq = np.fft.fftfreq(n, dt)
     order = np.argsort(freq)
-    freq, power = freq[order], power[order]
-    inner = np.flatnonzero((power[1:-1] > power[:-2]) & (power[1:-1] >= power[2:])) + 1
-    peaks = inner[np.argsort(power[inner])[::-1][:N_PEAKS]]
-    floor = float(np.median(power))
-    tolerance = 1.5 / (c.shape[0] * dt)  # the spectrum's resolution
-    best = None
+    freq, power, plain, invariant = freq[order], power[order], plain[order], invariant[order]
+    resolution = 1.0 / (c.shape[0] * dt)
+    tolerance = 1.5 * resolution
+    peaks, floor = _lines(freq, power, resolution), float(np.median(power))
+    # The squared distance from the axis does not see the roll: its lines are the beat's
+    # (its frequency and harmonics) in any frame.  A reading of the spectrum of c is
+    # kept only if its beat is one of them.
+    beat_lines = np.abs(freq[[i for i in _lines(freq, invariant, resolution)
+                              if invariant[i] > MIN_PEAK_RATIO * np.median(invariant)]])
+    rate_hz = 1.0 / dt
+
+    def beat_seen(beat: float) -> bool:
+        folded = [abs((m * beat + rate_hz / 2) % rate_hz - rate_hz / 2) for m in (1, 2)]
+        return any(abs(f - line) <= tolerance for f in folded for line in beat_lines)
+
+    best: tuple[float, int, int | None, int] | None = None
     for i in peaks:
         for k in peaks:
-            if freq[k] <= freq[i]:
+            if freq[k] <= freq[i] or not beat_seen(0.5 * (freq[k] - freq[i])):
+                continue
+            middle = 0.5 * (freq[i] + freq[k])
+            if abs(middle) <= tolerance:
+                # Lines at +-f, one of them the strongest: a beat that does not roll,
+                # whether or not its mean shape (the middle line) shows.  A beat without
+                # a mean shape would otherwise take a triplet of its harmonics
+                # (-3f, -f, f) for a roll at -f.
+                if peaks[0] not in (i, k):
+                    continue
+                score = min(power[i], power[k])
+                if score > MIN_PEAK_RATIO * floor and (best is None or score > best[0]):
+                    best = (score, i, None, k)
                 continue
             for j in peaks:
-                middle = 0.5 * (freq[i] + freq[k])
                 if j in (i, k) or abs(freq[j] - middle) > tolerance:
                     continue
                 score = min(power[i], power[j], power[k])
@@ -143,13 +194,19 @@ def roll_from_beat(points: np.ndarray, axis: np.ndarray,
                     best = (score, i, j, k)
     if best is None:
         return None
-    _, i, j, k = best
-    lp = np.log(power[j - 1:j + 2])
+    _, i, middle_line, k = best
+    beat = float(0.5 * (freq[k] - freq[i]))
+    if middle_line is None:
+        return {"rate_hz": 0.0, "beat_hz": beat,
+                "peak_ratio": float(min(power[i], power[k]) / floor), "reference": ref}
+    near = np.flatnonzero(np.abs(freq - freq[middle_line]) <= tolerance)
+    j_plain = int(near[np.argmax(plain[near])])
+    lp = np.log(plain[j_plain - 1:j_plain + 2])
     curvature = lp[0] - 2 * lp[1] + lp[2]
     offset = 0.5 * (lp[0] - lp[2]) / curvature if curvature < 0 else 0.0
-    rate = freq[j] + offset * (freq[1] - freq[0])
-    return {"rate_hz": float(rate), "beat_hz": float(0.5 * (freq[k] - freq[i])),
-            "peak_ratio": float(power[j] / floor), "reference": ref}
+    rate = freq[j_plain] + offset * (freq[1] - freq[0])
+    return {"rate_hz": float(rate), "beat_hz": beat,
+            "peak_ratio": float(plain[j_plain] / np.median(plain)), "reference": ref}
 
 
 def frame_evidence(data: xr.Dataset) -> dict[str, Any]:
@@ -232,6 +289,13 @@ def body_frame(data: xr.Dataset, frame: str = "auto", path: object = "waveform")
                       f"{evidence['axis_turn_deg']:.3g} deg, roll {evidence['roll_turns']:.3g} "
                       "turns) but is taken as the cell's frame (--frame body): its modulus "
                       "mixes the roll into the beat", WaveformWarning, stacklevel=2)
+    if (frame == "auto" and kind == "body" and len(coordinates(data)) == 3
+            and np.isnan(evidence["roll_turns"])):
+        warnings.warn(f"{path}: taken as the cell's frame (its junction and axis are fixed) "
+                      "although whether it rolls cannot be read off its beat (no triplet or "
+                      "+-f pair in the spectrum of the perpendicular displacement); if the "
+                      "cell rolls in it, give head_roll_angle, or head_tangent with "
+                      "head_normal, and --frame lab", WaveformWarning, stacklevel=2)
     attrs = dict(data.attrs) | {"frame": kind} | {
         f"frame_{k}": v for k, v in evidence.items() if k != "kind"}
     if kind == "body":

@@ -15,7 +15,6 @@ from oddehd.analysis.swimming_measures import beat_measures, path_measures
 from oddehd.data.record import prepare_record
 from oddehd.data.synthetic_errors import TrackerErrors
 from oddehd.data.synthetic_swimmer import SpatialBeat, swimmer_record
-from oddehd.errors import WaveformWarning
 from oddehd.filament.swimming3d import integrate_path, periodic_twist
 
 pytestmark = pytest.mark.xdist_group("test_swimming_3d")
@@ -110,11 +109,10 @@ def test_the_bands_cover_the_twins_truth_over_twenty_seeds(truth):
 
 def test_a_mirror_image_and_another_length_unit_swim_alike(tmp_path):
     """The record's mirror image (z -> -z) swims at the same speeds and rolls the other
-    way; the same record in mm (``oddehd swim``) gives the same numbers.  (The twin's
-    chiral beat is given as the cell's frame: ``--frame auto`` takes its beat's second
-    harmonic for a roll, docs/swimming_3d.md.)"""
-    with pytest.warns(WaveformWarning, match="taken as the cell's frame"):
-        body = prepare_record(twin(1), frame="body").record
+    way; the same record in mm (``oddehd swim``) gives the same numbers.  The twin's
+    chiral beat is found to be in the cell's frame (``--frame auto``)."""
+    body = prepare_record(twin(1)).record
+    assert body.attrs["frame"] == "body" and body.attrs["frame_roll_turns"] == 0.0
     mirror = body.assign(z=-body.z)
     kw = {"frame_rate": FPS, "models": ("rft_head",), "head_scales": (1.0,), "n_blocks": 2}
     a, b = swimming_3d_dataset(body, None, **kw), swimming_3d_dataset(mirror, None, **kw)
@@ -130,8 +128,7 @@ def test_a_mirror_image_and_another_length_unit_swim_alike(tmp_path):
     outs = []
     for source in (um, mm):
         out = tmp_path / f"{source.stem}_swim.nc"
-        run = oddehd_cli("swim", source, "-o", out, "--model", "rft_head", "--n-blocks", "2",
-                         "--frame", "body")
+        run = oddehd_cli("swim", source, "-o", out, "--model", "rft_head", "--n-blocks", "2")
         assert run.returncode == 0, run.stderr
         outs.append(xr.load_dataset(out))
     for name in MEASURED:

@@ -79,6 +79,47 @@ def test_the_frame_is_detected():
     assert body_frame(body).attrs["frame"] == "body"
 
 
+def _chiral(roll_hz=0.0):
+    """The 3-D twin's chiral beat (no mean shape, odd harmonics) in the cell's frame,
+    rolled about x at ``roll_hz``."""
+    from scipy.spatial.transform import Rotation
+
+    from oddehd.data.synthetic_swimmer import SpatialBeat, swimmer_record
+
+    rec = swimmer_record(SpatialBeat(), n_frames=272, frame_rate=90.0,
+                         tracking_noise_um=0.0, seed=1)
+    turn = Rotation.from_rotvec(np.outer(2 * np.pi * roll_hz * rec.time.values,
+                                         [1.0, 0.0, 0.0])).as_matrix()
+    moved = np.einsum("tij,tpj->tpi", turn, points(rec))
+    return rec.assign({k: (("time", "point"), moved[..., c]) for c, k in enumerate("xyz")})
+
+
+def test_a_chiral_beat_in_the_cells_frame_is_not_read_as_a_roll():
+    """Its lines at +-f (the strongest, 10.26 Hz) are a beat that does not roll.  Before,
+    a strong line's sidelobes (f +- 0.45 Hz) passed for a triplet, then its harmonics
+    (-3f, -f, f): a roll at the beat frequency, taken for a laboratory frame."""
+    record = _chiral()
+    pts = points(record)
+    axis = pts[:, 5] - pts[:, 0]
+    axis /= np.linalg.norm(axis, axis=1, keepdims=True)
+    found = roll_from_beat(pts, axis, record.time.values)
+    assert found["rate_hz"] == 0.0
+    assert found["beat_hz"] == pytest.approx(10.26, rel=0.01)
+    evidence = frame_evidence(record)
+    assert evidence["kind"] == "body" and evidence["roll_turns"] == 0.0
+
+
+def test_a_rolling_beat_whose_roll_cannot_be_read_is_not_taken_silently():
+    """The same beat rolled at -7 Hz has no mean shape to mark the roll (no triplet) and
+    its lines at -7 +- 10.26 Hz are no +-f pair: no roll is read, and a record whose
+    junction and axis are fixed is then taken as the cell's frame with a warning that
+    names what would tell."""
+    record = _chiral(-7.0)
+    assert np.isnan(frame_evidence(record)["roll_turns"])
+    with pytest.warns(WaveformWarning, match="whether it rolls cannot be read"):
+        assert body_frame(record, path="rolled.nc").attrs["frame"] == "body"
+
+
 def test_a_record_whose_roll_cannot_be_found_is_refused_naming_what_would_do():
     """A flagellum that swims without a beat to see (straight, translating): no triplet
     in the spectrum, no roll."""
