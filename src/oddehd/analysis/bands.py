@@ -5,11 +5,11 @@ moving-block bootstrap of the whole pipeline, and from another smoothing; each s
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Callable, Mapping
 from typing import Any
 
 import numpy as np
-import numpy.typing as npt
 import xarray as xr
 
 from ..data.shape_basis import basis_dataset
@@ -90,12 +90,17 @@ def block_resample(n_frames: int, block: int,
     return np.concatenate([np.arange(a, a + block) for a in starts]), n_blocks
 
 
+def _carried(t: np.ndarray, m: np.ndarray) -> np.ndarray:
+    """A covariance of one plane's (q1, q2) in another's, ``t`` the map between them."""
+    return t @ np.asarray(m, float) @ t.T
+
+
 def bootstrap_band(waveform: xr.Dataset, basis: ShapeBasis | xr.Dataset, *, block: int,
-                   fit_step: Callable[[np.ndarray, float, np.ndarray | None], np.ndarray],
+                   fit_step: Callable[[np.ndarray, float, Callable[[np.ndarray], np.ndarray]],
+                                      np.ndarray],
                    parts_at: Callable[..., np.ndarray], unit: float, kd: float,
                    s: np.ndarray, nu_hat: np.ndarray, dl: float, rng: np.random.Generator,
-                   measurement_noise: npt.ArrayLike | None = None, n_bootstrap: int = 40,
-                   progress: Callable[[int, int], None] | None = None
+                   n_bootstrap: int = 40, progress: Callable[[int, int], None] | None = None
                    ) -> tuple[np.ndarray, np.ndarray]:
     """Moduli of ``n_bootstrap`` moving-block resamples of the whole pipeline from the
     relative angles on (PCA basis, orbit scaling, fit, modulus), and their constants.
@@ -109,9 +114,11 @@ def bootstrap_band(waveform: xr.Dataset, basis: ShapeBasis | xr.Dataset, *, bloc
     block : int
         Block length in frames.
     fit_step : callable
-        ``fit_step(x, dt, measurement_noise)``: (ke, ko, kn, kno) of a resample ``x``
+        ``fit_step(x, dt, to_replicate)``: (ke, ko, kn, kno) of a resample ``x``
         (time, 2) with NaN rows at the joins
-        (:func:`oddehd.stochastic.inference.fit_constants`, its noise held fixed).
+        (:func:`oddehd.stochastic.inference.fit_constants`, its noise held fixed);
+        ``to_replicate(m)`` carries a covariance ``m`` of ``basis``'s (q1, q2) into the
+        replicate's plane.
     parts_at : callable
         ``parts_at(radii, basis)``: the elastic parts on circles of a basis.
     unit, kd : float
@@ -119,8 +126,6 @@ def bootstrap_band(waveform: xr.Dataset, basis: ShapeBasis | xr.Dataset, *, bloc
     s, nu_hat, dl : numpy.ndarray, numpy.ndarray, float
         Arclengths of the joints, wavenumbers and the link length.
     rng : numpy.random.Generator
-    measurement_noise : array_like, shape (2, 2), optional
-        In ``basis``'s (q1, q2); carried into each replicate's plane.
     n_bootstrap : int
     progress : callable, optional
         ``progress(done, total)`` after each replicate.
@@ -144,11 +149,8 @@ def bootstrap_band(waveform: xr.Dataset, basis: ShapeBasis | xr.Dataset, *, bloc
         basis_b = basis_dataset(resampled, scale_to_data_orbit=True)
         x = ShapeBasis.from_dataset(basis_b).project(sigma).isel(mode=[0, 1]).values[frames]
         x = np.insert(x, np.arange(1, n_blocks) * block, np.nan, axis=0)  # the joins
-        lam = None
-        if measurement_noise is not None:  # the same noise in the replicate's plane
-            t = np.linalg.solve(basis_b.W.values, basis.W.values)[:2, :2]
-            lam = t @ np.asarray(measurement_noise, float) @ t.T
-        constants = fit_step(x, dt, lam)
+        t = np.linalg.solve(basis_b.W.values, basis.W.values)[:2, :2]
+        constants = fit_step(x, dt, functools.partial(_carried, t))
         constants_b[b] = constants
         r_b, omega_b = limit_cycle_of(constants)
         if np.isfinite(r_b):

@@ -139,13 +139,23 @@ def modulus_from_data(sigma: xr.DataArray, *, viscosity_pa_s: float, flagellum_l
         n_bootstrap = 0
     boot_constants = np.full((0, 4), np.nan)
     if n_bootstrap:
-        def fit_step(x: np.ndarray, dt: float, lam: np.ndarray | None) -> np.ndarray:
-            return fit_constants(x, dt, noise, estimator, strengths, lam)
+        # Each replicate's drift is refitted at the full fit's own (D, Lambda), carried
+        # into its plane: the same estimator as the central one (the refit of the
+        # record itself is the central fit), its noise held fixed.
+        solved = fit.drift_noise_matrices()
+        held = None if np.isnan(solved).any() else solved
+
+        def fit_step(x: np.ndarray, dt: float,
+                     to_replicate: Callable[[np.ndarray], np.ndarray]) -> np.ndarray:
+            lam = None if measurement_noise is None else to_replicate(
+                np.asarray(measurement_noise, float))
+            drift_noise = None if held is None else np.stack([to_replicate(m) for m in held])
+            return fit_constants(x, dt, noise, estimator, strengths, lam, drift_noise)
 
         bands["bootstrap"], boot_constants = bootstrap_band(
             waveform, basis, block=block, fit_step=fit_step, parts_at=parts_at, unit=unit,
-            kd=kd, s=s, nu_hat=nu_hat, dl=dl, rng=rng, measurement_noise=measurement_noise,
-            n_bootstrap=n_bootstrap, progress=progress)
+            kd=kd, s=s, nu_hat=nu_hat, dl=dl, rng=rng, n_bootstrap=n_bootstrap,
+            progress=progress)
 
     height, position = modulus_extremum(nu_hat, central.imag)
     peak_sign = int(np.sign(height[0])) or 1

@@ -53,6 +53,10 @@ class NormalFormFit:
     recommended_estimator : str
     measurement_noise_variance, measurement_noise_ratio : float
         ``tr Lambda / 2`` and ``tr Lambda / (tr(D) dt)``.
+    drift_noise : numpy.ndarray, shape (estimator, 2, 2, 2)
+        The (D, Lambda) of each parametric drift solve (SFI's own profile; NaN for the
+        linear family): what a refit of a resample holds fixed
+        (:func:`oddehd.stochastic.inference.fit_constants`).
     """
 
     noise: tuple[str, ...]
@@ -76,6 +80,7 @@ class NormalFormFit:
     recommended_estimator: str
     measurement_noise_variance: float
     measurement_noise_ratio: float
+    drift_noise: np.ndarray
 
     def _index(self, noise: str | None, estimator: str | None) -> tuple[int, int]:
         """Positions of a noise model and an estimator (default: the first fitted)."""
@@ -103,6 +108,11 @@ class NormalFormFit:
         i, j = self._index(noise, estimator)
         names = NOISE_MODEL_REGISTRY[self.noise[i]].strengths
         return np.array([float(self.strengths[name][0][j]) for name in names])
+
+    def drift_noise_matrices(self, estimator: str | None = None) -> np.ndarray:
+        """The (D, Lambda) of one estimator's drift solve, shape (2, 2, 2) (NaN for the
+        linear family)."""
+        return np.asarray(self.drift_noise[self._index(None, estimator)[1]])
 
     def normal_form(self, noise: str | None = None, estimator: str | None = None,
                     kd: float = 0.0) -> NormalForm:

@@ -84,12 +84,14 @@ def _elastic_from_drift(c: np.ndarray, cov_c: np.ndarray, noise: str, diff: np.n
 
 def _fit(x: np.ndarray, dt: float, estimator: str, noise: Sequence[str], bases: Any,
          measurement_noise: np.ndarray | None = None
-         ) -> tuple[np.ndarray, dict[str, Any], dict[str, float] | None, bool]:
+         ) -> tuple[np.ndarray, dict[str, Any], dict[str, float] | None, bool,
+                    np.ndarray | None]:
     """One SFI fit of the normal-form drift, and of the diffusion of each noise model.
 
     Returns the drift coefficients, ``{noise model: (drift covariance, strengths,
     variances)}``, for the linear estimator SFI's entropy production (else None),
-    and whether the noise-robust drift estimators were used.
+    whether the noise-robust drift estimators were used, and the parametric drift
+    solve's own (D, Lambda) (SFI's profile; None for the linear family).
     """
     normal_form, _, diffusion = bases
     corrected = measurement_noise is not None
@@ -106,6 +108,8 @@ def _fit(x: np.ndarray, dt: float, estimator: str, noise: Sequence[str], bases: 
             inf.compute_force_error()
             cov = np.asarray(inf.force_coefficients_covariance, dtype=float)
         c = np.asarray(inf.force_coefficients, dtype=float)
+        drift_noise = None if linear else np.stack(
+            [np.asarray(inf.diffusion_average, dtype=float), np.asarray(inf.Lambda, dtype=float)])
         # The instrument's own noise profile is not the residuals' (it underestimates
         # Lambda): the parametric strengths come from the plain fit's residuals, whose
         # bias Lambda / dt is known.
@@ -138,7 +142,7 @@ def _fit(x: np.ndarray, dt: float, estimator: str, noise: Sequence[str], bases: 
                               InferenceWarning, stacklevel=2)
                 d = np.full_like(d, np.nan)
         fits[each] = (drift_cov, d, var)
-    return c, fits, entropy, robust
+    return c, fits, entropy, robust, drift_noise
 
 
 def _select_cubic(x: np.ndarray, dt: float, estimator: str, bases: Any,
@@ -161,8 +165,9 @@ def _estimates(x: np.ndarray, dt: float, noise: Sequence[str], estimator: Sequen
     """Every fit of one trajectory, as the fields of :class:`NormalFormFit` they fill:
     the elastic constants, the closed forms at them and the noise strengths on (noise,
     estimator), with standard errors, SFI's entropy production (from the linear fit),
-    the elastic constants' covariance matrices (noise, estimator, 4, 4) and whether each
-    estimator used its noise-robust variant."""
+    the elastic constants' covariance matrices (noise, estimator, 4, 4), whether each
+    estimator used its noise-robust variant and the (D, Lambda) of each parametric drift
+    solve (estimator, 2, 2, 2)."""
     shape = (len(noise), len(estimator))
     covariance = np.full(shape + (len(ELASTIC),) * 2, np.nan)
     robust = np.zeros(len(estimator), dtype=bool)
@@ -173,8 +178,11 @@ def _estimates(x: np.ndarray, dt: float, noise: Sequence[str], estimator: Sequen
     forms_err = {k: np.full(shape, np.nan) for k in forms}
     strengths: dict[str, tuple[np.ndarray, np.ndarray]] = {}
     entropy = None
+    drift_noise = np.full((len(estimator), 2, 2, 2), np.nan)
     for j, est in enumerate(estimator):
-        c, fits, ep, robust[j] = _fit(x, dt, est, noise, bases, measurement_noise)
+        c, fits, ep, robust[j], solved = _fit(x, dt, est, noise, bases, measurement_noise)
+        if solved is not None:
+            drift_noise[j] = solved
         if ep is not None:
             entropy = ep
         for i, each in enumerate(noise):
@@ -197,7 +205,8 @@ def _estimates(x: np.ndarray, dt: float, noise: Sequence[str], estimator: Sequen
                 strengths[name][0][j], strengths[name][1][j] = d[k], np.sqrt(d_var[k])
     return {"elastic": elastic, "elastic_stderr": elastic_err, "closed_forms": forms,
             "closed_forms_stderr": forms_err, "strengths": strengths, "entropy_sfi": entropy,
-            "elastic_cov": covariance, "noise_robust_drift": robust}
+            "elastic_cov": covariance, "noise_robust_drift": robust,
+            "drift_noise": drift_noise}
 
 
 @reusing_programs
@@ -273,7 +282,8 @@ def fit_normal_form(q: xr.DataArray, noise: str | Sequence[str] = FITTED_NOISE_M
 @reusing_programs
 def fit_constants(x: np.ndarray, dt: float, noise: str, estimator: str,
                   strengths: Sequence[float] | np.ndarray,
-                  measurement_noise: npt.ArrayLike | None = None) -> np.ndarray:
+                  measurement_noise: npt.ArrayLike | None = None,
+                  drift_noise: npt.ArrayLike | None = None) -> np.ndarray:
     """The elastic constants (ke, ko, kn, kno) of a resample, its noise held fixed.
 
     The lean form of :func:`fit_normal_form` for a bootstrap: only the drift is
@@ -293,6 +303,13 @@ def fit_constants(x: np.ndarray, dt: float, noise: str, estimator: str,
     estimator : {"linear", "parametric"}
     strengths : sequence of float
     measurement_noise : array_like, shape (2, 2), optional
+    drift_noise : array_like, shape (2, 2, 2), optional
+        The parametric drift solve's (D, Lambda), held fixed: those of the full fit
+        (:meth:`NormalFormFit.drift_noise_matrices`), so that the refit of the full
+        record is the full fit's drift.  Without them D is the mean of the fitted
+        noise's diffusion over the points and Lambda ``measurement_noise``, which on
+        the public cell's record moved ke by 12 % and the beat frequency by 4 % from
+        the full fit's.
 
     Returns
     -------
@@ -312,11 +329,14 @@ def fit_constants(x: np.ndarray, dt: float, noise: str, estimator: str,
             basis = NOISE_MODEL_REGISTRY[noise].fields
             if basis is None:
                 raise ValueError(f"noise must be among {FITTED_NOISE_MODELS}, got {noise!r}")
-            mean_d = np.einsum("tija,a->ij", basis(points), strengths)
+            if drift_noise is None:
+                fixed_d = np.einsum("tija,a->ij", basis(points), strengths) / points.shape[0]
+                fixed_lambda = np.zeros((2, 2)) if lam is None else lam
+            else:
+                fixed_d, fixed_lambda = np.asarray(drift_noise, dtype=float)
             inf = collection(x, dt)
-            inf.infer_force(normal_form, eiv=bool(robust), n_substeps=2,
-                            D=mean_d / points.shape[0],
-                            Lambda=np.zeros((2, 2)) if lam is None else lam)
+            inf.infer_force(normal_form, eiv=bool(robust), n_substeps=2, D=fixed_d,
+                            Lambda=fixed_lambda)
         c = np.asarray(inf.force_coefficients, dtype=float)
     values, _ = _elastic_from_drift(c, np.zeros((4, 4)), noise, strengths, np.zeros(2))
     return values
