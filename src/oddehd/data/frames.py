@@ -163,10 +163,11 @@ def roll_from_beat(points: np.ndarray, axis: np.ndarray,
     # kept only if its beat is one of them.
     beat_lines = np.abs(freq[[i for i in _lines(freq, invariant, resolution)
                               if invariant[i] > MIN_PEAK_RATIO * np.median(invariant)]])
-    rate_hz = 1.0 / dt
+    sampling_hz = 1.0 / dt  # a harmonic above Nyquist shows folded
 
     def beat_seen(beat: float) -> bool:
-        folded = [abs((m * beat + rate_hz / 2) % rate_hz - rate_hz / 2) for m in (1, 2)]
+        folded = [abs((m * beat + sampling_hz / 2) % sampling_hz - sampling_hz / 2)
+                  for m in (1, 2)]
         return any(abs(f - line) <= tolerance for f in folded for line in beat_lines)
 
     best: tuple[float, int, int | None, int] | None = None
