@@ -25,21 +25,18 @@ import sys
 import warnings
 from collections.abc import Callable, Sequence
 from pathlib import Path
-from typing import IO, TYPE_CHECKING
+from typing import IO, TYPE_CHECKING, NoReturn
 
-from .analysis.records import (modulus_from_data_file, modulus_from_file, noise_from_file,
-                               swimming_from_file)
-from .cli_arguments import check_arguments, parser
+# Only light imports here: the command's modules (2 s of imports) are imported within
+# its stop handling (:func:`main`), so that Ctrl-C at its start is one line too.
 from .errors import (DenoiseWarning, GeometryWarning, InferenceWarning, SparseCircleWarning,
                      WaveformWarning, WorkWarning)
-from .provenance import code_digests, git_commit, with_provenance
-from .stochastic.sfi import prefer_cpu
 
 if TYPE_CHECKING:  # the command imports matplotlib only to plot
     import xarray as xr
     from matplotlib.figure import Figure
 
-__all__ = ["main"]
+__all__ = ["main", "run"]
 
 
 def _progress_bar(stream: IO[str], what: str = "phase samples") -> Callable[[int, int], None]:
@@ -56,6 +53,10 @@ def _progress_bar(stream: IO[str], what: str = "phase samples") -> Callable[[int
 def _compute(args: argparse.Namespace
              ) -> tuple[xr.Dataset, str, Callable[[], Figure]]:
     """(dataset, title, figure function) of the command."""
+    from .analysis.records import (modulus_from_data_file, modulus_from_file, noise_from_file,
+                                   swimming_from_file)
+    from .stochastic.sfi import prefer_cpu
+
     show = not args.quiet and sys.stderr.isatty()
     if args.command == "swim":
         from .analysis.swimming_3d import SWIMMING_MODELS
@@ -123,32 +124,50 @@ def _compute(args: argparse.Namespace
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Entry point of the ``oddehd`` command."""
-    from .stopping import CALLBACK_LIBRARIES, Stopped, stop_on_signals, stopped_status
+    """The ``oddehd`` command, called in-process: its exit status (128 + the signal's
+    number after SIGINT or SIGTERM, said in one line).  The command's process is
+    :func:`run`."""
+    from .stopping import Stopped, check_stop, stop_on_signals, stopped_status
 
-    def say(signame: str) -> None:
-        print(f"oddehd: stopped by {signame}", file=sys.stderr, flush=True)
-
-    args = parser().parse_args(argv)
     try:
-        with stop_on_signals(say):
+        with stop_on_signals(_say_stopped):
+            from .cli_arguments import parser  # a stop during the imports is raised next
+
+            args = parser().parse_args(argv)
+            check_stop()
             return _run(args)
     except (Stopped, KeyboardInterrupt) as err:
         signame, status = stopped_status(err)
-        say(signame)
-        if any(lib in sys.modules for lib in CALLBACK_LIBRARIES):
-            # JAX's threads may call into Python while the interpreter finalizes after a
-            # stop (1 of 50 stopped fits aborted: "PyThreadState_Get ... finalizing"):
-            # end here, as the watchdog does (the writers have removed their files).
-            sys.stdout.flush()
-            sys.stderr.flush()
-            os._exit(status)
+        _say_stopped(signame)
         return status
+
+
+def run(argv: Sequence[str] | None = None) -> NoReturn:
+    """The ``oddehd`` command's process: :func:`main`, then exit with its status.
+
+    After a stop the process ends at once (``os._exit``, the standard streams
+    flushed; the writers have removed their temporary files): a stop can leave a
+    library half-initialised or JAX's threads calling into Python, and either can
+    abort the interpreter's teardown (1 of 50 stopped fits: "Fatal Python error:
+    PyThreadState_Get ... finalizing").
+    """
+    status = main(argv)
+    if status > 128:
+        sys.stdout.flush()
+        sys.stderr.flush()
+        os._exit(status)
+    sys.exit(status)
+
+
+def _say_stopped(signame: str) -> None:
+    print(f"oddehd: stopped by {signame}", file=sys.stderr, flush=True)
 
 
 def _run(args: argparse.Namespace) -> int:
     """The command, after its arguments are parsed: its exit status."""
+    from .cli_arguments import check_arguments
     from .io import save_figure, write_netcdf
+    from .provenance import code_digests, git_commit, with_provenance
     from .script import EXPECTED_ERRORS, one_line
     from .stopping import check_stop
 
@@ -202,4 +221,4 @@ def _say_warnings(caught: list[warnings.WarningMessage]) -> None:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    run()

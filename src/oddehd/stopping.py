@@ -6,8 +6,9 @@ raise alone is not enough: a handler runs wherever the interpreter happens to be
 and when that is inside a dependency's callback (JAX's ``_xla_gc_callback``, which
 runs at every garbage collection) the exception is printed as "Exception ignored"
 with a traceback, and lost; raised into native code that called Python back (a
-nanobind callback of ``jaxlib``), it aborts the process.  So the handler only records
-the request where it sees a callback on the stack or where such a library is loaded
+nanobind callback of ``jaxlib``), it aborts the process; raised into an import, it
+leaves a library half-initialised.  So the handler only records the request where it
+sees a callback or an import on the stack, or where such a library is loaded
 (:data:`CALLBACK_LIBRARIES`), and the record is checked at safe points
 (:func:`check_stop`: between fits, bootstrap replicates, simulation chunks) and, last,
 by :func:`oddehd.atomic.atomic_write` before a finished file is renamed into place,
@@ -69,12 +70,19 @@ class Stopped(BaseException):
         super().__init__(signal.Signals(self.signum).name)
 
 
-def _in_callback(frame: types.FrameType | None) -> bool:
-    """Whether ``frame`` runs inside a garbage-collection callback or a finaliser, where
-    an exception is printed as "Exception ignored" (a traceback) and lost."""
+def _unsafe_to_raise(frame: types.FrameType | None) -> bool:
+    """Whether ``frame`` runs where an exception must not be raised: inside a
+    garbage-collection callback or a finaliser, where it is printed as "Exception
+    ignored" (a traceback) and lost, or inside an import.  An import stopped half-way
+    leaves a library half-initialised, whose native part can then abort the
+    interpreter's teardown (1 of 300 commands signalled while importing: "Fatal Python
+    error: PyThreadState_Get ... finalizing"), and the import system's lock callbacks
+    print the exception as ignored (2 of 300)."""
     callbacks = {getattr(cb, "__code__", None) for cb in gc.callbacks}
     while frame is not None:
-        if frame.f_code in callbacks or frame.f_code.co_name == "__del__":
+        code = frame.f_code
+        if (code in callbacks or code.co_name == "__del__"
+                or code.co_filename.startswith("<frozen importlib")):
             return True
         frame = frame.f_back
     return False
@@ -84,7 +92,7 @@ def _request(signum: int, frame: types.FrameType | None) -> None:
     _requested.append(int(signum))
     for flag in _flags:
         flag[0] = 1
-    if not (any(lib in sys.modules for lib in CALLBACK_LIBRARIES) or _in_callback(frame)):
+    if not (any(lib in sys.modules for lib in CALLBACK_LIBRARIES) or _unsafe_to_raise(frame)):
         raise Stopped(signum)
     if len(_requested) == 1:  # the next safe point raises it, or the watchdog ends it
         watchdog = threading.Timer(GRACE_SECONDS, _hard_stop, args=(signum, _say[-1]))

@@ -467,16 +467,16 @@ def test_a_dependencys_warning_is_one_line(tmp_path, monkeypatch):
     import functools
     import warnings
 
-    from oddehd import cli
+    from oddehd.analysis import records
 
-    original = cli.modulus_from_file
+    original = records.modulus_from_file
 
     @functools.wraps(original)  # the parser reads its docstring
     def warning_first(*args, **kw):
         warnings.warn("a dependency's\n  two-line warning", RuntimeWarning, stacklevel=1)
         return original(*args, **kw)
 
-    monkeypatch.setattr(cli, "modulus_from_file", warning_first)
+    monkeypatch.setattr(records, "modulus_from_file", warning_first)
     proc = oddehd_cli("modulus", beat(tmp_path / "w.nc"), "-o", tmp_path / "o.nc", "--quiet")
     assert proc.returncode == 0, proc.stderr
     line, = [x for x in proc.stderr.splitlines() if "dependency" in x]

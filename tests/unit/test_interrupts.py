@@ -146,6 +146,32 @@ def test_a_signal_stops_the_command_line(tmp_path, sig):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["w.nc"]
 
 
+
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM])
+def test_a_signal_during_the_commands_imports_is_one_line(tmp_path, sig):
+    """Ctrl-C or SIGTERM in the command's first two seconds, while it imports its
+    modules: one line and status 128 + the signal (Python's default was a
+    KeyboardInterrupt traceback, or a silent end), within the watchdog's grace."""
+    from helpers.cli import beat
+
+    from oddehd.stopping import GRACE_SECONDS
+
+    source = beat(tmp_path / "w.nc")
+    code = ("import signal, sys; signal.signal(signal.SIGINT, signal.SIG_DFL); "
+            "from oddehd.cli import run; print('xarray' in sys.modules, flush=True); "
+            "run(sys.argv[1:])")
+    proc = subprocess.Popen([sys.executable, "-c", code, "modulus", str(source), "-o",
+                             str(tmp_path / "out.nc"), "--quiet"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    _STARTED.append(proc)
+    assert _first_line(proc.stdout) == "False\n"  # the command's imports are still to come
+    time.sleep(0.1)
+    elapsed, _, err = _stop(proc, sig)
+    assert elapsed < GRACE_SECONDS + PROMPT, elapsed
+    assert proc.returncode == 128 + sig
+    assert err.strip() == f"oddehd: stopped by {signal.Signals(sig).name}", err
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["w.nc"]
+
 @pytest.mark.workflow
 @pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM])
 def test_a_signal_to_snakemake_stops_its_running_job(tmp_path, sig):
@@ -210,12 +236,37 @@ def test_a_stop_lost_in_a_gc_callback_is_raised_at_the_next_safe_point(tmp_path,
     assert list(tmp_path.iterdir()) == []
 
 
+def test_a_stop_during_an_import_lets_the_import_finish(tmp_path, monkeypatch):
+    """A signal whose handler runs inside an import is recorded, not raised there (a
+    library stopped half-way through its import aborted the interpreter's teardown: 1 of
+    300 commands signalled while importing), and raised at the next safe point."""
+    from oddehd import stopping
+    from oddehd.stopping import Stopped, check_stop, stop_on_signals, stop_requested
+
+    monkeypatch.setattr(stopping, "_hard_stop", lambda *args: None)
+    (tmp_path / "slow_library.py").write_text(
+        "import os, signal, time\n"
+        "os.kill(os.getpid(), signal.SIGTERM)\n"
+        "time.sleep(0.05)  # the handler runs here, inside the import\n"
+        "INITIALISED = True\n")
+    monkeypatch.syspath_prepend(str(tmp_path))
+    monkeypatch.delitem(sys.modules, "slow_library", raising=False)
+    imported = []
+    with pytest.raises(Stopped) as stopped:
+        with stop_on_signals(print):
+            import slow_library
+            imported.append(slow_library.INITIALISED)
+            assert stop_requested() == signal.SIGTERM
+            check_stop()
+    assert imported == [True] and stopped.value.signum == signal.SIGTERM
+
+
 #: Runs ``oddehd`` with a garbage collection every 100 allocations (allocation pressure:
 #: JAX's gc callback runs all the time), saying "go" once the handlers are about to be
 #: installed.
 _PRESSED = ("import gc, signal, sys; signal.signal(signal.SIGINT, signal.SIG_DFL); "
-            "gc.set_threshold(100, 1, 1); from oddehd.cli import main; "
-            "print('go', flush=True); sys.exit(main(sys.argv[1:]))")
+            "gc.set_threshold(100, 1, 1); from oddehd.cli import run; "
+            "print('go', flush=True); run(sys.argv[1:])")
 
 
 def _signal_a_fit(source, out, sig, after):
