@@ -141,16 +141,18 @@ def modulus_from_data(sigma: xr.DataArray, *, viscosity_pa_s: float, flagellum_l
     if n_bootstrap:
         # Each replicate's drift is refitted at the full fit's own (D, Lambda), carried
         # into its plane: the same estimator as the central one (the refit of the
-        # record itself is the central fit), its noise held fixed.
+        # record itself is the central fit), its noise held fixed, its solve started
+        # from the full fit's (SFI's own start leaves it short of the optimum).
         solved = fit.drift_noise_matrices()
         held = None if np.isnan(solved).any() else solved
+        start = None if held is None else fit.drift_start()
 
         def fit_step(x: np.ndarray, dt: float,
                      to_replicate: Callable[[np.ndarray], np.ndarray]) -> np.ndarray:
             lam = None if measurement_noise is None else to_replicate(
                 np.asarray(measurement_noise, float))
             drift_noise = None if held is None else np.stack([to_replicate(m) for m in held])
-            return fit_constants(x, dt, noise, estimator, strengths, lam, drift_noise)
+            return fit_constants(x, dt, noise, estimator, strengths, lam, drift_noise, start)
 
         bands["bootstrap"], boot_constants = bootstrap_band(
             waveform, basis, block=block, fit_step=fit_step, parts_at=parts_at, unit=unit,

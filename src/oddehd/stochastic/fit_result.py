@@ -57,6 +57,9 @@ class NormalFormFit:
         The (D, Lambda) of each parametric drift solve (SFI's own profile; NaN for the
         linear family): what a refit of a resample holds fixed
         (:func:`oddehd.stochastic.inference.fit_constants`).
+    drift_coefficients : numpy.ndarray, shape (estimator, 4)
+        SFI's coefficients of each parametric drift solve (NaN for the linear family):
+        where the solve of a resample's refit starts.
     """
 
     noise: tuple[str, ...]
@@ -81,6 +84,7 @@ class NormalFormFit:
     measurement_noise_variance: float
     measurement_noise_ratio: float
     drift_noise: np.ndarray
+    drift_coefficients: np.ndarray
 
     def _index(self, noise: str | None, estimator: str | None) -> tuple[int, int]:
         """Positions of a noise model and an estimator (default: the first fitted)."""
@@ -113,6 +117,11 @@ class NormalFormFit:
         """The (D, Lambda) of one estimator's drift solve, shape (2, 2, 2) (NaN for the
         linear family)."""
         return np.asarray(self.drift_noise[self._index(None, estimator)[1]])
+
+    def drift_start(self, estimator: str | None = None) -> np.ndarray:
+        """SFI's coefficients of one estimator's drift solve, shape (4,) (NaN for the
+        linear family): the start of a resample's refit."""
+        return np.asarray(self.drift_coefficients[self._index(None, estimator)[1]])
 
     def normal_form(self, noise: str | None = None, estimator: str | None = None,
                     kd: float = 0.0) -> NormalForm:

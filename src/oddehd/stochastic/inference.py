@@ -166,8 +166,8 @@ def _estimates(x: np.ndarray, dt: float, noise: Sequence[str], estimator: Sequen
     the elastic constants, the closed forms at them and the noise strengths on (noise,
     estimator), with standard errors, SFI's entropy production (from the linear fit),
     the elastic constants' covariance matrices (noise, estimator, 4, 4), whether each
-    estimator used its noise-robust variant and the (D, Lambda) of each parametric drift
-    solve (estimator, 2, 2, 2)."""
+    estimator used its noise-robust variant and the (D, Lambda) and SFI's coefficients of
+    each parametric drift solve (estimator, 2, 2, 2; estimator, 4)."""
     shape = (len(noise), len(estimator))
     covariance = np.full(shape + (len(ELASTIC),) * 2, np.nan)
     robust = np.zeros(len(estimator), dtype=bool)
@@ -179,10 +179,12 @@ def _estimates(x: np.ndarray, dt: float, noise: Sequence[str], estimator: Sequen
     strengths: dict[str, tuple[np.ndarray, np.ndarray]] = {}
     entropy = None
     drift_noise = np.full((len(estimator), 2, 2, 2), np.nan)
+    drift_coefficients = np.full((len(estimator), len(NORMAL_FORM_TERMS)), np.nan)
     for j, est in enumerate(estimator):
         c, fits, ep, robust[j], solved = _fit(x, dt, est, noise, bases, measurement_noise)
         if solved is not None:
             drift_noise[j] = solved
+            drift_coefficients[j] = np.ravel(c)
         if ep is not None:
             entropy = ep
         for i, each in enumerate(noise):
@@ -206,7 +208,7 @@ def _estimates(x: np.ndarray, dt: float, noise: Sequence[str], estimator: Sequen
     return {"elastic": elastic, "elastic_stderr": elastic_err, "closed_forms": forms,
             "closed_forms_stderr": forms_err, "strengths": strengths, "entropy_sfi": entropy,
             "elastic_cov": covariance, "noise_robust_drift": robust,
-            "drift_noise": drift_noise}
+            "drift_noise": drift_noise, "drift_coefficients": drift_coefficients}
 
 
 @reusing_programs
@@ -283,7 +285,8 @@ def fit_normal_form(q: xr.DataArray, noise: str | Sequence[str] = FITTED_NOISE_M
 def fit_constants(x: np.ndarray, dt: float, noise: str, estimator: str,
                   strengths: Sequence[float] | np.ndarray,
                   measurement_noise: npt.ArrayLike | None = None,
-                  drift_noise: npt.ArrayLike | None = None) -> np.ndarray:
+                  drift_noise: npt.ArrayLike | None = None,
+                  start: npt.ArrayLike | None = None) -> np.ndarray:
     """The elastic constants (ke, ko, kn, kno) of a resample, its noise held fixed.
 
     The lean form of :func:`fit_normal_form` for a bootstrap: only the drift is
@@ -310,6 +313,16 @@ def fit_constants(x: np.ndarray, dt: float, noise: str, estimator: str,
         noise's diffusion over the points and Lambda ``measurement_noise``, which on
         the public cell's record moved ke by 12 % and the beat frequency by 4 % from
         the full fit's.
+    start : array_like, shape (4,), optional
+        SFI's drift coefficients from which the parametric solve starts: the full fit's
+        (:meth:`NormalFormFit.drift_start`; each resample's plane is its own PCA plane
+        with its mean orbit the unit circle and its orientation fixed, so they are in
+        its units).  From SFI's own start (zero), its Gauss-Newton solve, which stops
+        after 5 outer iterations or when its line search rejects every step, ended up
+        to 47 % (its q coefficient) from where the full fit's start leads, on the public
+        cell's records; from the full fit's, SFI's 5 iterations give each record's
+        bootstrap band to 4 digits of the one from the lower loss of both starts solved
+        to 40 iterations, at half the cost of 40 (docs/odd_modulus_from_data.md).
 
     Returns
     -------
@@ -335,7 +348,8 @@ def fit_constants(x: np.ndarray, dt: float, noise: str, estimator: str,
             else:
                 fixed_d, fixed_lambda = np.asarray(drift_noise, dtype=float)
             inf = collection(x, dt)
-            inf.infer_force(normal_form, eiv=bool(robust), n_substeps=2, D=fixed_d,
+            theta0 = None if start is None else np.asarray(start, dtype=float)
+            inf.infer_force(normal_form, theta0, eiv=bool(robust), n_substeps=2, D=fixed_d,
                             Lambda=fixed_lambda)
         c = np.asarray(inf.force_coefficients, dtype=float)
     values, _ = _elastic_from_drift(c, np.zeros((4, 4)), noise, strengths, np.zeros(2))

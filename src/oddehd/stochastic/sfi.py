@@ -28,15 +28,22 @@ from .noise_models import ESTIMATOR_REGISTRY
 _P = ParamSpec("_P")
 _R = TypeVar("_R")
 
-__all__ = ["NORMAL_FORM_TERMS", "COMPLEMENT_TERMS", "prefer_cpu", "import_sfi", "sfi_bases",
-           "sfi_step", "collection", "entropy_production_sfi", "diffusion_fit",
-           "sandwich_covariance", "drift_fit", "reusing_programs"]
+__all__ = ["NORMAL_FORM_TERMS", "COMPLEMENT_TERMS", "PARAMETRIC_MAX_OUTER", "prefer_cpu",
+           "import_sfi", "sfi_bases", "sfi_step", "collection", "entropy_production_sfi",
+           "diffusion_fit", "sandwich_covariance", "drift_fit", "reusing_programs"]
 
 
 #: Labels of the terms of the general cubic drift (normal form first).
 NORMAL_FORM_TERMS = ("q", "Jq", "r2 q", "r2 Jq")
 COMPLEMENT_TERMS = ("1 ey", "1 ex", "x ey", "y ey", "x2 ex", "xy ex", "y2 ex", "x2 ey",
                     "xy ey", "y2 ey", "xy2 ex", "y3 ex", "x3 ey", "x2y ey", "xy2 ey", "y3 ey")
+
+#: Outer iterations allowed to SFI's parametric (Gauss-Newton) solve, which stops when
+#: it has converged.  SFI's default, 5, stopped it short at 9 frames a beat (the public
+#: cell's sampling): it converged in 7 there, its drift 0.03-0.06 standard errors on,
+#: and a refit of a resample then depended on where its solve started
+#: (docs/odd_modulus_from_data.md).
+PARAMETRIC_MAX_OUTER = 40
 
 
 def prefer_cpu() -> None:
@@ -194,7 +201,8 @@ def drift_fit(x: np.ndarray, dt: float, estimator: str, basis: Any, corrected: b
     else:
         # Clean (model-generated or smoothed) data at coarse sampling: no
         # measurement-noise instrument (SFI's advice), two RK4 substeps.
-        inf.infer_force(basis, eiv=bool(robust), n_substeps=2)
+        inf.infer_force(basis, eiv=bool(robust), n_substeps=2,
+                        max_outer=PARAMETRIC_MAX_OUTER)
     return inf
 
 

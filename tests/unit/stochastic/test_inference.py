@@ -490,32 +490,36 @@ def test_the_resample_fit_matches_the_full_fit_and_skips_the_joins(noisy_positio
     assert np.abs(glued - whole).max() > np.abs(swapped - whole).max()
 
 
-@pytest.mark.parametrize("observed", [False, True], ids=["exact", "measurement noise"])
-def test_the_parametric_refit_of_the_record_is_the_full_fit(observed):
-    """The bootstrap's parametric refit holds the full fit's own (D, Lambda) fixed, so
-    that on the record itself it is the full fit's drift (multiplicative noise at 9
-    frames a beat, as the public cell's; also with white measurement noise below the
-    noise-robust instrument's ratio), to 1e-3 of a standard error.  Holding the mean of
-    the fitted diffusion instead moved the constants by up to one standard error here,
-    and ke by 12 % and the beat frequency by 4 % on the public cell's record.  (With
-    the instrument, at a ratio of 0.56, the refit lands 0.25 standard errors away:
-    docs/odd_modulus_from_data.md.)"""
+@pytest.mark.parametrize("ratio", [0.0, 0.25, 0.5],
+                         ids=["exact", "measurement noise", "noise-robust instrument"])
+def test_the_parametric_refit_of_the_record_is_the_full_fit(ratio):
+    """The bootstrap's parametric refit holds the full fit's own (D, Lambda) fixed and
+    starts from its coefficients, so that on the record itself it is the full fit's
+    drift, to 1e-3 of a standard error: multiplicative noise at 9 frames a beat, as the
+    public cell's; with white measurement noise (a ratio of 0.28, as the public raw
+    records' 0.07-0.21); and with SFI's noise-robust instrument (0.55).  This needs the
+    full fit converged: stopped at SFI's default of 5 iterations it was 0.03-0.06
+    standard errors short, and a refit from zero 0.16 away with the instrument.
+    Holding the mean of the fitted diffusion instead moved the constants by up to one
+    standard error here, and ke by 12 % and the beat frequency by 4 % on the public
+    cell's record."""
     from oddehd.stochastic.inference import fit_constants
 
     q = simulated("multiplicative", seed=31, samples_per_period=9, n_periods=200
                   ).isel(trajectory=0)
     dt = float(q.time[1] - q.time[0])
     lam = None
-    if observed:  # a measurement-noise ratio of 0.28, as the public raw records' 0.07-0.21
-        lam = 0.25 * np.eye(2) * sum(NOISE["multiplicative"].values()) * dt
+    if ratio:
+        lam = ratio * np.eye(2) * sum(NOISE["multiplicative"].values()) * dt
         q = q + np.random.default_rng(8).multivariate_normal(np.zeros(2), lam, size=q.shape[0])
     fit = fit_normal_form(q, noise="multiplicative", estimator="parametric",
                           select_model=False, measurement_noise=lam)
-    held = fit.drift_noise_matrices()
+    held, start = fit.drift_noise_matrices(), fit.drift_start()
     assert held.shape == (2, 2, 2) and np.all(np.isfinite(held))
-    assert not fit.noise_robust_drift[0]
+    assert start.shape == (4,) and np.all(np.isfinite(start))
+    assert fit.noise_robust_drift[0] == (ratio > 0.3)
     refit = fit_constants(q.values, dt, "multiplicative", "parametric",
-                          fit.noise_strengths(), lam, held)
+                          fit.noise_strengths(), lam, held, start)
     err = np.sqrt(np.diag(fit.covariance()))
     assert np.all(np.abs(refit - fit.values()) < 1e-3 * err), (refit, fit.values(), err)
 
