@@ -52,9 +52,9 @@ from ..errors import InferenceWarning
 from .measurement_noise import (MAX_LINEAR_RATIO, MEASUREMENT_NOISE_RTOL, increments,
                                 measurement_bias, noise_robust, recommended_estimator)
 from .noise_models import ESTIMATOR_REGISTRY, NOISE_MODEL_REGISTRY
-from .sfi import (COMPLEMENT_TERMS, NORMAL_FORM_TERMS, collection, diffusion_fit,
-                  drift_fit, entropy_production_sfi, import_sfi, reusing_programs,
-                  sandwich_covariance, sfi_bases, sfi_step)
+from .sfi import (COMPLEMENT_TERMS, NORMAL_FORM_TERMS, PARAMETRIC_MAX_OUTER, REFIT_MAX_OUTER,
+                  collection, diffusion_fit, drift_fit, entropy_production_sfi, import_sfi,
+                  reusing_programs, sandwich_covariance, sfi_bases, sfi_step)
 from .fit_result import NormalFormFit
 from .fit_statistics import ELASTIC, areal_velocity, closed_forms
 from .trajectory import check_trajectory
@@ -320,9 +320,10 @@ def fit_constants(x: np.ndarray, dt: float, noise: str, estimator: str,
         its units).  From SFI's own start (zero), its Gauss-Newton solve, which stops
         after 5 outer iterations or when its line search rejects every step, ended up
         to 47 % (its q coefficient) from where the full fit's start leads, on the public
-        cell's records; from the full fit's, SFI's 5 iterations give each record's
-        bootstrap band to 4 digits of the one from the lower loss of both starts solved
-        to 40 iterations, at half the cost of 40 (docs/odd_modulus_from_data.md).
+        cell's records.  From the full fit's, :data:`~oddehd.stochastic.sfi.REFIT_MAX_OUTER`
+        steps give each record's bootstrap interval of the odd peak within 0.1 % of the
+        one from the lower loss of both starts solved to 40 iterations
+        (docs/odd_modulus_from_data.md); without a start the solve runs to convergence.
 
     Returns
     -------
@@ -348,9 +349,10 @@ def fit_constants(x: np.ndarray, dt: float, noise: str, estimator: str,
             else:
                 fixed_d, fixed_lambda = np.asarray(drift_noise, dtype=float)
             inf = collection(x, dt)
-            theta0 = None if start is None else np.asarray(start, dtype=float)
+            theta0, steps = ((None, PARAMETRIC_MAX_OUTER) if start is None else
+                             (np.asarray(start, dtype=float), REFIT_MAX_OUTER))
             inf.infer_force(normal_form, theta0, eiv=bool(robust), n_substeps=2, D=fixed_d,
-                            Lambda=fixed_lambda)
+                            Lambda=fixed_lambda, max_outer=steps)
         c = np.asarray(inf.force_coefficients, dtype=float)
     values, _ = _elastic_from_drift(c, np.zeros((4, 4)), noise, strengths, np.zeros(2))
     return values

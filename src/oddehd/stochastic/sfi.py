@@ -28,9 +28,10 @@ from .noise_models import ESTIMATOR_REGISTRY
 _P = ParamSpec("_P")
 _R = TypeVar("_R")
 
-__all__ = ["NORMAL_FORM_TERMS", "COMPLEMENT_TERMS", "PARAMETRIC_MAX_OUTER", "prefer_cpu",
-           "import_sfi", "sfi_bases", "sfi_step", "collection", "entropy_production_sfi",
-           "diffusion_fit", "sandwich_covariance", "drift_fit", "reusing_programs"]
+__all__ = ["NORMAL_FORM_TERMS", "COMPLEMENT_TERMS", "PARAMETRIC_MAX_OUTER", "REFIT_MAX_OUTER",
+           "prefer_cpu", "import_sfi", "sfi_bases", "sfi_step", "collection",
+           "entropy_production_sfi", "diffusion_fit", "sandwich_covariance", "drift_fit",
+           "reusing_programs"]
 
 
 #: Labels of the terms of the general cubic drift (normal form first).
@@ -44,6 +45,11 @@ COMPLEMENT_TERMS = ("1 ey", "1 ex", "x ey", "y ey", "x2 ex", "xy ex", "y2 ex", "
 #: and a refit of a resample then depended on where its solve started
 #: (docs/odd_modulus_from_data.md).
 PARAMETRIC_MAX_OUTER = 40
+#: Outer iterations of a resample's refit started from the full fit's solution: two
+#: steps put the public cell's bootstrap intervals within 0.1 % of those solved to 40
+#: iterations, at half the time of 5 (14 of 40 raw-record refits do not converge in 5,
+#: 6 not in 40: they creep along a flat valley).
+REFIT_MAX_OUTER = 2
 
 
 def prefer_cpu() -> None:
