@@ -63,7 +63,7 @@ def covariance_band(values: np.ndarray, cov: np.ndarray, parts_at: Callable[...,
     per_part = np.stack([[odd_elastic_modulus(p, s, nu_hat, dl) for p in parts[1:]]
                          for parts in parts_at(grid)])  # (radius, part, nu_hat)
     finite = np.all(np.isfinite(per_part.reshape(grid.size, -1)), axis=1)
-    kappa = np.full((radius.size,) + per_part.shape[1:], np.nan + 0j)
+    kappa = np.full((radius.size,) + per_part.shape[1:], complex(np.nan, np.nan))
     centre = int(np.argmin(np.abs(grid - np.median(radius))))
     if finite[centre]:
         lo, hi = centre, centre
@@ -139,7 +139,7 @@ def bootstrap_band(waveform: xr.Dataset, basis: ShapeBasis | xr.Dataset, *, bloc
     sigma = waveform.sigma
     dt = float(np.diff(sigma.time.values).mean())
     constants_b = np.full((int(n_bootstrap), 4), np.nan)
-    replicates = np.full((int(n_bootstrap), nu_hat.size), np.nan + 0j)
+    replicates = np.full((int(n_bootstrap), nu_hat.size), complex(np.nan, np.nan))
     for b in range(int(n_bootstrap)):
         check_stop()  # a safe point (JAX can swallow a signal's exception)
         frames, n_blocks = block_resample(sigma.sizes["time"], block, rng)

@@ -35,6 +35,8 @@ __all__ = ["modulus_from_data", "true_modulus", "N_DRAWS"]
 
 #: Parameter sets drawn from the fit's covariance (the covariance band), by default.
 N_DRAWS = 400
+#: Above this fraction of bootstrap refits without a root, a warning says so.
+MAX_UNSOLVED_FRACTION = 0.1
 
 
 def modulus_from_data(sigma: xr.DataArray, *, viscosity_pa_s: float, flagellum_length_um: float,
@@ -141,8 +143,8 @@ def modulus_from_data(sigma: xr.DataArray, *, viscosity_pa_s: float, flagellum_l
     if n_bootstrap:
         # Each replicate's drift is refitted at the full fit's own (D, Lambda), carried
         # into its plane: the same estimator as the central one (the refit of the
-        # record itself is the central fit), its noise held fixed, its solve started
-        # from the full fit's (SFI's own start leaves it short of the optimum).
+        # record itself is the central fit), its noise held fixed, the root of its
+        # estimating equation reached from the full fit's drift.
         solved = fit.drift_noise_matrices()
         held = None if np.isnan(solved).any() else solved
         start = None if held is None else fit.drift_start()
@@ -158,6 +160,13 @@ def modulus_from_data(sigma: xr.DataArray, *, viscosity_pa_s: float, flagellum_l
             waveform, basis, block=block, fit_step=fit_step, parts_at=parts_at, unit=unit,
             kd=kd, s=s, nu_hat=nu_hat, dl=dl, rng=rng, n_bootstrap=n_bootstrap,
             progress=progress)
+    # Replicates whose estimating equation has no root within reach of the full fit's
+    # drift are NaN, and left out of the band as those without a limit cycle are.
+    n_no_root = int(np.isnan(boot_constants).any(axis=1).sum())
+    if n_no_root > MAX_UNSOLVED_FRACTION * max(int(n_bootstrap), 1):
+        warnings.warn(f"{n_no_root} of {n_bootstrap} bootstrap refits reach no root of the "
+                      "drift's estimating equation: the bootstrap band rests on the others",
+                      InferenceWarning, stacklevel=2)
 
     height, position = modulus_extremum(nu_hat, central.imag)
     peak_sign = int(np.sign(height[0])) or 1
@@ -209,7 +218,8 @@ def modulus_from_data(sigma: xr.DataArray, *, viscosity_pa_s: float, flagellum_l
              "n_excluded_phase_samples": int(excluded[0]), "clamped": int(bool(clamped)),
              "n_draws": int(n_draws), "n_draws_without_limit_cycle": n_no_cycle,
              "n_draws_outside_model": n_outside,
-             "n_bootstrap": int(n_bootstrap), "block_beats": float(block_beats),
+             "n_bootstrap": int(n_bootstrap), "n_bootstrap_without_root": n_no_root,
+             "block_beats": float(block_beats),
              "seed": int(seed), "band_level": BAND_LEVEL, "odd_peak_sign": peak_sign,
              "band_rule": "envelope of the covariance band (parameter draws), the "
                           "block-bootstrap band (pointwise percentiles) and the smoothing "

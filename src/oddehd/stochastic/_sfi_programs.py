@@ -36,8 +36,9 @@ _UNKNOWN = object()
 _lock = threading.Lock()
 _depth = 0
 _original_init: Any = None
-#: Jitted programs by runner configuration.  Each entry's closures keep their runner,
-#: hence its PSFs, alive: the PSF ids in the keys cannot be reused while it exists.
+#: (jitted programs, chunk plans) by runner configuration.  Each entry's closures keep
+#: their runner, hence its PSFs, alive: the PSF ids in the keys cannot be reused while
+#: it exists.
 _programs: dict = {}
 #: ids of the PSFs handed out by shared bases (kept alive by their basis).
 _shared_psfs: set[int] = set()
@@ -84,9 +85,10 @@ def _config_key(runner: Any) -> tuple[Any, ...] | None:
 
 def _sharing_init(self: Any, *args: Any, **kwargs: Any) -> None:
     _original_init(self, *args, **kwargs)
-    key = _config_key(self) if isinstance(getattr(self, "_chunk_fn", None), dict) else None
+    key = (_config_key(self) if all(isinstance(getattr(self, name, None), dict)
+                                    for name in ("_chunk_fn", "_chunk_plans")) else None)
     if key is not None:
-        self._chunk_fn = _programs.setdefault(key, {})
+        self._chunk_fn, self._chunk_plans = _programs.setdefault(key, ({}, {}))
 
 
 @contextlib.contextmanager

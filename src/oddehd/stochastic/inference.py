@@ -52,9 +52,9 @@ from ..errors import InferenceWarning
 from .measurement_noise import (MAX_LINEAR_RATIO, MEASUREMENT_NOISE_RTOL, increments,
                                 measurement_bias, noise_robust, recommended_estimator)
 from .noise_models import ESTIMATOR_REGISTRY, NOISE_MODEL_REGISTRY
-from .sfi import (COMPLEMENT_TERMS, NORMAL_FORM_TERMS, PARAMETRIC_MAX_OUTER, REFIT_MAX_OUTER,
-                  collection, diffusion_fit, drift_fit, entropy_production_sfi, import_sfi,
-                  reusing_programs, sandwich_covariance, sfi_bases, sfi_step)
+from .sfi import (COMPLEMENT_TERMS, NORMAL_FORM_TERMS, collection, diffusion_fit, drift_fit,
+                  drift_refit, entropy_production_sfi, import_sfi, reusing_programs,
+                  sandwich_covariance, sfi_bases, sfi_step)
 from .fit_result import NormalFormFit
 from .fit_statistics import ELASTIC, areal_velocity, closed_forms
 from .trajectory import check_trajectory
@@ -314,16 +314,15 @@ def fit_constants(x: np.ndarray, dt: float, noise: str, estimator: str,
         the public cell's record moved ke by 12 % and the beat frequency by 4 % from
         the full fit's.
     start : array_like, shape (4,), optional
-        SFI's drift coefficients from which the parametric solve starts: the full fit's
+        SFI's drift coefficients from which the parametric refit starts: the full fit's
         (:meth:`NormalFormFit.drift_start`; each resample's plane is its own PCA plane
         with its mean orbit the unit circle and its orientation fixed, so they are in
-        its units).  From SFI's own start (zero), its Gauss-Newton solve, which stops
-        after 5 outer iterations or when its line search rejects every step, ended up
-        to 47 % (its q coefficient) from where the full fit's start leads, on the public
-        cell's records.  From the full fit's, :data:`~oddehd.stochastic.sfi.REFIT_MAX_OUTER`
-        steps give each record's bootstrap interval of the odd peak within 0.1 % of the
-        one from the lower loss of both starts solved to 40 iterations
-        (docs/odd_modulus_from_data.md); without a start the solve runs to convergence.
+        its units).  The refit is the root of the estimating equation reached from
+        there (:func:`oddehd.stochastic.sfi.drift_refit`), as the full fit's is: the
+        refit of the full record is the full fit's drift.  SFI's own solve stopped
+        anywhere short of it, by up to 1.2 standard errors on the public cell's raw
+        record (docs/odd_modulus_from_data.md).  Without a start, SFI's solve from zero
+        is taken to its root.
 
     Returns
     -------
@@ -337,7 +336,8 @@ def fit_constants(x: np.ndarray, dt: float, noise: str, estimator: str,
     strengths = np.asarray(strengths, dtype=float)
     with sfi_step(f"SFI's {estimator} drift fit"):
         if ESTIMATOR_REGISTRY[estimator].linear:
-            inf = drift_fit(x, dt, estimator, normal_form, lam is not None, robust)
+            c = np.asarray(drift_fit(x, dt, estimator, normal_form, lam is not None, robust)
+                           .force_coefficients, dtype=float)
         else:
             points = x[np.all(np.isfinite(x), axis=1)]
             basis = NOISE_MODEL_REGISTRY[noise].fields
@@ -348,11 +348,6 @@ def fit_constants(x: np.ndarray, dt: float, noise: str, estimator: str,
                 fixed_lambda = np.zeros((2, 2)) if lam is None else lam
             else:
                 fixed_d, fixed_lambda = np.asarray(drift_noise, dtype=float)
-            inf = collection(x, dt)
-            theta0, steps = ((None, PARAMETRIC_MAX_OUTER) if start is None else
-                             (np.asarray(start, dtype=float), REFIT_MAX_OUTER))
-            inf.infer_force(normal_form, theta0, eiv=bool(robust), n_substeps=2, D=fixed_d,
-                            Lambda=fixed_lambda, max_outer=steps)
-        c = np.asarray(inf.force_coefficients, dtype=float)
+            c = drift_refit(x, dt, normal_form, fixed_d, fixed_lambda, robust, start)
     values, _ = _elastic_from_drift(c, np.zeros((4, 4)), noise, strengths, np.zeros(2))
     return values

@@ -18,6 +18,7 @@ import warnings
 from pathlib import Path
 
 import numpy as np
+import numpy.typing as npt
 
 from ..errors import InferenceError, InferenceWarning
 from ..stopping import check_stop
@@ -28,10 +29,10 @@ from .noise_models import ESTIMATOR_REGISTRY
 _P = ParamSpec("_P")
 _R = TypeVar("_R")
 
-__all__ = ["NORMAL_FORM_TERMS", "COMPLEMENT_TERMS", "PARAMETRIC_MAX_OUTER", "REFIT_MAX_OUTER",
-           "prefer_cpu", "import_sfi", "sfi_bases", "sfi_step", "collection",
-           "entropy_production_sfi", "diffusion_fit", "sandwich_covariance", "drift_fit",
-           "reusing_programs"]
+__all__ = ["NORMAL_FORM_TERMS", "COMPLEMENT_TERMS", "PARAMETRIC_MAX_OUTER", "N_SUBSTEPS",
+           "ROOT_TOL", "ROOT_MAX_STEPS", "prefer_cpu", "import_sfi", "sfi_bases", "sfi_step",
+           "collection", "entropy_production_sfi", "diffusion_fit", "sandwich_covariance",
+           "quasi_score_root", "drift_fit", "drift_refit", "reusing_programs"]
 
 
 #: Labels of the terms of the general cubic drift (normal form first).
@@ -41,15 +42,16 @@ COMPLEMENT_TERMS = ("1 ey", "1 ex", "x ey", "y ey", "x2 ex", "xy ex", "y2 ex", "
 
 #: Outer iterations allowed to SFI's parametric (Gauss-Newton) solve, which stops when
 #: it has converged.  SFI's default, 5, stopped it short at 9 frames a beat (the public
-#: cell's sampling): it converged in 7 there, its drift 0.03-0.06 standard errors on,
-#: and a refit of a resample then depended on where its solve started
-#: (docs/odd_modulus_from_data.md).
+#: cell's sampling): it converged in 7 there (docs/odd_modulus_from_data.md).
 PARAMETRIC_MAX_OUTER = 40
-#: Outer iterations of a resample's refit started from the full fit's solution: two
-#: steps put the public cell's bootstrap intervals within 0.1 % of those solved to 40
-#: iterations, at half the time of 5 (14 of 40 raw-record refits do not converge in 5,
-#: 6 not in 40: they creep along a flat valley).
-REFIT_MAX_OUTER = 2
+#: RK4 substeps of the parametric estimator's flow step per sampling interval.
+N_SUBSTEPS = 2
+#: The parametric estimate is the root of SFI's estimating equation at its (D, Lambda):
+#: undamped Gauss-Newton steps stop below this length in standard errors (the step's
+#: norm in the Gram's metric; rounding ends near 1e-14) ...
+ROOT_TOL = 1e-8
+#: ... or give up after this many steps (the root is then SFI's damped solve's, or none).
+ROOT_MAX_STEPS = 30
 
 
 def prefer_cpu() -> None:
@@ -194,22 +196,111 @@ def sandwich_covariance(force: Any, diffusion: Any, fields: Any, x: np.ndarray,
     return g_inv @ h @ g_inv.T
 
 
+def quasi_score_root(x: np.ndarray, dt: float, basis: Any, theta: npt.ArrayLike, D: npt.ArrayLike,
+                     Lambda: npt.ArrayLike, robust: bool) -> np.ndarray | None:
+    """The root near ``theta`` of the estimating equation of SFI's parametric drift
+    estimator on ``x``, its noise (``D``, ``Lambda``) held fixed, or None if undamped
+    Gauss-Newton steps do not reach it.
+
+    SFI's estimator is the root of the quasi-score ``f = psi^T P r`` (its Gram ``G`` the
+    Gauss-Newton Hessian; the measurement-noise instrument's when ``robust``), not the
+    minimum of its banded likelihood, whose covariance also moves with the drift; its
+    solve judges a step by that likelihood, and where the two disagree it rejects every
+    step and stops short of the root: on the public cell's records by up to 0.8 standard
+    errors, and a bootstrap refit anywhere on the way (docs/odd_modulus_from_data.md).
+    Here each step is ``-G^-1 f`` (``G`` symmetrised without the instrument, as SFI's
+    solve does) until it is shorter than :data:`ROOT_TOL` standard errors, at most
+    :data:`ROOT_MAX_STEPS` steps: one Gram of SFI's exact banded core each (SFI 2.0's
+    ``parametric_core``, the pinned version; its programs shared as
+    :func:`reusing_programs` says).
+    """
+    from SFI.inference.parametric_core.gram import unpack_gram
+    from SFI.inference.parametric_core.solve import _collection_dt_info, _exact_build_runs
+
+    data = collection(x, dt)
+    runs = _exact_build_runs(data.data, basis.to_psf(), dynamics="od", integrator="rk4",
+                             chunk_target_bytes=data._chunk_target_bytes,
+                             uniform=_collection_dt_info(data.data)[1])
+    gram = runs(N_SUBSTEPS, 1.0 if robust else 0.0)[2]
+    theta = np.asarray(theta, dtype=float)
+    noise = (np.asarray(D, dtype=float), np.asarray(Lambda, dtype=float))
+    for _ in range(ROOT_MAX_STEPS):
+        g, f, _, _ = unpack_gram(gram((theta, *noise)), theta.size)
+        g, f = np.asarray(g, dtype=float), np.asarray(f, dtype=float)
+        if not robust:
+            g = (g + g.T) / 2
+        try:
+            step = -np.linalg.solve(g, f)
+        except np.linalg.LinAlgError:
+            return None
+        if not np.all(np.isfinite(step)):
+            return None
+        theta = theta + step
+        if abs(step @ g @ step) < ROOT_TOL ** 2:
+            return theta
+    return None
+
+
+def _at_root(inf: Any, x: np.ndarray, dt: float, basis: Any, robust: bool) -> Any | None:
+    """SFI's inference object with ``inf``'s parametric drift moved from SFI's solve to
+    its estimating equation's root (:func:`quasi_score_root`), its Gram and covariance
+    there, or None where the root is not reached."""
+    D, lam = np.asarray(inf.diffusion_average), np.asarray(inf.Lambda)
+    theta = quasi_score_root(x, dt, basis, inf.force_coefficients, D, lam, robust)
+    if theta is None:
+        return None
+    # No outer iteration: SFI fills its results at the given drift and noise (on a new
+    # object: SFI infers a force once per object).
+    root = collection(x, dt)
+    root.infer_force(basis, theta, eiv=bool(robust), n_substeps=N_SUBSTEPS, D=D, Lambda=lam,
+                     max_outer=0)
+    return root
+
+
 def drift_fit(x: np.ndarray, dt: float, estimator: str, basis: Any, corrected: bool = False,
               robust: bool = False) -> Any:
     """SFI's inference object after its drift fit on ``basis`` with ``estimator``:
     the noise-robust variants when ``robust``; with a known measurement noise
-    (``corrected``) the linear family normalises by the WeakNoise diffusion."""
+    (``corrected``) the linear family normalises by the WeakNoise diffusion; the
+    parametric drift at its estimating equation's root (:func:`quasi_score_root`), or
+    where that is not reached SFI's solve, with an :class:`InferenceWarning`."""
     inf = collection(x, dt)
     if ESTIMATOR_REGISTRY[estimator].linear:
         inf.compute_diffusion_constant(**({"method": "WeakNoise"} if corrected else {}))
         inf.infer_force_linear(basis, preset="robust" if robust else
                                ("clean" if corrected else "auto"))
+        return inf
+    # Clean (model-generated or smoothed) data at coarse sampling: no
+    # measurement-noise instrument (SFI's advice), two RK4 substeps.
+    inf.infer_force(basis, eiv=bool(robust), n_substeps=N_SUBSTEPS,
+                    max_outer=PARAMETRIC_MAX_OUTER)
+    root = _at_root(inf, x, dt, basis, robust)
+    if root is None:
+        warnings.warn("Gauss-Newton steps from SFI's parametric drift solve do not reach "
+                      f"the root of its estimating equation in {ROOT_MAX_STEPS} steps on this "
+                      "trajectory: the drift is SFI's solve, which may stop short of it",
+                      InferenceWarning, stacklevel=3)
+        return inf
+    return root
+
+
+def drift_refit(x: np.ndarray, dt: float, basis: Any, D: npt.ArrayLike, Lambda: npt.ArrayLike,
+                robust: bool, start: npt.ArrayLike | None = None) -> np.ndarray:
+    """SFI's parametric drift coefficients on ``x`` with its noise (``D``, ``Lambda``)
+    fixed: the root of its estimating equation reached from ``start`` (a bootstrap
+    refit from the full fit's coefficients: 5-25 Gram evaluations, no likelihood
+    search) or, without a start, from SFI's solve from zero; NaN where it is not
+    reached (2 of the 40 refits of the public cell's raw head-fixed record)."""
+    if start is not None:
+        theta = quasi_score_root(x, dt, basis, start, D, Lambda, robust)
     else:
-        # Clean (model-generated or smoothed) data at coarse sampling: no
-        # measurement-noise instrument (SFI's advice), two RK4 substeps.
-        inf.infer_force(basis, eiv=bool(robust), n_substeps=2,
+        inf = collection(x, dt)
+        inf.infer_force(basis, eiv=bool(robust), n_substeps=N_SUBSTEPS,
+                        D=np.asarray(D, dtype=float), Lambda=np.asarray(Lambda, dtype=float),
                         max_outer=PARAMETRIC_MAX_OUTER)
-    return inf
+        root = _at_root(inf, x, dt, basis, robust)
+        theta = None if root is None else np.asarray(root.force_coefficients, dtype=float)
+    return np.full(int(basis.to_psf().template.size), np.nan) if theta is None else theta
 
 
 def reusing_programs(fit: Callable[_P, _R]) -> Callable[_P, _R]:
