@@ -30,7 +30,7 @@ _P = ParamSpec("_P")
 _R = TypeVar("_R")
 
 __all__ = ["NORMAL_FORM_TERMS", "COMPLEMENT_TERMS", "PARAMETRIC_MAX_OUTER", "N_SUBSTEPS",
-           "ROOT_TOL", "ROOT_MAX_STEPS", "prefer_cpu", "import_sfi", "sfi_bases", "sfi_step",
+           "ROOT_TOL", "ROOT_MAX_STEPS", "REFIT_MAX_OUTER", "prefer_cpu", "import_sfi", "sfi_bases", "sfi_step",
            "collection", "entropy_production_sfi", "diffusion_fit", "sandwich_covariance",
            "quasi_score_root", "drift_fit", "drift_refit", "reusing_programs"]
 
@@ -50,8 +50,12 @@ N_SUBSTEPS = 2
 #: undamped Gauss-Newton steps stop below this length in standard errors (the step's
 #: norm in the Gram's metric; rounding ends near 1e-14) ...
 ROOT_TOL = 1e-8
-#: ... or give up after this many steps (the root is then SFI's damped solve's, or none).
+#: ... or give up after this many steps.
 ROOT_MAX_STEPS = 30
+#: Outer iterations of a refit with SFI's measurement-noise instrument, started from
+#: the full fit's solution (its asymmetric estimating equation is left to SFI's damped
+#: solve): two steps put the refit test's interval within 0.1 % of 40.
+REFIT_MAX_OUTER = 2
 
 
 def prefer_cpu() -> None:
@@ -197,22 +201,21 @@ def sandwich_covariance(force: Any, diffusion: Any, fields: Any, x: np.ndarray,
 
 
 def quasi_score_root(x: np.ndarray, dt: float, basis: Any, theta: npt.ArrayLike, D: npt.ArrayLike,
-                     Lambda: npt.ArrayLike, robust: bool) -> np.ndarray | None:
+                     Lambda: npt.ArrayLike) -> np.ndarray | None:
     """The root near ``theta`` of the estimating equation of SFI's parametric drift
-    estimator on ``x``, its noise (``D``, ``Lambda``) held fixed, or None if undamped
-    Gauss-Newton steps do not reach it.
+    estimator on ``x`` (without its measurement-noise instrument), its noise (``D``,
+    ``Lambda``) held fixed, or None if undamped Gauss-Newton steps do not reach it.
 
-    SFI's estimator is the root of the quasi-score ``f = psi^T P r`` (its Gram ``G`` the
-    Gauss-Newton Hessian; the measurement-noise instrument's when ``robust``), not the
-    minimum of its banded likelihood, whose covariance also moves with the drift; its
-    solve judges a step by that likelihood, and where the two disagree it rejects every
-    step and stops short of the root: on the public cell's records by up to 0.8 standard
-    errors, and a bootstrap refit anywhere on the way (docs/odd_modulus_from_data.md).
-    Here each step is ``-G^-1 f`` (``G`` symmetrised without the instrument, as SFI's
-    solve does) until it is shorter than :data:`ROOT_TOL` standard errors, at most
-    :data:`ROOT_MAX_STEPS` steps: one Gram of SFI's exact banded core each (SFI 2.0's
-    ``parametric_core``, the pinned version; its programs shared as
-    :func:`reusing_programs` says).
+    SFI's estimator is the root of the quasi-score ``f = psi^T P r`` (its Gram ``G``
+    the Gauss-Newton Hessian), not the minimum of its banded likelihood, whose
+    covariance also moves with the drift.  Its solve judges a step by that likelihood,
+    and where the two disagree it rejects every step and stops short of the root: on
+    the public cell's records by up to 0.8 standard errors, a bootstrap refit anywhere
+    on the way (docs/odd_modulus_from_data.md).  Here each step is ``-G^-1 f`` (``G``
+    symmetrised, as SFI's solve does) until it is shorter than :data:`ROOT_TOL`
+    standard errors, at most :data:`ROOT_MAX_STEPS` steps: one Gram of SFI's exact
+    banded core each (SFI 2.0's ``parametric_core``, the pinned version; its programs
+    shared as :func:`reusing_programs` says).
     """
     from SFI.inference.parametric_core.gram import unpack_gram
     from SFI.inference.parametric_core.solve import _collection_dt_info, _exact_build_runs
@@ -221,38 +224,37 @@ def quasi_score_root(x: np.ndarray, dt: float, basis: Any, theta: npt.ArrayLike,
     runs = _exact_build_runs(data.data, basis.to_psf(), dynamics="od", integrator="rk4",
                              chunk_target_bytes=data._chunk_target_bytes,
                              uniform=_collection_dt_info(data.data)[1])
-    gram = runs(N_SUBSTEPS, 1.0 if robust else 0.0)[2]
+    gram = runs(N_SUBSTEPS, 0.0)[2]
     theta = np.asarray(theta, dtype=float)
     noise = (np.asarray(D, dtype=float), np.asarray(Lambda, dtype=float))
     for _ in range(ROOT_MAX_STEPS):
         g, f, _, _ = unpack_gram(gram((theta, *noise)), theta.size)
-        g, f = np.asarray(g, dtype=float), np.asarray(f, dtype=float)
-        if not robust:
-            g = (g + g.T) / 2
+        g = np.asarray(g, dtype=float)
+        g = (g + g.T) / 2
         try:
-            step = -np.linalg.solve(g, f)
+            step = -np.linalg.solve(g, np.asarray(f, dtype=float))
         except np.linalg.LinAlgError:
             return None
         if not np.all(np.isfinite(step)):
             return None
         theta = theta + step
-        if abs(step @ g @ step) < ROOT_TOL ** 2:
+        if step @ g @ step < ROOT_TOL ** 2:
             return theta
     return None
 
 
-def _at_root(inf: Any, x: np.ndarray, dt: float, basis: Any, robust: bool) -> Any | None:
+def _at_root(inf: Any, x: np.ndarray, dt: float, basis: Any) -> Any | None:
     """SFI's inference object with ``inf``'s parametric drift moved from SFI's solve to
     its estimating equation's root (:func:`quasi_score_root`), its Gram and covariance
     there, or None where the root is not reached."""
     D, lam = np.asarray(inf.diffusion_average), np.asarray(inf.Lambda)
-    theta = quasi_score_root(x, dt, basis, inf.force_coefficients, D, lam, robust)
+    theta = quasi_score_root(x, dt, basis, inf.force_coefficients, D, lam)
     if theta is None:
         return None
     # No outer iteration: SFI fills its results at the given drift and noise (on a new
     # object: SFI infers a force once per object).
     root = collection(x, dt)
-    root.infer_force(basis, theta, eiv=bool(robust), n_substeps=N_SUBSTEPS, D=D, Lambda=lam,
+    root.infer_force(basis, theta, eiv=False, n_substeps=N_SUBSTEPS, D=D, Lambda=lam,
                      max_outer=0)
     return root
 
@@ -261,9 +263,11 @@ def drift_fit(x: np.ndarray, dt: float, estimator: str, basis: Any, corrected: b
               robust: bool = False) -> Any:
     """SFI's inference object after its drift fit on ``basis`` with ``estimator``:
     the noise-robust variants when ``robust``; with a known measurement noise
-    (``corrected``) the linear family normalises by the WeakNoise diffusion; the
-    parametric drift at its estimating equation's root (:func:`quasi_score_root`), or
-    where that is not reached SFI's solve, with an :class:`InferenceWarning`."""
+    (``corrected``) the linear family normalises by the WeakNoise diffusion.  The
+    parametric drift is at its estimating equation's root (:func:`quasi_score_root`;
+    SFI's solve, with an :class:`InferenceWarning`, where that is not reached), with
+    the instrument where SFI's solve leaves it (Newton steps on the instrument's
+    asymmetric equation diverged from there on the refit test's trajectory)."""
     inf = collection(x, dt)
     if ESTIMATOR_REGISTRY[estimator].linear:
         inf.compute_diffusion_constant(**({"method": "WeakNoise"} if corrected else {}))
@@ -274,7 +278,9 @@ def drift_fit(x: np.ndarray, dt: float, estimator: str, basis: Any, corrected: b
     # measurement-noise instrument (SFI's advice), two RK4 substeps.
     inf.infer_force(basis, eiv=bool(robust), n_substeps=N_SUBSTEPS,
                     max_outer=PARAMETRIC_MAX_OUTER)
-    root = _at_root(inf, x, dt, basis, robust)
+    if robust:
+        return inf
+    root = _at_root(inf, x, dt, basis)
     if root is None:
         warnings.warn("Gauss-Newton steps from SFI's parametric drift solve do not reach "
                       f"the root of its estimating equation in {ROOT_MAX_STEPS} steps on this "
@@ -287,20 +293,26 @@ def drift_fit(x: np.ndarray, dt: float, estimator: str, basis: Any, corrected: b
 def drift_refit(x: np.ndarray, dt: float, basis: Any, D: npt.ArrayLike, Lambda: npt.ArrayLike,
                 robust: bool, start: npt.ArrayLike | None = None) -> np.ndarray:
     """SFI's parametric drift coefficients on ``x`` with its noise (``D``, ``Lambda``)
-    fixed: the root of its estimating equation reached from ``start`` (a bootstrap
-    refit from the full fit's coefficients: 5-25 Gram evaluations, no likelihood
-    search) or, without a start, from SFI's solve from zero; NaN where it is not
-    reached (2 of the 40 refits of the public cell's raw head-fixed record)."""
-    if start is not None:
-        theta = quasi_score_root(x, dt, basis, start, D, Lambda, robust)
-    else:
-        inf = collection(x, dt)
-        inf.infer_force(basis, eiv=bool(robust), n_substeps=N_SUBSTEPS,
-                        D=np.asarray(D, dtype=float), Lambda=np.asarray(Lambda, dtype=float),
-                        max_outer=PARAMETRIC_MAX_OUTER)
-        root = _at_root(inf, x, dt, basis, robust)
-        theta = None if root is None else np.asarray(root.force_coefficients, dtype=float)
-    return np.full(int(basis.to_psf().template.size), np.nan) if theta is None else theta
+    fixed, as :func:`drift_fit` makes them: the root of the estimating equation reached
+    from ``start`` (a bootstrap refit from the full fit's coefficients: 5-25 Gram
+    evaluations, no likelihood search) or, without one, from SFI's solve from zero; NaN
+    where it is not reached (2 of the 40 refits of the public cell's raw head-fixed
+    record).  With the instrument (``robust``), SFI's solve from ``start``
+    (:data:`REFIT_MAX_OUTER` steps), or from zero to convergence."""
+    D, Lambda = np.asarray(D, dtype=float), np.asarray(Lambda, dtype=float)
+    if start is not None and not robust:
+        theta = quasi_score_root(x, dt, basis, start, D, Lambda)
+        return np.full(np.size(start), np.nan) if theta is None else theta
+    inf = collection(x, dt)
+    theta0, steps = ((None, PARAMETRIC_MAX_OUTER) if start is None else
+                     (np.asarray(start, dtype=float), REFIT_MAX_OUTER))
+    inf.infer_force(basis, theta0, eiv=bool(robust), n_substeps=N_SUBSTEPS, D=D, Lambda=Lambda,
+                    max_outer=steps)
+    if robust:
+        return np.asarray(inf.force_coefficients, dtype=float)
+    root = _at_root(inf, x, dt, basis)
+    return (np.full(np.size(inf.force_coefficients), np.nan) if root is None else
+            np.asarray(root.force_coefficients, dtype=float))
 
 
 def reusing_programs(fit: Callable[_P, _R]) -> Callable[_P, _R]:

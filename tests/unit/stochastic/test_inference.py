@@ -524,6 +524,42 @@ def test_the_parametric_refit_of_the_record_is_the_full_fit(ratio):
     assert np.all(np.abs(refit - fit.values()) < 1e-3 * err), (refit, fit.values(), err)
 
 
+def test_a_parametric_refit_is_the_root_wherever_it_starts():
+    """SFI's estimator is the root of its quasi-score; its solve judges each step by the
+    banded likelihood instead and stops where that rejects it, short of the root.  The
+    bootstrap's refit is the root itself: on a block resample with white measurement
+    noise (ratio 0.25, as the public raw records'), started from the full fit's drift
+    or from one a standard error away in every coefficient, it lands on one point to
+    1e-6 of a standard error; SFI's own solve from those two starts does not."""
+    from oddehd.analysis.bands import block_resample
+    from oddehd.stochastic.inference import fit_constants
+    from oddehd.stochastic.sfi import N_SUBSTEPS, REFIT_MAX_OUTER, collection, sfi_bases
+
+    q = simulated("multiplicative", seed=31, samples_per_period=9, n_periods=200
+                  ).isel(trajectory=0)
+    dt = float(q.time[1] - q.time[0])
+    lam = 0.25 * np.eye(2) * sum(NOISE["multiplicative"].values()) * dt
+    q = q + np.random.default_rng(8).multivariate_normal(np.zeros(2), lam, size=q.shape[0])
+    fit = fit_normal_form(q, noise="multiplicative", estimator="parametric",
+                          select_model=False, measurement_noise=lam)
+    held, start = fit.drift_noise_matrices(), fit.drift_start()
+    frames, n_blocks = block_resample(q.shape[0], 18, np.random.default_rng(2))
+    x = np.insert(q.values[frames], np.arange(1, n_blocks) * 18, np.nan, axis=0)
+    err = np.sqrt(np.diag(fit.covariance()))
+    away = start + np.array([-1.0, 1.0, -1.0, 1.0]) * err  # c = (-ke, ko, -kn, kno)
+    args = ("multiplicative", "parametric", fit.noise_strengths(), lam, held)
+    near, far = (fit_constants(x, dt, *args, s) for s in (start, away))
+    assert np.all(np.abs(near - fit.values()) > 0.05 * err)  # the resample's own root
+    assert np.all(np.abs(near - far) < 1e-6 * err), (near, far, err)
+    sfi_refits = []
+    for s in (start, away):
+        inf = collection(x, dt)
+        inf.infer_force(sfi_bases()[0], s, eiv=False, n_substeps=N_SUBSTEPS, D=held[0],
+                        Lambda=held[1], max_outer=REFIT_MAX_OUTER)
+        sfi_refits.append(np.asarray(inf.force_coefficients))
+    assert np.abs(sfi_refits[0] - sfi_refits[1]).max() > 1e-3 * err.min()
+
+
 def test_every_fitted_noise_models_numpy_basis_is_sfis():
     """The registry's diffusion fields (the fit's corrections use them) and SFI's basis
     (the fit itself) are one tensor at any point: two writings, held equal."""
