@@ -30,8 +30,9 @@ _P = ParamSpec("_P")
 _R = TypeVar("_R")
 
 __all__ = ["NORMAL_FORM_TERMS", "COMPLEMENT_TERMS", "PARAMETRIC_MAX_OUTER", "N_SUBSTEPS",
-           "ROOT_TOL", "ROOT_MAX_STEPS", "REFIT_MAX_OUTER", "prefer_cpu", "import_sfi", "sfi_bases", "sfi_step",
-           "collection", "entropy_production_sfi", "diffusion_fit", "sandwich_covariance",
+           "ROOT_TOL", "ROOT_MAX_STEPS", "REFIT_MAX_OUTER", "prefer_cpu", "import_sfi",
+           "sfi_bases", "sfi_step", "collection", "entropy_production_sfi", "diffusion_fit",
+           "sandwich_covariance",
            "quasi_score_root", "drift_fit", "drift_refit", "reusing_programs"]
 
 
