@@ -8,8 +8,11 @@ closures read only the runner's configuration (the model, dynamics, integrator,
 substeps, instrument weight, jitters and switches); the data are their operands.
 
 Here a basis hands out one PSF (:func:`shared_basis`), and inside :func:`shared` the
-runners of equal configuration on such PSFs share one dictionary of jitted programs:
-a fit of a shape seen before runs the compiled program.  The results are bit for bit
+runners of equal configuration on such PSFs share one dictionary of jitted programs,
+and one of chunk plans (the chunk sizes SFI measures by compiling a probe of each
+program for its memory budget, keyed by the program and the data's geometry, not its
+length; 6.7 s of the 40 s of ``--from-data`` on the public raw record): a fit of a
+shape seen before runs the compiled program.  The results are bit for bit
 those of separate programs (``tests/unit/stochastic/test_sfi_programs.py``, which also
 checks that the sharing is active at the pinned SFI).  A runner with anything else in
 its configuration (another PSF, an attribute of a type not listed) keeps its own
