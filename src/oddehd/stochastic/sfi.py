@@ -32,8 +32,8 @@ _R = TypeVar("_R")
 __all__ = ["NORMAL_FORM_TERMS", "COMPLEMENT_TERMS", "PARAMETRIC_MAX_OUTER", "N_SUBSTEPS",
            "ROOT_TOL", "ROOT_MAX_STEPS", "REFIT_MAX_OUTER", "prefer_cpu", "import_sfi",
            "sfi_bases", "sfi_step", "collection", "entropy_production_sfi", "diffusion_fit",
-           "sandwich_covariance",
-           "quasi_score_root", "drift_fit", "drift_refit", "reusing_programs"]
+           "sandwich_covariance", "quasi_score", "quasi_score_root", "drift_fit",
+           "drift_refit", "reusing_programs"]
 
 
 #: Labels of the terms of the general cubic drift (normal form first).
@@ -218,22 +218,12 @@ def quasi_score_root(x: np.ndarray, dt: float, basis: Any, theta: npt.ArrayLike,
     banded core each (SFI 2.0's ``parametric_core``, the pinned version; its programs
     shared as :func:`reusing_programs` says).
     """
-    from SFI.inference.parametric_core.gram import unpack_gram
-    from SFI.inference.parametric_core.solve import _collection_dt_info, _exact_build_runs
-
-    data = collection(x, dt)
-    runs = _exact_build_runs(data.data, basis.to_psf(), dynamics="od", integrator="rk4",
-                             chunk_target_bytes=data._chunk_target_bytes,
-                             uniform=_collection_dt_info(data.data)[1])
-    gram = runs(N_SUBSTEPS, 0.0)[2]
+    score = quasi_score(x, dt, basis, D, Lambda)
     theta = np.asarray(theta, dtype=float)
-    noise = (np.asarray(D, dtype=float), np.asarray(Lambda, dtype=float))
     for _ in range(ROOT_MAX_STEPS):
-        g, f, _, _ = unpack_gram(gram((theta, *noise)), theta.size)
-        g = np.asarray(g, dtype=float)
-        g = (g + g.T) / 2
+        g, f = score(theta)
         try:
-            step = -np.linalg.solve(g, np.asarray(f, dtype=float))
+            step = -np.linalg.solve(g, f)
         except np.linalg.LinAlgError:
             return None
         if not np.all(np.isfinite(step)):
@@ -242,6 +232,30 @@ def quasi_score_root(x: np.ndarray, dt: float, basis: Any, theta: npt.ArrayLike,
         if step @ g @ step < ROOT_TOL ** 2:
             return theta
     return None
+
+
+def quasi_score(x: np.ndarray, dt: float, basis: Any, D: npt.ArrayLike, Lambda: npt.ArrayLike
+                ) -> Callable[[np.ndarray], tuple[np.ndarray, np.ndarray]]:
+    """``theta -> (G, f)``: the symmetrised Gram and the quasi-score of SFI's parametric
+    drift estimator (no instrument) on ``x`` at drift coefficients ``theta``, its noise
+    held fixed, from SFI's exact banded core (``parametric_core``, as its solve builds
+    it)."""
+    from SFI.inference.parametric_core.gram import unpack_gram
+    from SFI.inference.parametric_core.solve import _collection_dt_info, _exact_build_runs
+
+    data = collection(x, dt)
+    runs = _exact_build_runs(data.data, basis.to_psf(), dynamics="od", integrator="rk4",
+                             chunk_target_bytes=data._chunk_target_bytes,
+                             uniform=_collection_dt_info(data.data)[1])
+    gram = runs(N_SUBSTEPS, 0.0)[2]
+    noise = (np.asarray(D, dtype=float), np.asarray(Lambda, dtype=float))
+
+    def at(theta: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        g, f, _, _ = unpack_gram(gram((np.asarray(theta, dtype=float), *noise)), np.size(theta))
+        g = np.asarray(g, dtype=float)
+        return (g + g.T) / 2, np.asarray(f, dtype=float)
+
+    return at
 
 
 def _at_root(inf: Any, x: np.ndarray, dt: float, basis: Any) -> Any | None:

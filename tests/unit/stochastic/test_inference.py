@@ -560,6 +560,25 @@ def test_a_parametric_refit_is_the_root_wherever_it_starts():
     assert np.abs(sfi_refits[0] - sfi_refits[1]).max() > 1e-3 * err.min()
 
 
+def test_the_parametric_fit_is_a_root_of_sfis_own_score():
+    """The full fit's drift, taken from SFI's solve to the root, is where the quasi-score
+    (from SFI's exact core, as its solve builds it) vanishes, to 1e-6 of a standard
+    error; and its Gram there is the one SFI reports for the fit (its own Gram, at the
+    same drift and noise), so the root is of SFI's estimator and not of another."""
+    from oddehd.stochastic.sfi import drift_fit, quasi_score, reusing_programs, sfi_bases
+
+    q = simulated("multiplicative", seed=31, samples_per_period=9, n_periods=200
+                  ).isel(trajectory=0)
+    x, dt = q.values, float(q.time[1] - q.time[0])
+    inf = reusing_programs(drift_fit)(x, dt, "parametric", sfi_bases()[0])
+    theta = np.asarray(inf.force_coefficients)
+    g, f = reusing_programs(quasi_score)(x, dt, sfi_bases()[0], inf.diffusion_average,
+                                         inf.Lambda)(theta)
+    step = np.linalg.solve(g, f)
+    assert step @ g @ step < 1e-12
+    np.testing.assert_allclose(g, np.asarray(inf.force_G), rtol=1e-9)
+
+
 def test_every_fitted_noise_models_numpy_basis_is_sfis():
     """The registry's diffusion fields (the fit's corrections use them) and SFI's basis
     (the fit itself) are one tensor at any point: two writings, held equal."""
