@@ -55,7 +55,8 @@ ROOT_TOL = 1e-8
 ROOT_MAX_STEPS = 30
 #: Outer iterations of a refit with SFI's measurement-noise instrument, started from
 #: the full fit's solution (its asymmetric estimating equation is left to SFI's damped
-#: solve): two steps put the refit test's interval within 0.1 % of 40.
+#: solve): two steps put the public cell's bootstrap intervals within 0.1 % of 40
+#: (measured without the instrument, before the refits went to the root).
 REFIT_MAX_OUTER = 2
 
 
@@ -325,9 +326,8 @@ def drift_refit(x: np.ndarray, dt: float, basis: Any, D: npt.ArrayLike, Lambda: 
                     max_outer=steps)
     if robust:
         return np.asarray(inf.force_coefficients, dtype=float)
-    root = _at_root(inf, x, dt, basis)
-    return (np.full(np.size(inf.force_coefficients), np.nan) if root is None else
-            np.asarray(root.force_coefficients, dtype=float))
+    theta = quasi_score_root(x, dt, basis, inf.force_coefficients, D, Lambda)
+    return np.full(np.size(inf.force_coefficients), np.nan) if theta is None else theta
 
 
 def reusing_programs(fit: Callable[_P, _R]) -> Callable[_P, _R]:
