@@ -293,8 +293,8 @@ def fit_constants(x: np.ndarray, dt: float, noise: str, estimator: str,
     refitted, with the noise strengths of the full fit (``strengths``, in the order
     of the model's ``strengths``), which also set the Ito correction of ``ke``
     (multiplicative noise) and, for the parametric estimator, the fixed diffusion
-    and measurement noise (no noise profile: 5-25 Gram evaluations of 8 ms from the
-    full fit's drift, SFI's programs shared, against 3.4 s for a fit with the
+    and measurement noise (no noise profile: 8 Gram evaluations of 8 ms on average
+    from the full fit's drift, SFI's programs shared, against 3.4 s for a fit with the
     profile).  ``x`` may be made of blocks separated by NaN rows (SFI's mask drops the
     increments across them).  NaN where the refit reaches no root
     (:func:`oddehd.stochastic.sfi.drift_refit`).

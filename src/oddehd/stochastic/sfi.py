@@ -30,7 +30,7 @@ _P = ParamSpec("_P")
 _R = TypeVar("_R")
 
 __all__ = ["NORMAL_FORM_TERMS", "COMPLEMENT_TERMS", "PARAMETRIC_MAX_OUTER", "N_SUBSTEPS",
-           "ROOT_TOL", "ROOT_MAX_STEPS", "REFIT_MAX_OUTER", "prefer_cpu", "import_sfi",
+           "ROOT_TOL", "REFIT_TOL", "ROOT_MAX_STEPS", "REFIT_MAX_OUTER", "prefer_cpu", "import_sfi",
            "sfi_bases", "sfi_step", "collection", "entropy_production_sfi", "diffusion_fit",
            "sandwich_covariance", "quasi_score", "quasi_score_root", "drift_fit",
            "drift_refit", "reusing_programs"]
@@ -48,11 +48,18 @@ PARAMETRIC_MAX_OUTER = 40
 #: RK4 substeps of the parametric estimator's flow step per sampling interval.
 N_SUBSTEPS = 2
 #: The parametric estimate is the root of SFI's estimating equation at its (D, Lambda):
-#: undamped Gauss-Newton steps stop below this length in standard errors (the step's
-#: norm in the Gram's metric; rounding ends near 1e-14) ...
+#: undamped Gauss-Newton steps stop when the distance left to it, in standard errors
+#: (the Gram's metric), is below this (rounding ends near 1e-14) ...
 ROOT_TOL = 1e-8
-#: ... or give up after this many steps.
-ROOT_MAX_STEPS = 30
+#: ... a bootstrap refit's below this: far inside the spread of a 95 % quantile from
+#: 40 replicates (tenths of a standard error).  The steps shrink by 0.05-0.93 each on
+#: the public cell's records: to ROOT_TOL in at most 30 steps, the head-fixed records'
+#: refits took 13.6 Grams each and 4 of 40 ran out of steps approaching a root; to
+#: this in at most ROOT_MAX_STEPS, 7.8-8.3 Grams and 1 of 40 ...
+REFIT_TOL = 1e-3
+#: ... or give up after this many steps (at a rate of 0.93 a step, a refit 1.7 standard
+#: errors from its root needs about 100).
+ROOT_MAX_STEPS = 100
 #: Outer iterations of a refit with SFI's measurement-noise instrument, started from
 #: the full fit's solution (its asymmetric estimating equation is left to SFI's damped
 #: solve): two steps put the public cell's bootstrap intervals within 0.1 % of 40
@@ -203,7 +210,7 @@ def sandwich_covariance(force: Any, diffusion: Any, fields: Any, x: np.ndarray,
 
 
 def quasi_score_root(x: np.ndarray, dt: float, basis: Any, theta: npt.ArrayLike, D: npt.ArrayLike,
-                     Lambda: npt.ArrayLike) -> np.ndarray | None:
+                     Lambda: npt.ArrayLike, tol: float = ROOT_TOL) -> np.ndarray | None:
     """The root near ``theta`` of the estimating equation of SFI's parametric drift
     estimator on ``x`` (without its measurement-noise instrument), its noise (``D``,
     ``Lambda``) held fixed, or None if undamped Gauss-Newton steps do not reach it.
@@ -214,13 +221,17 @@ def quasi_score_root(x: np.ndarray, dt: float, basis: Any, theta: npt.ArrayLike,
     and where the two disagree it rejects every step and stops short of the root: on
     the public cell's records by up to 0.8 standard errors, a bootstrap refit anywhere
     on the way (docs/odd_modulus_from_data.md).  Here each step is ``-G^-1 f`` (``G``
-    symmetrised, as SFI's solve does) until it is shorter than :data:`ROOT_TOL`
-    standard errors, at most :data:`ROOT_MAX_STEPS` steps: one Gram of SFI's exact
+    symmetrised, as SFI's solve does; the steps shrink geometrically, Gauss-Newton on a
+    quasi-score converging linearly) until the distance left, estimated from the last
+    two steps' lengths ``l`` and their ratio ``rho`` as ``l rho / (1 - rho)``, is below
+    ``tol`` standard errors (:data:`ROOT_TOL`; :data:`REFIT_TOL` for a bootstrap
+    refit), at most :data:`ROOT_MAX_STEPS` steps: one Gram of SFI's exact
     banded core each (SFI 2.0's ``parametric_core``, the pinned version; its programs
     shared as :func:`reusing_programs` says).
     """
     score = quasi_score(x, dt, basis, D, Lambda)
     theta = np.asarray(theta, dtype=float)
+    previous = None
     for _ in range(ROOT_MAX_STEPS):
         g, f = score(theta)
         try:
@@ -230,8 +241,14 @@ def quasi_score_root(x: np.ndarray, dt: float, basis: Any, theta: npt.ArrayLike,
         if not np.all(np.isfinite(step)):
             return None
         theta = theta + step
-        if step @ g @ step < ROOT_TOL ** 2:
+        length = float(np.sqrt(max(step @ g @ step, 0.0)))
+        if length == 0.0:
             return theta
+        if previous is not None and length < previous:
+            rate = length / previous  # linear convergence: length * rate / (1 - rate) to go
+            if length * rate / (1.0 - rate) < tol:
+                return theta
+        previous = length
     return None
 
 
@@ -310,14 +327,14 @@ def drift_refit(x: np.ndarray, dt: float, basis: Any, D: npt.ArrayLike, Lambda: 
                 robust: bool, start: npt.ArrayLike | None = None) -> np.ndarray:
     """SFI's parametric drift coefficients on ``x`` with its noise (``D``, ``Lambda``)
     fixed, as :func:`drift_fit` makes them: the root of the estimating equation reached
-    from ``start`` (a bootstrap refit from the full fit's coefficients: 5-25 Gram
-    evaluations, no likelihood search) or, without one, from SFI's solve from zero; NaN
-    where it is not reached (2 of the 40 refits of the public cell's raw head-fixed
-    record).  With the instrument (``robust``), SFI's solve from ``start``
+    from ``start`` (a bootstrap refit from the full fit's coefficients: 8 Gram
+    evaluations on average, no likelihood search) or, without one, from SFI's solve from
+    zero, to :data:`REFIT_TOL`; NaN where it is not reached (1 of the 40 refits of the
+    public cell's head-fixed records).  With the instrument (``robust``), SFI's solve from ``start``
     (:data:`REFIT_MAX_OUTER` steps), or from zero to convergence."""
     D, Lambda = np.asarray(D, dtype=float), np.asarray(Lambda, dtype=float)
     if start is not None and not robust:
-        theta = quasi_score_root(x, dt, basis, start, D, Lambda)
+        theta = quasi_score_root(x, dt, basis, start, D, Lambda, REFIT_TOL)
         return np.full(np.size(start), np.nan) if theta is None else theta
     inf = collection(x, dt)
     theta0, steps = ((None, PARAMETRIC_MAX_OUTER) if start is None else
@@ -326,7 +343,7 @@ def drift_refit(x: np.ndarray, dt: float, basis: Any, D: npt.ArrayLike, Lambda: 
                     max_outer=steps)
     if robust:
         return np.asarray(inf.force_coefficients, dtype=float)
-    theta = quasi_score_root(x, dt, basis, inf.force_coefficients, D, Lambda)
+    theta = quasi_score_root(x, dt, basis, inf.force_coefficients, D, Lambda, REFIT_TOL)
     return np.full(np.size(inf.force_coefficients), np.nan) if theta is None else theta
 
 

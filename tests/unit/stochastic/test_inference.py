@@ -529,11 +529,14 @@ def test_a_parametric_refit_is_the_root_wherever_it_starts():
     banded likelihood instead and stops where that rejects it, short of the root.  The
     bootstrap's refit is the root itself: on a block resample with white measurement
     noise (ratio 0.25, as the public raw records'), started from the full fit's drift
-    or from one a standard error away in every coefficient, it lands on one point to
-    1e-6 of a standard error; SFI's own solve from those two starts does not."""
+    or from one a standard error away in every coefficient, it lands within
+    REFIT_TOL of one root (twice it allowed: the distance left is estimated) (in the Gram's metric: standard errors), the root taken to
+    ROOT_TOL from either start being one point; SFI's own solve from those two starts
+    stops short of it by far more."""
     from oddehd.analysis.bands import block_resample
-    from oddehd.stochastic.inference import fit_constants
-    from oddehd.stochastic.sfi import N_SUBSTEPS, REFIT_MAX_OUTER, collection, sfi_bases
+    from oddehd.stochastic.sfi import (N_SUBSTEPS, REFIT_MAX_OUTER, REFIT_TOL, collection,
+                                       drift_refit, quasi_score, quasi_score_root,
+                                       reusing_programs, sfi_bases)
 
     q = simulated("multiplicative", seed=31, samples_per_period=9, n_periods=200
                   ).isel(trajectory=0)
@@ -542,22 +545,32 @@ def test_a_parametric_refit_is_the_root_wherever_it_starts():
     q = q + np.random.default_rng(8).multivariate_normal(np.zeros(2), lam, size=q.shape[0])
     fit = fit_normal_form(q, noise="multiplicative", estimator="parametric",
                           select_model=False, measurement_noise=lam)
-    held, start = fit.drift_noise_matrices(), fit.drift_start()
+    (d, held_lambda), start = fit.drift_noise_matrices(), fit.drift_start()
     frames, n_blocks = block_resample(q.shape[0], 18, np.random.default_rng(2))
     x = np.insert(q.values[frames], np.arange(1, n_blocks) * 18, np.nan, axis=0)
     err = np.sqrt(np.diag(fit.covariance()))
     away = start + np.array([-1.0, 1.0, -1.0, 1.0]) * err  # c = (-ke, ko, -kn, kno)
-    args = ("multiplicative", "parametric", fit.noise_strengths(), lam, held)
-    near, far = (fit_constants(x, dt, *args, s) for s in (start, away))
-    assert np.all(np.abs(near - fit.values()) > 0.05 * err)  # the resample's own root
-    assert np.all(np.abs(near - far) < 1e-6 * err), (near, far, err)
+    basis = sfi_bases()[0]
+    root = [reusing_programs(quasi_score_root)(x, dt, basis, s, d, held_lambda)
+            for s in (start, away)]
+    np.testing.assert_allclose(root[0], root[1], rtol=1e-9)
+    assert np.all(np.abs(root[0] - start) > 0.05 * err)  # the resample's own root
+    g = reusing_programs(quasi_score)(x, dt, basis, d, held_lambda)(root[0])[0]
+
+    def distance(theta: np.ndarray) -> float:
+        """From the root, in standard errors (the Gram's metric)."""
+        return float(np.sqrt((theta - root[0]) @ g @ (theta - root[0])))
+
+    refits = [reusing_programs(drift_refit)(x, dt, basis, d, held_lambda, False, s)
+              for s in (start, away)]
+    assert max(map(distance, refits)) < 2 * REFIT_TOL, list(map(distance, refits))
     sfi_refits = []
     for s in (start, away):
         inf = collection(x, dt)
-        inf.infer_force(sfi_bases()[0], s, eiv=False, n_substeps=N_SUBSTEPS, D=held[0],
-                        Lambda=held[1], max_outer=REFIT_MAX_OUTER)
+        inf.infer_force(basis, s, eiv=False, n_substeps=N_SUBSTEPS, D=d, Lambda=held_lambda,
+                        max_outer=REFIT_MAX_OUTER)
         sfi_refits.append(np.asarray(inf.force_coefficients))
-    assert np.abs(sfi_refits[0] - sfi_refits[1]).max() > 1e-3 * err.min()
+    assert max(map(distance, sfi_refits)) > 100 * REFIT_TOL
 
 
 def test_the_parametric_fit_is_a_root_of_sfis_own_score():
