@@ -529,10 +529,10 @@ def test_a_parametric_refit_is_the_root_wherever_it_starts():
     banded likelihood instead and stops where that rejects it, short of the root.  The
     bootstrap's refit is the root itself: on a block resample with white measurement
     noise (ratio 0.25, as the public raw records'), started from the full fit's drift
-    or from one a standard error away in every coefficient, it lands within
-    REFIT_TOL of one root (twice it allowed: the distance left is estimated) (in the Gram's metric: standard errors), the root taken to
-    ROOT_TOL from either start being one point; SFI's own solve from those two starts
-    stops short of it by far more."""
+    or from one a standard error away in every coefficient, it lands within REFIT_TOL
+    standard errors (the Gram's metric) of one root, the root taken to ROOT_TOL from
+    either start (twice REFIT_TOL allowed: the distance left is estimated); SFI's own
+    solve from those two starts stops short of it by far more."""
     from oddehd.analysis.bands import block_resample
     from oddehd.stochastic.sfi import (N_SUBSTEPS, REFIT_MAX_OUTER, REFIT_TOL, collection,
                                        drift_refit, quasi_score, quasi_score_root,
