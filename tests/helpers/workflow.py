@@ -85,18 +85,24 @@ def snakemake(workdir, *args, check=True):
     return proc
 
 
-def end_group(proc, sig, timeout=120):
+def end_group(proc, sig, timeout=120, log=None):
     """Send ``sig`` to the process group of ``proc`` (started with
     ``start_new_session=True``) and wait for it, at most ``timeout`` seconds: a group
-    still running then is killed and the test fails naming it, instead of hanging."""
+    still running then is killed and the test fails naming it, its processes and the
+    tail of ``log`` (its output), instead of hanging."""
     os.killpg(proc.pid, sig)
     try:
         return proc.wait(timeout=timeout)
     except subprocess.TimeoutExpired:
+        ps = subprocess.run(["ps", "-eo", "pgid=,pid=,stat=,etime=,args="], text=True,
+                            capture_output=True).stdout.splitlines()
+        running = "\n".join(line for line in ps if line.split()[:1] == [str(proc.pid)])
         os.killpg(proc.pid, signal.SIGKILL)
         proc.wait(timeout=timeout)
+        tail = Path(log).read_text()[-3000:] if log else ""
         raise AssertionError(f"{proc.args} did not end within {timeout} s of "
-                             f"{signal.Signals(sig).name}") from None
+                             f"{signal.Signals(sig).name}; still running:\n{running}\n"
+                             f"its output ends:\n{tail}") from None
 
 
 def edit_config(workdir, change):

@@ -24,18 +24,24 @@ def leftovers(workdir):
 @pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGKILL])
 def test_killed_run_completes_on_rerun(tmp_path, sig):
     """kill (SIGTERM) lets Snakemake clean up; after kill -9 it needs --unlock first
-    (config/test/config.yaml: the interruption, not the figures, is under test)."""
+    (config/test/config.yaml: the interruption, not the figures, is under test).  The
+    SIGTERM comes as Snakemake records a finished job, holding its scheduler's lock:
+    Snakemake 9.27's own handler deadlocked there (4 of 6 runs; the workflow replaces
+    it, workflow/rules/common.smk) and the run never ended.  The SIGKILL comes while a
+    later job writes."""
     workdir = copy_workflow(tmp_path)
-    proc = subprocess.Popen(
-        [sys.executable, "-m", "snakemake", "--cores", "1", "fig6", "fig7", *SMALL],
-        cwd=workdir, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-        start_new_session=True,
-    )
+    log = tmp_path / "snakemake.log"
+    with open(log, "w") as out:
+        proc = subprocess.Popen(
+            [sys.executable, "-m", "snakemake", "--cores", "1", "fig6", "fig7", *SMALL],
+            cwd=workdir, stdout=out, stderr=subprocess.STDOUT, start_new_session=True,
+        )
     deadline = time.time() + 120
-    while time.time() < deadline and not list((workdir / "results").rglob("*.nc")):
-        time.sleep(0.2)
-    time.sleep(1.0)  # let a later job start writing
-    end_group(proc, sig)
+    while time.time() < deadline and "Finished jobid" not in log.read_text():
+        time.sleep(0.01)
+    if sig == signal.SIGKILL:
+        time.sleep(1.0)  # let a later job start writing
+    end_group(proc, sig, timeout=60, log=log)
     assert proc.returncode != 0, "the run finished before it could be killed"
     if sig == signal.SIGKILL:
         snakemake(workdir, "--unlock")

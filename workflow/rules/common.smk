@@ -18,6 +18,33 @@ from oddehd.config_checks import (
 from oddehd.analysis.config import FILAMENT_KEYS
 from oddehd.provenance import code_digests, read_digest_memo, write_digest_memo
 
+
+def _graceful_stop_without_lock():
+    """Snakemake 9's SIGTERM handler (``JobScheduler.exit_gracefully``) takes the
+    scheduler's lock, a ``threading.Lock``, in the main thread, where Python runs signal
+    handlers: a SIGTERM that arrives while that thread holds the lock (as it does after
+    each job, in ``_finish_jobs``) deadlocks the run, which then never ends (4 of 6
+    SIGTERMs sent as a job finished, at 9.27.1; README, Stopping).  The handler here
+    records the request as Snakemake's does, without the lock and without waking the
+    scheduler: the scheduler reads it when a running job ends (the group's jobs end at
+    the same signal), then stops as it would have.  Left alone where the scheduler does
+    not look as it did (another Snakemake)."""
+    from snakemake.scheduling.job_scheduler import JobScheduler
+
+    original = getattr(JobScheduler, "exit_gracefully", None)
+    if original is None or getattr(original, "oddehd", False):
+        return
+
+    def exit_gracefully(self, *args):
+        self._user_kill = "graceful"
+
+    exit_gracefully.oddehd = True
+    JobScheduler.exit_gracefully = exit_gracefully
+
+
+_graceful_stop_without_lock()
+
+
 # Refuse a bad config before any job runs; fills in the schema's defaults.  Then what
 # the schema cannot see: NaN or infinite numbers, jobs too large for the machine's
 # memory (refused), jobs that will take very long (a warning).
