@@ -238,8 +238,10 @@ def frame_evidence(data: xr.Dataset) -> dict[str, Any]:
     first, last = (v / np.linalg.norm(v) for v in (axis[:quarter].mean(0), axis[-quarter:].mean(0)))
     turn = float(np.degrees(np.arccos(np.clip(first @ last, -1.0, 1.0))))
     time = data.time.values
-    roll = roll_from_beat(points, np.where(ok[:, None], _proximal_axis(
-        np.nan_to_num(points), scale), np.nan), time)
+    # A failed frame (NaN) has no axis: NaN there, rather than the 0/0 of a zeroed frame.
+    axis_of_frames = np.full((points.shape[0], 3), np.nan)
+    axis_of_frames[ok] = axis
+    roll = roll_from_beat(points, axis_of_frames, time)
     turns = np.nan if roll is None else roll["rate_hz"] * float(time[-1] - time[0])
     lab = (travel > JUNCTION_TRAVEL_UM or turn > AXIS_TURN_DEG
            or abs(np.nan_to_num(turns)) > ROLL_TURNS)

@@ -1,6 +1,8 @@
 """A laboratory-frame record brought into the cell's frame (oddehd.data.frames), against
 the same beat recorded in the cell's frame."""
 
+import warnings
+
 import numpy as np
 import pytest
 
@@ -77,6 +79,23 @@ def test_the_frame_is_detected():
     assert evidence["junction_travel_um"] == pytest.approx(21.7 * 3.0, rel=0.1)
     assert evidence["roll_turns"] == pytest.approx(-7.09 * 3.01, rel=0.01)
     assert body_frame(body).attrs["frame"] == "body"
+
+
+def test_a_failed_frame_neither_warns_nor_moves_the_evidence():
+    """A frame the denoiser dropped (NaN) has no axis: no 0/0 of a zeroed frame's
+    chord (a RuntimeWarning, seen on the twins) and the evidence of the other frames."""
+    lab = public_record_twin(1, lab=LabMotion()).drop_vars("q_true")
+    failed = lab.copy(deep=True)
+    for k in ("x", "y", "z"):
+        failed[k][dict(time=100)] = np.nan
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        evidence = frame_evidence(failed)
+    whole = frame_evidence(lab)
+    assert evidence["kind"] == whole["kind"] == "lab"
+    assert evidence["roll_turns"] == pytest.approx(whole["roll_turns"], rel=1e-2)
+    assert evidence["junction_travel_um"] == pytest.approx(whole["junction_travel_um"],
+                                                           rel=1e-2)
 
 
 def _chiral(roll_hz=0.0):
