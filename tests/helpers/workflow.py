@@ -94,8 +94,11 @@ def end_group(proc, sig, timeout=120, log=None):
     try:
         return proc.wait(timeout=timeout)
     except subprocess.TimeoutExpired:
-        ps = subprocess.run(["ps", "-eo", "pgid=,pid=,stat=,etime=,args="], text=True,
-                            capture_output=True).stdout.splitlines()
+        try:  # a machine without ps still gets the failure, without the list
+            ps = subprocess.run(["ps", "-eo", "pgid=,pid=,stat=,etime=,args="], text=True,
+                                capture_output=True).stdout.splitlines()
+        except OSError as err:
+            ps = [f"{proc.pid} (ps: {err})"]
         running = "\n".join(line for line in ps if line.split()[:1] == [str(proc.pid)])
         os.killpg(proc.pid, signal.SIGKILL)
         proc.wait(timeout=timeout)

@@ -330,8 +330,8 @@ def drift_refit(x: np.ndarray, dt: float, basis: Any, D: npt.ArrayLike, Lambda: 
     from ``start`` (a bootstrap refit from the full fit's coefficients: 8 Gram
     evaluations on average, no likelihood search) or, without one, from SFI's solve from
     zero, to :data:`REFIT_TOL`; NaN where it is not reached (1 of the 40 refits of the
-    public cell's head-fixed records).  With the instrument (``robust``), SFI's solve from ``start``
-    (:data:`REFIT_MAX_OUTER` steps), or from zero to convergence."""
+    public cell's head-fixed records).  With the instrument (``robust``), SFI's solve
+    from ``start`` (:data:`REFIT_MAX_OUTER` steps), or from zero to convergence."""
     D, Lambda = np.asarray(D, dtype=float), np.asarray(Lambda, dtype=float)
     if start is not None and not robust:
         theta = quasi_score_root(x, dt, basis, start, D, Lambda, REFIT_TOL)
