@@ -21,7 +21,7 @@ import xarray as xr
 
 from ..data.shape_basis import basis_dataset
 from ..errors import InferenceWarning
-from ..filament.elasticity import elastic_parts_on_circles
+from ..filament.elasticity import elastic_parts_on_circles, passive_bending_modulus
 from ..filament.hydrodynamics import Filament
 from ..filament.shape_basis import ShapeBasis
 from ..filament.units import drag_coefficients, modulus_unit_pn_um2
@@ -96,7 +96,11 @@ def modulus_from_data(sigma: xr.DataArray, *, viscosity_pa_s: float, flagellum_l
         smoothing bands, each also kept: ``_covariance_low`` ...), ``odd_peak_height`` and
         ``odd_peak_position`` (``nu_hat / 2 pi``) with intervals, the paper's
         assumed constants in the same units (``modulus_*_paper``) and every input
-        as attributes.
+        as attributes, with ``passive_modulus_per_rigidity``: the modulus of a passive
+        filament of unit bending rigidity on as many links, ``n_links - 1``
+        (:func:`oddehd.filament.elasticity.passive_bending_modulus`; the modulus
+        grows with the number of links, so an odd peak is set beside a rigidity ``B``
+        as a multiple of this times ``B``).
     """
     nu_hat = (nu_hat_grid(NU_HAT_MAX_OVER_2PI, N_NU_HAT) if nu_hat is None
               else np.asarray(nu_hat, dtype=float))
@@ -215,6 +219,9 @@ def modulus_from_data(sigma: xr.DataArray, *, viscosity_pa_s: float, flagellum_l
              "limit_cycle_radius": radius, "beat_angular_frequency_per_s": omega,
              "data_beat_angular_frequency_per_s": omega_data,
              "n_links": int(n_links), "n_phase": int(n_phase),
+             # what a rigidity of 1 reads as a modulus on these links (the modulus of
+             # joint torques grows with their number)
+             "passive_modulus_per_rigidity": passive_bending_modulus(1.0, n_links),
              "n_excluded_phase_samples": int(excluded[0]), "clamped": int(bool(clamped)),
              "n_draws": int(n_draws), "n_draws_without_limit_cycle": n_no_cycle,
              "n_draws_outside_model": n_outside,

@@ -21,8 +21,11 @@ def plot_fig15(ds: xr.Dataset, note: str = "",
 
     (a) Im and Re kappa(nu_hat) in pN um^2 with their 95 % bands; (b) the same
     against the paper's assumed constants (Fig. 8) in the same units; (c) the odd
-    peak's height with its interval, as a ratio to a range of the flagellar bending
-    rigidity (``bending_rigidity_pn_um2 = (low, high)``, default the dataset's
+    peak's height with its interval, as a ratio to the modulus that a passive filament
+    of a range of the flagellar bending rigidity has on as many links
+    (its ``passive_modulus_per_rigidity``,
+    :func:`oddehd.filament.elasticity.passive_bending_modulus`;
+    ``bending_rigidity_pn_um2 = (low, high)``, default the dataset's
     ``bending_rigidity_low_pn_um2``/``_high_`` attributes; panel omitted without
     one).  ``ds`` is :func:`oddehd.analysis.modulus_from_data.modulus_from_data`.
     """
@@ -61,7 +64,10 @@ def plot_fig15(ds: xr.Dataset, note: str = "",
         sign = np.sign(float(ds.odd_peak_height)) or 1.0
         h = sign * float(ds.odd_peak_height)
         h_lo, h_hi = sorted(sign * float(ds[f"odd_peak_height_{end}"]) for end in ("low", "high"))
-        for i, b in enumerate((high, low)):  # the stiff end of the range, then the soft
+        # A rigidity B reads (n_links - 1) B as a modulus at the same discretisation: the
+        # modulus of joint torques grows with n_links.
+        n_links, passive = int(ds.attrs["n_links"]), ds.attrs["passive_modulus_per_rigidity"]
+        for i, b in enumerate((passive * high, passive * low)):  # stiff end, then soft
             ax.errorbar([i], [h / b], yerr=[[(h - h_lo) / b], [(h_hi - h) / b]], fmt="o",
                         color="tab:red", capsize=4)
         ax.set_xticks([0, 1], [f"B = {high:,.0f} pN µm²\n(stiff end)",
@@ -69,7 +75,8 @@ def plot_fig15(ds: xr.Dataset, note: str = "",
         ax.set_xlim(-0.6, 1.6)
         ax.axhline(1, color="0.6", lw=0.5)
         ax.set_yscale("log")
-        ax.set_ylabel("odd peak height / bending rigidity B")
+        ax.set_ylabel(f"odd peak / modulus of a passive filament\n"
+                      f"of rigidity B ({passive:g} B at {n_links} links)")
         ax.set_title(f"(c) odd peak {h:.3g} [{h_lo:.3g}, {h_hi:.3g}] pN µm$^2$",
                      fontsize="small")
     if note:

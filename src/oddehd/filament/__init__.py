@@ -15,8 +15,9 @@ _MODULES = {
     "resistance": "RFT Stokeslets RESISTANCE_MODELS",
     "stokeslets": ("regularized_stokeslet sphere_surface rigid_resistance spheroid_drag "
                    "cylinder_drag"),
-    "elasticity": ("intrinsic_elasticity odd_elastic_modulus modulus_on_circles "
-                   "elastic_parts_on_circles ELASTIC_PARTS MIN_PHASE_FRACTION"),
+    "elasticity": ("intrinsic_elasticity odd_elastic_modulus passive_bending_modulus "
+                   "modulus_on_circles elastic_parts_on_circles ELASTIC_PARTS "
+                   "MIN_PHASE_FRACTION"),
     ".errors": "GeometryWarning SparseCircleWarning",
     "units": "PN_UM2_PER_N_M2 drag_coefficients modulus_unit_pn_um2",
     "swimming": "CircleGait LineGait swim rotate",

@@ -101,6 +101,33 @@ def odd_elastic_modulus(k: npt.ArrayLike, s: npt.ArrayLike, nu_hat: npt.ArrayLik
     return dl * np.einsum("na,ab,nb->n", phase, np.asarray(k, float), phase.conj())
 
 
+def passive_bending_modulus(bending_rigidity: float, n_links: int) -> float:
+    """Odd-elastic modulus of a passive filament of bending rigidity ``B`` on ``n_links``
+    links: ``(n_links - 1) B`` at every ``nu_hat`` (real).
+
+    Its joints are springs ``K = (B / dl) I`` (the moment ``B`` times the curvature
+    ``sigma / dl``; their relaxation converges to the Euler-Bernoulli beam's), so
+    :func:`odd_elastic_modulus` sums ``dl B / dl`` over the ``n_links - 1`` joints.  The
+    modulus of joint torques grows with the number of links (the density ``K / dl`` of
+    the paper's Eq. I02a3 has no continuum limit for them: docs/errata.md), so a modulus
+    is compared with a bending rigidity through this, at the same ``n_links``.
+
+    Parameters
+    ----------
+    bending_rigidity : float
+        In the units the modulus is wanted in (pN um^2 for a modulus in pN um^2).
+    n_links : int
+        At least 2.
+
+    Returns
+    -------
+    float
+    """
+    if int(n_links) < 2:
+        raise ValueError(f"a filament with joints needs at least 2 links, got {n_links}")
+    return (int(n_links) - 1) * float(bending_rigidity)
+
+
 def modulus_on_circles(filament: Filament, basis: ShapeBasis,
                        normal_form: ApparentElasticity, radii: Sequence[float], n_phase: int,
                        nu_hat: npt.ArrayLike, clamped: bool = False,

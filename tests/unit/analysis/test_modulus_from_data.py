@@ -147,6 +147,28 @@ def test_the_command_writes_the_data_contract(from_data):
         1000.0, 1e4)
 
 
+def test_the_modulus_of_a_beat_grows_as_the_number_of_links():
+    """The exact modulus of one beat (a synthetic record's constants and shape) on 20,
+    40 and 80 links: doubling the links doubles the odd peak (to 0.3 %), and the peak
+    per joint, against which a bending rigidity is set (passive_bending_modulus: a
+    passive filament reads (n_links - 1) B), converges at first order.  A property of
+    the modulus's definition for joint torques (docs/errata.md), not of the record."""
+    from oddehd.analysis.config import nu_hat_grid
+    from oddehd.analysis.modulus_from_data import true_modulus
+    from oddehd.filament.elasticity import passive_bending_modulus
+
+    record = microscopy_record(frame_rate=90.0, n_frames=20, seed=0)
+    nu_hat = nu_hat_grid(4.0, 161)
+    links = (20, 40, 80)
+    peaks = np.array([float(modulus_extremum(nu_hat, true_modulus(
+        record, n_links=n, viscosity_pa_s=7e-4, flagellum_radius_um=0.25, nu_hat=nu_hat,
+        n_phase=16).imag)[0][0]) for n in links])
+    np.testing.assert_allclose(peaks[1:] / peaks[:-1], 2.0, rtol=3e-3)
+    per_joint = peaks / [passive_bending_modulus(1.0, n) for n in links]
+    changes = np.abs(np.diff(per_joint)) / per_joint[1:]
+    assert changes[1] < 0.02 and changes[0] / changes[1] > 1.7
+
+
 def test_the_command_draws_fig15(record_file, from_data):
     """--plot draws Fig. 15's three panels (the ratio with --bending-rigidity)."""
     import matplotlib.image
@@ -159,13 +181,21 @@ def test_the_command_draws_fig15(record_file, from_data):
 @pytest.mark.parametrize("rigidity", [(1e3, 1e4), (1e4, 1e3)])
 def test_fig15c_calls_the_high_rigidity_the_stiff_end(from_data, rigidity):
     """Panel (c) labels the larger rigidity "stiff end" whichever order it is given in
-    (a library call is not checked as the command and the config are)."""
+    (a library call is not checked as the command and the config are), and draws the
+    peak over the modulus a passive filament of each rigidity has on as many links."""
     from oddehd.figures.from_data import plot_fig15
 
-    fig = plot_fig15(from_data["um"], bending_rigidity_pn_um2=rigidity)
+    ds = from_data["um"]
+    fig = plot_fig15(ds, bending_rigidity_pn_um2=rigidity)
     labels = [t.get_text() for t in fig.axes[2].get_xticklabels()]
     assert labels[0].startswith("B = 10,000 pN") and labels[0].endswith("(stiff end)")
     assert labels[1].startswith("B = 1,000 pN") and labels[1].endswith("(soft end)")
+    # The peak against what each rigidity reads as a modulus on these links: (N - 1) B.
+    ratios = [float(bar.lines[0].get_ydata()[0]) for bar in fig.axes[2].containers]
+    passive = ds.attrs["n_links"] - 1
+    assert ds.attrs["passive_modulus_per_rigidity"] == passive
+    np.testing.assert_allclose(ratios, abs(float(ds.odd_peak_height)) / passive
+                               / np.array([1e4, 1e3]), rtol=1e-12)
 
 
 def test_double_the_viscosity_doubles_the_modulus_and_its_bands(from_data):

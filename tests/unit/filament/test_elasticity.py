@@ -7,6 +7,7 @@ from oddehd.filament.elasticity import (
     intrinsic_elasticity,
     modulus_on_circles,
     odd_elastic_modulus,
+    passive_bending_modulus,
 )
 from oddehd.filament.hydrodynamics import Filament
 from oddehd.filament.shape_basis import ShapeBasis
@@ -55,6 +56,35 @@ def test_local_elasticity_gives_flat_real_modulus():
     kappa = odd_elastic_modulus(k0 * np.eye(n), s, NU_HAT, 1 / (n + 1))
     np.testing.assert_allclose(kappa.real, k0 * n / (n + 1))
     np.testing.assert_allclose(kappa.imag, 0, atol=1e-12)
+
+
+#: The clamped-free Euler-Bernoulli beam's eigenvalues (beta L)^4 of its first modes.
+BEAM_CLAMPED_FREE = np.array([1.8751040687, 4.6940911330]) ** 4
+
+
+def test_joint_springs_b_over_dl_are_a_beam_of_rigidity_b_whose_modulus_is_n_minus_1_b():
+    """A passive filament of bending rigidity B has the joint springs K = (B / dl) I: the
+    relaxation rates of the clamped filament, sigma_dot = -Q K sigma, converge (at first
+    order) to the Euler-Bernoulli beam's B (beta L)^4 / xi_perp (xi_perp = Sp^4, L = 1).
+    Their modulus is (n_links - 1) B at every nu_hat: it grows with the number of links
+    (passive_bending_modulus; docs/errata.md)."""
+    rigidity, sperm_number = 2.5, 1.3
+    beam = rigidity * BEAM_CLAMPED_FREE / sperm_number**4
+    errors = []
+    for n in (20, 40, 80):
+        f = Filament(n, sperm_number, 0.5)
+        k = rigidity / f.link_length * np.eye(n - 1)
+        rates = np.sort(np.linalg.eigvals(
+            np.linalg.solve(f.shape_resistance(np.zeros(n - 1), True), k)).real)
+        errors.append(np.abs(rates[:2] / beam - 1))
+        kappa = odd_elastic_modulus(k, joint_positions(n), NU_HAT, f.link_length)
+        np.testing.assert_allclose(kappa.real, passive_bending_modulus(rigidity, n), rtol=1e-12)
+        np.testing.assert_allclose(kappa.imag, 0, atol=1e-9 * rigidity * n)
+        assert passive_bending_modulus(rigidity, n) == (n - 1) * rigidity
+    assert np.all(errors[-1] < 0.05)
+    assert np.all(errors[0] / errors[1] > 1.7) and np.all(errors[1] / errors[2] > 1.7)
+    with pytest.raises(ValueError, match="at least 2 links"):
+        passive_bending_modulus(rigidity, 1)
 
 
 def test_travelling_wave_kernel_peaks_at_its_wavenumber():
