@@ -1,5 +1,6 @@
 """Every Python example of the README and docs/ runs as written (the one in
-docs/waveform_formats.md once failed with an ImportError nobody saw)."""
+docs/waveform_formats.md once failed with an ImportError nobody saw), and every test
+they name (the errata's evidence) exists."""
 
 import re
 
@@ -29,3 +30,16 @@ def test_every_python_example_runs(code, tmp_path, monkeypatch):
     exec(compile(code, "example", "exec"), namespace)
     assert "modulus" in namespace  # each example ends with the modulus it promises
     assert namespace["modulus"].modulus_imag.notnull().any()
+
+
+def test_every_test_the_docs_name_exists():
+    """``tests/....py`` and ``tests/....py::test_name`` in the README and docs/ (the
+    errata's "test" column, the figure table) are files and functions of the suite (the
+    README named a moved test file for a while)."""
+    named = [(page.name, path, name) for page in PAGES
+             for path, name in re.findall(r"(tests/[\w/]+\.py)(?:::(\w+))?", page.read_text())]
+    assert len(named) > 50
+    missing = [(page, path, name) for page, path, name in named
+               if not (ROOT / path).is_file() or (name and not re.search(
+                   rf"^\s*def {name}\b", (ROOT / path).read_text(), re.M))]
+    assert not missing
