@@ -137,7 +137,8 @@ def parser() -> argparse.ArgumentParser:
                    help="random seed (default %(default)s)")
     d.add_argument("--bending-rigidity", type=_finite, nargs=2, metavar=("LOW", "HIGH"),
                    help="a range of the flagellum's bending rigidity, pN um2: recorded, and "
-                        "the odd peak drawn as a ratio to it in --plot")
+                        "the odd peak drawn in --plot as a ratio to the modulus a passive "
+                        "flagellum of it has on as many links, (N - 1) B")
     n = sub.add_parser("noise", help="the noisy limit cycle inferred from a trajectory "
                                      "or waveform (StochasticForceInference)",
                        description=(noise_from_file.__doc__ or "").split("\n\n")[0])
