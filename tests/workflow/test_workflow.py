@@ -270,6 +270,9 @@ def test_fig16_one_cell_four_records(built_workflow):
     assert ds.frame_x.shape[0] == 3 and np.isfinite(ds.frame_x).all()
     modulus = open_result(built_workflow, "samples/raw_lab_frame/modulus_from_data.nc")
     assert modulus.attrs["frame"] == "lab" and modulus.attrs["denoise_n_failed_frames"] == 0
+    # Per joint (over N - 1: what a passive filament of rigidity B reads is (N - 1) B).
+    np.testing.assert_allclose(ds.odd_peak_per_joint,
+                               ds.odd_peak_height / (modulus.attrs["n_links"] - 1), rtol=1e-12)
     # The smoothed head-fixed row is Fig. 15's record with Fig. 15's settings: its job.
     shared = open_result(built_workflow, "samples/smoothed_head_fixed/modulus_from_data.nc")
     fig15 = open_result(built_workflow, "human_sperm/data/modulus_from_data.nc")

@@ -37,6 +37,9 @@ __all__ = ["modulus_from_data", "true_modulus", "N_DRAWS"]
 N_DRAWS = 400
 #: Above this fraction of bootstrap refits without a root, a warning says so.
 MAX_UNSOLVED_FRACTION = 0.1
+#: What the odd peak per joint is.
+PER_JOINT = ("odd peak per joint: the bending rigidity of a passive filament whose modulus "
+             "on as many links is the odd peak (independent of the number of links)")
 
 
 def modulus_from_data(sigma: xr.DataArray, *, viscosity_pa_s: float, flagellum_length_um: float,
@@ -100,7 +103,9 @@ def modulus_from_data(sigma: xr.DataArray, *, viscosity_pa_s: float, flagellum_l
         filament of unit bending rigidity on as many links, ``n_links - 1``
         (:func:`oddehd.filament.elasticity.passive_bending_modulus`; the modulus
         grows with the number of links, so an odd peak is set beside a rigidity ``B``
-        as a multiple of this times ``B``).
+        as a multiple of this times ``B``), and the odd peak divided by it with its
+        interval, ``odd_peak_height_per_joint``: a rigidity, which does not grow
+        with the number of links.
     """
     nu_hat = (nu_hat_grid(NU_HAT_MAX_OVER_2PI, N_NU_HAT) if nu_hat is None
               else np.asarray(nu_hat, dtype=float))
@@ -201,6 +206,12 @@ def modulus_from_data(sigma: xr.DataArray, *, viscosity_pa_s: float, flagellum_l
     bands_data, widths = band_variables(nu_hat, central, bands, height, position, peak_sign,
                                         smoothing)
     data |= bands_data
+    # Per joint: the rigidity of a passive filament whose modulus on these links is the
+    # peak, a number that does not grow with the links as the modulus does.
+    passive = passive_bending_modulus(1.0, n_links)
+    for end in ("", "_low", "_high"):
+        data[f"odd_peak_height_per_joint{end}"] = ((), data[f"odd_peak_height{end}"][1] / passive,
+                                                   pn | {"long_name": PER_JOINT})
     if n_bootstrap:
         data["bootstrap_constants"] = (("replicate", "parameter"), boot_constants, {
             "long_name": "fitted (ke, ko, kn, kno) of each bootstrap replicate",
@@ -219,9 +230,7 @@ def modulus_from_data(sigma: xr.DataArray, *, viscosity_pa_s: float, flagellum_l
              "limit_cycle_radius": radius, "beat_angular_frequency_per_s": omega,
              "data_beat_angular_frequency_per_s": omega_data,
              "n_links": int(n_links), "n_phase": int(n_phase),
-             # what a rigidity of 1 reads as a modulus on these links (the modulus of
-             # joint torques grows with their number)
-             "passive_modulus_per_rigidity": passive_bending_modulus(1.0, n_links),
+             "passive_modulus_per_rigidity": passive,
              "n_excluded_phase_samples": int(excluded[0]), "clamped": int(bool(clamped)),
              "n_draws": int(n_draws), "n_draws_without_limit_cycle": n_no_cycle,
              "n_draws_outside_model": n_outside,

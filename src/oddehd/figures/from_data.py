@@ -141,13 +141,14 @@ def plot_fig16(ds: xr.Dataset, note: str = "") -> Figure:
              f"{ds.beat_frequency.values[i]:.3f}", f"{ds.tracking_noise.values[i]:.2g}",
              f"{h[i]:,.0f} [{ds.odd_peak_height_low.values[i]:,.0f}, "
              f"{ds.odd_peak_height_high.values[i]:,.0f}]",
+             f"{ds.odd_peak_per_joint.values[i]:.3g}",
              f"{ds.odd_peak_position.values[i]:.3f}",
              "yes" if ds.in_reference_band.values[i] else "no"]
             for i, name in enumerate(ds.sample.values)]
     table = ax.table(cellText=rows, colLabels=[
         "record", "frame", "length (µm)", "beat (Hz)", "tracking noise (µm)",
-        "odd peak (pN µm²) [95 %]", "at ν̂/2π", "in the reference's band"], loc="center",
-        colWidths=[0.16, 0.07, 0.1, 0.09, 0.13, 0.21, 0.08, 0.16])
+        "odd peak (pN µm²) [95 %]", "per joint", "at ν̂/2π", "in the reference's band"],
+        loc="center", colWidths=[0.15, 0.07, 0.09, 0.08, 0.12, 0.2, 0.08, 0.07, 0.14])
     table.auto_set_font_size(False)
     table.set_fontsize(7.5)
     table.scale(1.0, 1.3)

@@ -5,10 +5,10 @@ record alone (:func:`oddehd.analysis.records.modulus_from_data_file`), side by s
 The dataset (:func:`one_cell_dataset`; the plot is
 :func:`oddehd.figures.from_data.plot_fig16`) lays the records' moduli with their 95 % bands
 on one ``sample`` axis,
-with a table (length, beat frequency, tracking noise, odd peak and its interval, whether
-the peak lies in the reference record's band) and one frame of one record drawn raw,
-denoised and as the reference has it.  No computation beyond arranging: every number
-comes from the records' own files.
+with a table (length, beat frequency, tracking noise, odd peak and its interval, the
+peak per joint, whether the peak lies in the reference record's band) and one frame of
+one record drawn raw, denoised and as the reference has it.  No computation beyond
+arranging: every number comes from the records' own files.
 """
 
 from __future__ import annotations
@@ -30,6 +30,8 @@ TABLE = (
     ("odd_peak_height", "odd_peak_height", "pN um2", "odd peak (extremum of Im)"),
     ("odd_peak_height_low", "odd_peak_height_low", "pN um2", "odd peak, 95 % interval low"),
     ("odd_peak_height_high", "odd_peak_height_high", "pN um2", "odd peak, 95 % interval high"),
+    ("odd_peak_per_joint", "odd_peak_height_per_joint", "pN um2",
+     "odd peak per joint (the rigidity of a passive filament with that modulus)"),
     ("odd_peak_position", "odd_peak_position", "1", "odd peak position, nu_hat / 2 pi"),
 )
 _PARTS = ("modulus_imag", "modulus_imag_low", "modulus_imag_high", "modulus_real",

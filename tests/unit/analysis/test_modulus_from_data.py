@@ -143,6 +143,9 @@ def test_the_command_writes_the_data_contract(from_data):
     assert ds.attrs["flagellum_length_um"] == pytest.approx(46.0, rel=5e-3)
     assert ds.attrs["kd_per_s"] == pytest.approx(0.1 * abs(ds.attrs["ko_per_s"]))
     assert ds.elastic_cov.shape == (4, 4)
+    for end in ("", "_low", "_high"):  # the peak per joint: over (N - 1), a rigidity
+        assert float(ds[f"odd_peak_height_per_joint{end}"]) == pytest.approx(
+            float(ds[f"odd_peak_height{end}"]) / (ds.attrs["n_links"] - 1), rel=1e-12)
     assert (ds.attrs["bending_rigidity_low_pn_um2"], ds.attrs["bending_rigidity_high_pn_um2"]) == (
         1000.0, 1e4)
 
