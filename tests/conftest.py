@@ -1,8 +1,18 @@
 """Shared fixtures: a temporary copy of the workflow, built once per session."""
 
+import zlib
+
+import numpy as np
 import pytest
 
 from helpers.workflow import build_copy
+
+
+@pytest.fixture
+def rng(request):
+    """A generator seeded by the test's own name: the same numbers whatever runs before it
+    and on whichever worker (a module-level generator's draws depend on the order)."""
+    return np.random.default_rng(zlib.crc32(request.node.name.encode()))
 
 
 @pytest.fixture(scope="session")

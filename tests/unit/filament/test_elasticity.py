@@ -20,14 +20,13 @@ from oddehd.data.waveforms import travelling_wave
 #: The tests of a module-scoped fixture run on one worker (it is computed once).
 pytestmark = pytest.mark.xdist_group("test_elasticity")
 
-RNG = np.random.default_rng(7)
 NU_HAT = 2 * np.pi * np.linspace(-4, 4, 161)
 
 
-def test_parity_and_decomposition():
+def test_parity_and_decomposition(rng):
     n = 30
     s = joint_positions(n + 1)
-    k = RNG.normal(size=(n, n))
+    k = rng.normal(size=(n, n))
     kappa = odd_elastic_modulus(k, s, NU_HAT, 0.1)
     # NU_HAT is symmetric about 0: real part even, imaginary part odd.
     np.testing.assert_allclose(kappa.real, kappa.real[::-1], atol=1e-12)
@@ -40,10 +39,10 @@ def test_parity_and_decomposition():
     np.testing.assert_allclose(kappa.imag, anti.imag, atol=1e-12)
 
 
-def test_direct_double_sum():
+def test_direct_double_sum(rng):
     n, dl = 6, 0.2
     s = dl * np.arange(1, n + 1)
-    k = RNG.normal(size=(n, n))
+    k = rng.normal(size=(n, n))
     nu = 2.3
     direct = sum(k[a, b] / dl * np.exp(-1j * nu * (s[a] - s[b])) * dl**2
                  for a in range(n) for b in range(n))

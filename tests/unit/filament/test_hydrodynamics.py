@@ -7,7 +7,6 @@ from numpy.polynomial.legendre import leggauss
 from oddehd.filament.hydrodynamics import Filament, spd_inverse
 from oddehd.filament.kinematics import centreline, joint_positions, link_angles
 
-RNG = np.random.default_rng(20261214)
 
 
 def brute_force_resistance(filament, sigma, origin=(0.0, 0.0), angle=0.0):
@@ -45,18 +44,18 @@ def brute_force_resistance(filament, sigma, origin=(0.0, 0.0), angle=0.0):
     ) * filament.xi_perp
 
 
-def test_resistance_matches_first_principles_quadrature():
+def test_resistance_matches_first_principles_quadrature(rng):
     f = Filament(7, 2.0, drag_ratio=0.7)
-    sigma = 0.6 * RNG.normal(size=6)
+    sigma = 0.6 * rng.normal(size=6)
     m = f.resistance(sigma, origin=(0.3, -0.2), angle=0.4)
     np.testing.assert_allclose(m, brute_force_resistance(f, sigma, (0.3, -0.2), 0.4),
                                rtol=1e-7, atol=1e-7 * np.abs(m).max())
 
 
 @pytest.mark.parametrize("n_links", [3, 10, 41])
-def test_resistance_symmetric_positive_definite(n_links):
+def test_resistance_symmetric_positive_definite(n_links, rng):
     f = Filament(n_links, 3.0)
-    m = f.resistance(0.4 * RNG.normal(size=n_links - 1))
+    m = f.resistance(0.4 * rng.normal(size=n_links - 1))
     np.testing.assert_allclose(m, m.T, rtol=0, atol=1e-13 * np.abs(m).max())
     assert np.linalg.eigvalsh(m).min() > 0
 
@@ -91,39 +90,48 @@ def test_the_config_adapter_puts_the_sperm_number_in_the_normal_forms_units():
                           {"ke": -1.0, "ko": 1.0}) == Filament(10, 3.0)
 
 
+def inverse_rounding_floor(m):
+    """What rounding alone leaves in a computed inverse of ``m``: cond(m) eps ||m^-1||
+    (first-order perturbation of an inverse by a backward error of eps ||m||).  M of a
+    20-link filament has cond ~ 1e6, so its small entries carry no 1e-7 relative digits."""
+    return np.linalg.cond(m) * np.finfo(float).eps * np.linalg.norm(np.linalg.inv(m), 2)
+
+
 @pytest.mark.parametrize("clamped", [False, True])
-def test_shape_mobility_independent_of_rigid_placement(clamped):
+def test_shape_mobility_independent_of_rigid_placement(clamped, rng):
     f = Filament(12, 3.0)
-    sigma = 0.3 * RNG.normal(size=11)
+    sigma = 0.3 * rng.normal(size=11)
     q = f.shape_mobility(sigma, clamped)
     m = f.resistance(sigma, origin=(2.0, -1.0), angle=1.3)
-    q_lab = np.linalg.inv(m[3:, 3:]) if clamped else np.linalg.inv(m)[3:, 3:]
-    np.testing.assert_allclose(q_lab, q, rtol=1e-8, atol=1e-12)
+    block = m[3:, 3:] if clamped else m
+    q_lab = np.linalg.inv(block) if clamped else np.linalg.inv(block)[3:, 3:]
+    np.testing.assert_allclose(q_lab, q, rtol=0, atol=inverse_rounding_floor(block))
 
 
-def test_free_mobility_is_shape_block_of_inverse():
+def test_free_mobility_is_shape_block_of_inverse(rng):
     f = Filament(20, 3.0)
-    sigma = 0.2 * RNG.normal(size=19)
-    np.testing.assert_allclose(
-        f.shape_mobility(sigma), np.linalg.inv(f.resistance(sigma))[3:, 3:], rtol=1e-7
-    )
+    sigma = 0.2 * rng.normal(size=19)
+    m = f.resistance(sigma)
+    np.testing.assert_allclose(f.shape_mobility(sigma), np.linalg.inv(m)[3:, 3:],
+                               rtol=0, atol=inverse_rounding_floor(m))
 
 
 @pytest.mark.parametrize("clamped", [False, True])
-def test_mirror_symmetry(clamped):
+def test_mirror_symmetry(clamped, rng):
     f = Filament(15, 2.0)
-    sigma = 0.5 * RNG.normal(size=14)
+    sigma = 0.5 * rng.normal(size=14)
     np.testing.assert_allclose(
         f.shape_mobility(sigma, clamped), f.shape_mobility(-sigma, clamped), rtol=1e-10
     )
 
 
-def test_free_swimmer_is_symmetric_under_reversal():
+def test_free_swimmer_is_symmetric_under_reversal(rng):
     # Relabelling base <-> tip maps sigma -> -reverse(sigma) and torques likewise.
     f = Filament(9, 2.0)
-    sigma = 0.5 * RNG.normal(size=8)
+    sigma = 0.5 * rng.normal(size=8)
     q = f.shape_mobility(sigma)
-    np.testing.assert_allclose(f.shape_mobility(-sigma[::-1]), q[::-1, ::-1], rtol=1e-9)
+    np.testing.assert_allclose(f.shape_mobility(-sigma[::-1]), q[::-1, ::-1], rtol=0,
+                               atol=inverse_rounding_floor(f.resistance(sigma)))
 
 
 def test_shape_mobility_converges_with_n_links():
@@ -195,16 +203,16 @@ def test_swimming_velocity_converges_to_continuum_quadrature():
     assert np.abs(extrapolated - ref).max() / np.abs(ref).max() < 2e-3
 
 
-def test_rigid_velocity_is_force_free():
+def test_rigid_velocity_is_force_free(rng):
     f = Filament(11, 3.0)
-    sigma, sigma_dot = 0.3 * RNG.normal(size=10), RNG.normal(size=10)
+    sigma, sigma_dot = 0.3 * rng.normal(size=10), rng.normal(size=10)
     m = f.resistance(sigma)
     z_dot = np.concatenate([f.rigid_velocity(sigma, sigma_dot), sigma_dot])
     np.testing.assert_allclose((m @ z_dot)[:3], 0.0, atol=1e-10 * np.abs(m).max())
 
 
-def test_spd_inverse():
-    a = RNG.normal(size=(6, 6))
+def test_spd_inverse(rng):
+    a = rng.normal(size=(6, 6))
     a = a @ a.T + np.eye(6)
     np.testing.assert_allclose(spd_inverse(a), np.linalg.inv(a), rtol=1e-10)
     with pytest.raises(np.linalg.LinAlgError, match="positive definite"):
