@@ -79,13 +79,17 @@ def _points(data: xr.Dataset) -> np.ndarray:
 
 
 def _proximal_axis(points: np.ndarray, scale: float) -> np.ndarray:
-    """Unit chord from the junction to the point :data:`PROXIMAL_UM` along each frame."""
-    seg = np.linalg.norm(np.diff(points, axis=1), axis=2)
-    s = np.concatenate([np.zeros((points.shape[0], 1)), np.cumsum(seg, axis=1)], axis=1)
-    far = np.argmin(np.abs(s * scale - PROXIMAL_UM), axis=1)
-    far = np.maximum(far, 1)
-    chord = points[np.arange(points.shape[0]), far] - points[:, 0]
-    return chord / np.linalg.norm(chord, axis=1, keepdims=True)
+    """Unit chord from the junction to the point :data:`PROXIMAL_UM` along each frame;
+    NaN on a failed frame (NaN points)."""
+    ok = np.all(np.isfinite(points), axis=(1, 2))
+    good = points[ok]
+    seg = np.linalg.norm(np.diff(good, axis=1), axis=2)
+    s = np.concatenate([np.zeros((good.shape[0], 1)), np.cumsum(seg, axis=1)], axis=1)
+    far = np.maximum(np.argmin(np.abs(s * scale - PROXIMAL_UM), axis=1), 1)
+    chord = good[np.arange(good.shape[0]), far] - good[:, 0]
+    axis = np.full((points.shape[0], 3), np.nan)
+    axis[ok] = chord / np.linalg.norm(chord, axis=1, keepdims=True)
+    return axis
 
 
 def _reference(axis: np.ndarray,
@@ -233,14 +237,12 @@ def frame_evidence(data: xr.Dataset) -> dict[str, Any]:
     ok = np.all(np.isfinite(points), axis=(1, 2))
     good = points[ok]
     travel = float(np.max(np.linalg.norm(good[:, 0] - good[0, 0], axis=1))) * scale
-    axis = _proximal_axis(good, scale)
+    axis_of_frames = _proximal_axis(points, scale)
+    axis = axis_of_frames[ok]
     quarter = max(1, good.shape[0] // 4)
     first, last = (v / np.linalg.norm(v) for v in (axis[:quarter].mean(0), axis[-quarter:].mean(0)))
     turn = float(np.degrees(np.arccos(np.clip(first @ last, -1.0, 1.0))))
     time = data.time.values
-    # A failed frame (NaN) has no axis: NaN there, rather than the 0/0 of a zeroed frame.
-    axis_of_frames = np.full((points.shape[0], 3), np.nan)
-    axis_of_frames[ok] = axis
     roll = roll_from_beat(points, axis_of_frames, time)
     turns = np.nan if roll is None else roll["rate_hz"] * float(time[-1] - time[0])
     lab = (travel > JUNCTION_TRAVEL_UM or turn > AXIS_TURN_DEG
@@ -318,7 +320,7 @@ def body_frame(data: xr.Dataset, frame: str = "auto", path: object = "waveform")
         axis = data.head_tangent.transpose("time", "component").values
         attrs["frame_axis_source"] = "head_tangent"
     else:
-        axis = _proximal_axis(np.nan_to_num(points), scale)
+        axis = _proximal_axis(points, scale)
         attrs["frame_axis_source"] = f"the proximal flagellum (chord over {PROXIMAL_UM:g} um)"
     if "head_normal" in data:
         normal = data.head_normal.transpose("time", "component").values

@@ -98,6 +98,33 @@ def test_a_failed_frame_neither_warns_nor_moves_the_evidence():
                                                            rel=1e-2)
 
 
+
+@pytest.mark.parametrize("head", ["roll_angle", None])
+def test_a_failed_frame_neither_warns_nor_moves_the_cell_frame(head):
+    """Brought into the cell's frame with the axis from the proximal flagellum, a failed
+    frame stays NaN without a RuntimeWarning (the chord of a zeroed frame was 0/0), and
+    the other frames land where they land without it: to rounding along and about the
+    axis, and within 2 degrees of roll about it (the roll read off the beat's spectrum
+    moves by 1e-4 of its rate without the frame)."""
+    lab = public_record_twin(1, lab=LabMotion(head=head)).drop_vars("q_true")
+    failed = lab.copy(deep=True)
+    for k in ("x", "y", "z"):
+        failed[k][dict(time=100)] = np.nan
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", WaveformWarning)
+        whole = points(body_frame(lab))
+        warnings.simplefilter("error", RuntimeWarning)
+        out = points(body_frame(failed))
+    assert np.isnan(out[100]).all() and np.isfinite(np.delete(out, 100, axis=0)).all()
+    out, whole = (np.delete(p, 100, axis=0) for p in (out, whole))
+    np.testing.assert_allclose(out[..., 0], whole[..., 0], rtol=0, atol=1e-9 * 46)
+    radius = np.hypot(whole[..., 1], whole[..., 2])
+    np.testing.assert_allclose(np.hypot(out[..., 1], out[..., 2]), radius, rtol=0,
+                               atol=1e-9 * 46)
+    turn = np.angle((out[..., 1] + 1j * out[..., 2]) / (whole[..., 1] + 1j * whole[..., 2]))
+    assert np.degrees(np.abs(turn[radius > 0.5])).max() < 2.0
+
+
 def _chiral(roll_hz=0.0):
     """The 3-D twin's chiral beat (no mean shape, odd harmonics) in the cell's frame,
     rolled about x at ``roll_hz``."""
