@@ -29,9 +29,9 @@ def oddehd_cli(*args, umask=None):
     return SimpleNamespace(returncode=status, stdout=out.getvalue(), stderr=err.getvalue())
 
 
-def beat(path, n_frames=60, cycles=3.0, nan=False, dims=("time", "s")):
+def beat(path, n_frames=60, cycles=3.0, nan=False, dims=("time", "s"), n_s=50):
     t = np.arange(n_frames) / 100.0
-    s = np.linspace(0, 1, 50)
+    s = np.linspace(0, 1, n_s)
     psi = 0.5 * np.sin(2 * np.pi * (1.5 * s[None] - cycles * 100 / n_frames * t[:, None]))
     if nan:
         psi[3, 4] = np.nan

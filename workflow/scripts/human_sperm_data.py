@@ -13,7 +13,8 @@ def main(input, output, params, stamp):
     data = load_waveform(input["data"], frame_rate=opts["frame_rate"], cell=opts["cell"])
     record = prepare_record(data, denoise=opts["denoise"], frame=opts["frame"],
                             path=input["data"]).record
-    ds = data_waveform(record, params["n_links"], opts["smoothing_degree"], opts["plane_angle"])
+    ds = data_waveform(record, params["n_links"], opts["smoothing_degree"], opts["plane_angle"],
+                       path=input["data"])
     ds.attrs["source_file"] = str(input["data"])
     write_netcdf(stamp(ds, "human sperm waveform (data)"),
                  output["waveform"])

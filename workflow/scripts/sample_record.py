@@ -16,7 +16,7 @@ def main(input, output, params, stamp):
                               path=input["data"])
     record = prepared.record
     waveform = data_waveform(record, params["n_links"], data_opts["smoothing_degree"],
-                             data_opts["plane_angle"])
+                             data_opts["plane_angle"], path=input["data"])
     out = record[[k for k in ("x", "y", "z") if k in record]].copy()
     for k in ("x", "y", "z"):
         if k in data:

@@ -20,7 +20,7 @@ from collections.abc import Callable, Sequence
 import numpy as np
 import xarray as xr
 
-from ..data.centreline import data_waveform
+from ..data.centreline import data_waveform, tangent_samples
 from ..filament.head import HUMAN_HEAD_UM
 from ..data.loaders import GIVE_FRAME_RATE, load_waveform
 from ..errors import WaveformError
@@ -171,6 +171,12 @@ def modulus_from_data_file(path: str | os.PathLike[str], *, viscosity_pa_s: floa
         raise WaveformError(f"{path}: a tangent-angle record has no length unit: give the "
                             "flagellum length (--flagellum-length UM)")
     prepared = prepare_record(data, denoise=denoise, frame=frame, path=path)
+    samples = tangent_samples(prepared.record)
+    if smoothing_degree is not None and smoothing_degree + 2 >= samples:
+        raise WaveformError(f"{path}: the smoothing's systematic error is measured at two "
+                            f"degrees more, {smoothing_degree + 2}, which needs more than the "
+                            f"record's {samples} tangent-angle samples per frame: give a "
+                            f"smoothing degree below {samples - 2}")
     files = None if waveform is None or basis is None else (waveform, basis)
     basis, waveform, tracking = tracked_record(path, prepared, n_links, smoothing_degree,
                                                plane_angle, seed, files)

@@ -17,6 +17,7 @@ import numpy.typing as npt
 import xarray as xr
 from numpy.polynomial import legendre
 
+from ..errors import WaveformError
 from .waveforms import shape_dataarray
 
 
@@ -184,8 +185,15 @@ def best_projection_angle(x: np.ndarray, y: np.ndarray, z: np.ndarray, n_links: 
     return float(angles[best]), float(scores[best])
 
 
+def tangent_samples(data: xr.Dataset) -> int:
+    """Tangent-angle samples per frame of a waveform: its ``s``, or its points less one
+    (one per segment)."""
+    return data.sizes["s"] if "tangent_angle" in data else data.sizes["point"] - 1
+
+
 def data_waveform(data: xr.Dataset, n_links: int, smoothing_degree: int | None = None,
-                  plane_angle: float | None = None) -> xr.Dataset:
+                  plane_angle: float | None = None, *,
+                  path: object = "the record") -> xr.Dataset:
     """Relative angles of a waveform read by :func:`oddehd.data.loaders.load_waveform`.
 
     Parameters
@@ -200,12 +208,24 @@ def data_waveform(data: xr.Dataset, n_links: int, smoothing_degree: int | None =
         For 3-D centrelines, the projection plane's direction in (y, z), in
         degrees; ``None`` picks the plane in which the beat is most
         two-dimensional (:func:`oddehd.data.centreline.best_projection_angle`).
+    path : object, optional
+        The record's name in the error.
 
     Returns
     -------
     xarray.Dataset
         ``sigma`` on (``time``, ``s``), with the choices made as attributes.
+
+    Raises
+    ------
+    oddehd.errors.WaveformError
+        If the smoothing degree is not below the tangent-angle samples per frame.
     """
+    samples = tangent_samples(data)
+    if smoothing_degree is not None and smoothing_degree >= samples:
+        raise WaveformError(f"{path}: a smoothing degree of {smoothing_degree} needs more than "
+                            f"the record's {samples} tangent-angle samples per frame: give a "
+                            f"degree below {samples}, or none")
     time = data.time.values
     attrs = {"smoothing_degree": -1 if smoothing_degree is None else int(smoothing_degree)} | {
         k: v for k, v in data.attrs.items()  # the way from the file (denoising, frame)

@@ -146,7 +146,7 @@ def checked_basis(data: xr.Dataset, path: object, n_links: int, smoothing_degree
     """(relative angles, basis) of a record already read and prepared
     (:func:`oddehd.data.record.prepare_record`), with :func:`waveform_basis`'s checks and
     warning."""
-    sigma = data_waveform(data, n_links, smoothing_degree, plane_angle)
+    sigma = data_waveform(data, n_links, smoothing_degree, plane_angle, path=path)
     _check_motion(sigma, path)
     return sigma, _beat_checked(sigma, basis_dataset(sigma, scale_to_data_orbit=True), path)
 

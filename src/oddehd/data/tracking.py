@@ -239,7 +239,8 @@ def record_noise(data: xr.Dataset, denoised: xr.Dataset, sigma: xr.DataArray,
         def pipeline(points: xr.Dataset) -> np.ndarray:
             replayed = denoise_centrelines(points, "spline", path, smoothing=smoothing)
             moved = body_frame(replayed, frame, path)
-            angles = data_waveform(moved, n_links, smoothing_degree, plane_angle).sigma
+            angles = data_waveform(moved, n_links, smoothing_degree, plane_angle,
+                                   path=path).sigma
             return shape_basis.project(angles).isel(mode=[0, 1]).values
     else:
         noise_um = tracking_noise(data, path)
