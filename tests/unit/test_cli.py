@@ -64,7 +64,7 @@ def test_modulus_of_a_waveform(tmp_path):
     (lambda p: beat(p / "w.nc", nan=True), "NaN"),
     (lambda p: beat(p / "w.nc", cycles=0.5), "not periodic"),
     (lambda p: beat(p / "w.nc", n_s=5), "w.nc: a smoothing degree of 5 needs more than the "
-     "record's 5 tangent-angle samples per frame: give a degree below 5, or none"),
+     "record's 5 tangent-angle samples per frame: give a degree below 5, or no smoothing"),
 ])
 def test_bad_input_exits_with_one_line_and_writes_nothing(tmp_path, make, message):
     source = make(tmp_path)

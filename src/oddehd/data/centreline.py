@@ -225,7 +225,7 @@ def data_waveform(data: xr.Dataset, n_links: int, smoothing_degree: int | None =
     if smoothing_degree is not None and smoothing_degree >= samples:
         raise WaveformError(f"{path}: a smoothing degree of {smoothing_degree} needs more than "
                             f"the record's {samples} tangent-angle samples per frame: give a "
-                            f"degree below {samples}, or none")
+                            f"degree below {samples}, or no smoothing")
     time = data.time.values
     attrs = {"smoothing_degree": -1 if smoothing_degree is None else int(smoothing_degree)} | {
         k: v for k, v in data.attrs.items()  # the way from the file (denoising, frame)
