@@ -336,14 +336,15 @@ def test_from_data_sizes_and_ranges_refused_at_once(tmp_path, args, message):
 def test_too_few_samples_for_the_smoothings_error_is_refused_before_the_fit(tmp_path):
     """--from-data also smooths at two degrees more (the smoothing's systematic error):
     a record with samples for the degree asked but not for that one is refused at once,
-    naming both, not after its tracking noise is measured."""
+    naming both, before the denoising and the tracking noise."""
     proc = oddehd_cli("modulus", beat(tmp_path / "w.nc", n_s=7), "-o", tmp_path / "o.nc",
                       "--from-data", "--viscosity", "0.0007", "--flagellum-length", "46")
     assert proc.returncode == 2
     line, = proc.stderr.strip().splitlines()
-    assert line == (f"oddehd: error: {tmp_path / 'w.nc'}: the smoothing's systematic error is "
-                    "measured at two degrees more, 7, which needs more than the record's 7 "
-                    "tangent-angle samples per frame: give a smoothing degree below 5"), line
+    assert line == (f"oddehd: error: {tmp_path / 'w.nc'}: a smoothing degree of 5 is also "
+                    "fitted at 7 (the smoothing's systematic error), which needs more than "
+                    "the record's 7 tangent-angle samples per frame: give a degree below 5, "
+                    "or no smoothing"), line
     assert not (tmp_path / "o.nc").exists()
 
 

@@ -20,7 +20,7 @@ from collections.abc import Callable, Sequence
 import numpy as np
 import xarray as xr
 
-from ..data.centreline import data_waveform, tangent_samples
+from ..data.centreline import check_smoothing_degree, data_waveform
 from ..filament.head import HUMAN_HEAD_UM
 from ..data.loaders import GIVE_FRAME_RATE, load_waveform
 from ..errors import WaveformError
@@ -170,13 +170,8 @@ def modulus_from_data_file(path: str | os.PathLike[str], *, viscosity_pa_s: floa
     elif flagellum_length_um is None:
         raise WaveformError(f"{path}: a tangent-angle record has no length unit: give the "
                             "flagellum length (--flagellum-length UM)")
+    check_smoothing_degree(data, smoothing_degree, path, also_two_more=True)
     prepared = prepare_record(data, denoise=denoise, frame=frame, path=path)
-    samples = tangent_samples(prepared.record)
-    if smoothing_degree is not None and smoothing_degree + 2 >= samples:
-        raise WaveformError(f"{path}: the smoothing's systematic error is measured at two "
-                            f"degrees more, {smoothing_degree + 2}, which needs more than the "
-                            f"record's {samples} tangent-angle samples per frame: give a "
-                            f"smoothing degree below {samples - 2}")
     files = None if waveform is None or basis is None else (waveform, basis)
     basis, waveform, tracking = tracked_record(path, prepared, n_links, smoothing_degree,
                                                plane_angle, seed, files)
@@ -247,6 +242,7 @@ def noise_from_file(path: str | os.PathLike[str], *,
     else:
         try:
             data = load_waveform(path, frame_rate=frame_rate, cell=cell)
+            check_smoothing_degree(data, smoothing_degree, path)
             prepared = prepare_record(data, denoise=denoise, frame=frame, path=path)
             basis, _, tracking = tracked_record(path, prepared, n_links, smoothing_degree,
                                                 plane_angle, 0)

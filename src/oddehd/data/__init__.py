@@ -20,7 +20,8 @@ _MODULES = {
     "record": "prepare_record PreparedRecord",
     "beat": "beat_diagnostics spectral_frequency wave_direction mode_direction",
     "centreline": ("relative_angles sigma_from_tangent project_to_plane best_projection_angle "
-                   "dresdner_katz data_waveform dresdner_katz_waveform tangent_samples"),
+                   "dresdner_katz data_waveform dresdner_katz_waveform tangent_samples "
+                   "check_smoothing_degree"),
     "waveforms": "travelling_wave shape_dataarray",
     "shape_basis": "pca_basis phase_frequency basis_dataset",
     "synthetic": "microscopy_record public_record_twin true_basis TangentShape",

@@ -191,6 +191,28 @@ def tangent_samples(data: xr.Dataset) -> int:
     return data.sizes["s"] if "tangent_angle" in data else data.sizes["point"] - 1
 
 
+def check_smoothing_degree(data: xr.Dataset, degree: int | None, path: object,
+                           also_two_more: bool = False) -> None:
+    """Refuse a smoothing degree that the record's tangent-angle samples per frame
+    cannot carry (:func:`tangent_samples`; the denoiser keeps the points' count), before
+    any work; ``also_two_more`` for a fit that also smooths at ``degree + 2`` (the
+    smoothing's systematic error of the modulus from data).
+
+    Raises
+    ------
+    oddehd.errors.WaveformError
+    """
+    if degree is None:
+        return
+    samples, extra = tangent_samples(data), 2 if also_two_more else 0
+    if degree + extra >= samples:
+        also = (f" is also fitted at {degree + extra} (the smoothing's systematic error), "
+                "which" if extra else "")
+        raise WaveformError(f"{path}: a smoothing degree of {degree}{also} needs more than the "
+                            f"record's {samples} tangent-angle samples per frame: give a "
+                            f"degree below {samples - extra}, or no smoothing")
+
+
 def data_waveform(data: xr.Dataset, n_links: int, smoothing_degree: int | None = None,
                   plane_angle: float | None = None, *,
                   path: object = "the record") -> xr.Dataset:
@@ -221,11 +243,7 @@ def data_waveform(data: xr.Dataset, n_links: int, smoothing_degree: int | None =
     oddehd.errors.WaveformError
         If the smoothing degree is not below the tangent-angle samples per frame.
     """
-    samples = tangent_samples(data)
-    if smoothing_degree is not None and smoothing_degree >= samples:
-        raise WaveformError(f"{path}: a smoothing degree of {smoothing_degree} needs more than "
-                            f"the record's {samples} tangent-angle samples per frame: give a "
-                            f"degree below {samples}, or no smoothing")
+    check_smoothing_degree(data, smoothing_degree, path)
     time = data.time.values
     attrs = {"smoothing_degree": -1 if smoothing_degree is None else int(smoothing_degree)} | {
         k: v for k, v in data.attrs.items()  # the way from the file (denoising, frame)

@@ -13,7 +13,7 @@ import numpy as np
 import xarray as xr
 
 from .beat import MAX_FREQUENCY_DISAGREEMENT, beat_diagnostics
-from .centreline import data_waveform
+from .centreline import check_smoothing_degree, data_waveform
 from .denoise import denoise_centrelines
 from .frames import body_frame
 from .loaders import load_waveform
@@ -137,6 +137,7 @@ def waveform_basis(path: str | os.PathLike[str], *, n_links: int = N_LINKS,
         When the two leading modes hold less than half of the shape variance.
     """
     data = load_waveform(path, frame_rate=frame_rate, cell=cell)
+    check_smoothing_degree(data, smoothing_degree, path)
     record = prepare_record(data, denoise=denoise, frame=frame, path=path).record
     return checked_basis(record, path, n_links, smoothing_degree, plane_angle)[1]
 
