@@ -1,11 +1,29 @@
-"""Shared fixtures: a temporary copy of the workflow, built once per session."""
+"""Shared fixtures: a temporary copy of the workflow, built once per session; the
+workers' BLAS threads."""
 
+import os
 import zlib
 
 import numpy as np
 import pytest
 
 from helpers.workflow import build_copy
+
+#: The thread variables of the BLAS and OpenMP libraries numpy and scipy may load.
+BLAS_THREADS = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
+
+
+def pytest_configure(config):
+    """Share the cores among the xdist workers (and the Snakemake runs they start): each
+    worker's BLAS gets cores / workers threads unless the environment says otherwise.
+    Two workers with two BLAS threads each on two cores ran the quick tier in 202 s, with
+    one each in 157 s.  (The workers start after this hook and inherit the variables.)"""
+    workers = getattr(config.option, "numprocesses", None)
+    if isinstance(workers, int) and workers > 0 and not hasattr(config, "workerinput"):
+        cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (
+            os.cpu_count() or 1)
+        for name in BLAS_THREADS:
+            os.environ.setdefault(name, str(max(1, cores // workers)))
 
 
 @pytest.fixture
