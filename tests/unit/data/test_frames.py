@@ -121,7 +121,7 @@ def test_a_failed_frame_neither_warns_nor_moves_the_cell_frame(head):
     radius = np.hypot(whole[..., 1], whole[..., 2])
     np.testing.assert_allclose(np.hypot(out[..., 1], out[..., 2]), radius, rtol=0,
                                atol=1e-9 * 46)
-    turn = np.angle((out[..., 1] + 1j * out[..., 2]) / (whole[..., 1] + 1j * whole[..., 2]))
+    turn = np.angle((out[..., 1] + 1j * out[..., 2]) * (whole[..., 1] - 1j * whole[..., 2]))
     assert np.degrees(np.abs(turn[radius > 0.5])).max() < 2.0
 
 
